@@ -1,0 +1,43 @@
+# causact: effect-based motor learning on a Simbody arm (Lee-Hand & Knott 2015).
+cmake_minimum_required(VERSION 3.25)
+project(causact VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CAUSACT_BUILD_TESTS "Build the causact test suite" ON)
+
+find_package(Simbody REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(PNG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Simbody's State changes layout under NDEBUG (Debian built it without NDEBUG):
+# every target that includes a Simbody header must be compiled with -UNDEBUG.
+add_library(causact_simbody INTERFACE)
+target_include_directories(causact_simbody SYSTEM INTERFACE ${Simbody_INCLUDE_DIR})
+target_link_libraries(causact_simbody INTERFACE ${Simbody_LIBRARIES})
+target_compile_options(causact_simbody INTERFACE -UNDEBUG -Wno-array-bounds -Wno-deprecated-declarations)
+
+# Warnings for our own code.
+add_library(causact_warnings INTERFACE)
+target_compile_options(causact_warnings INTERFACE -Wall -Wextra -Wno-unused-parameter)
+
+configure_file(studies/version.h.in ${CMAKE_BINARY_DIR}/generated/causact/version.h @ONLY)
+
+add_subdirectory(biomech)
+add_subdirectory(biomech/retina)
+add_subdirectory(objects)
+add_subdirectory(control)
+add_subdirectory(studies)
+
+if(CAUSACT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

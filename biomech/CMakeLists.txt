@@ -1,0 +1,16 @@
+# The body: arm, passive hand, taxels (Simbody), and the Simbody-free tactile classifier.
+
+add_library(causact_tactile
+  taxel_layout.cpp
+  tactile_classifier.cpp
+)
+target_include_directories(causact_tactile PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(causact_tactile PRIVATE causact_warnings)
+
+add_library(causact_biomech
+  arm_hand.cpp
+  arm_kinematics.cpp
+  taxel_sensor.cpp
+)
+target_include_directories(causact_biomech PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(causact_biomech PUBLIC causact_tactile causact_simbody PRIVATE causact_warnings)

@@ -1,0 +1,74 @@
+// Hand-defined tactile pattern classes of a trial (paper §1.2, §2.3.2).
+//
+// Touch is any contact; grasp is stable contact within an opposition surface
+// of the hand; slap is transitory contact with the open palm; punch is
+// forceful contact with the knuckles. The classes are defined by hand, as in
+// the paper, from the taxel time series alone; every threshold below is a
+// documented parameter.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "biomech/tactile_frame.h"
+
+namespace causact {
+
+enum class TactileClass { None, Touch, Grasp, Slap, Punch };
+
+/// "none", "touch", "grasp", "slap", "punch".
+const char* toString(TactileClass c);
+/// Inverse of toString; throws std::invalid_argument naming the text.
+TactileClass parseTactileClass(const std::string& s);
+
+/// Thresholds of the tactile classes.
+struct TactileParameters {
+  // Touch score: the best region in contact, weighted by skin class, times its
+  // force saturated at touchForceScale. Pads rank above palm above back.
+  double padWeight = 1.0;       ///< distal fingerpads and tips [-]
+  double phalanxWeight = 0.8;   ///< proximal phalanx pads [-]
+  double palmWeight = 0.5;      ///< [-]
+  double knuckleWeight = 0.3;   ///< [-]
+  double backWeight = 0.25;     ///< [-]
+  double touchForceScale = 1.0; ///< force at which a region's touch saturates [N]
+
+  // Grasp: the thumb (pad or proximal pad) and a finger (pad or proximal pad)
+  // press in opposition, held.
+  double graspMinForce = 0.3;      ///< each side of the opposition [N]
+  double graspOppositionCos = -0.5;///< cos of the angle between their pushes must be below [-]
+  double graspHoldTime = 0.15;     ///< continuous opposition needed [s]
+  double graspForceScale = 2.0;    ///< squeeze at which the score saturates [N]
+
+  // Slap: a palm contact episode that is brief and strong, knuckles silent.
+  double slapMinPalmForce = 1.5;   ///< peak palm force [N]
+  double slapMaxDuration = 0.12;   ///< longest episode that is still transitory [s]
+  double slapForceScale = 6.0;     ///< peak at which the score saturates [N]
+
+  // Punch: forceful knuckle contact.
+  double punchMinForce = 4.0;      ///< peak knuckle force [N]
+  double punchForceScale = 12.0;   ///< peak at which the score saturates [N]
+};
+
+/// Result of classifying one trial.
+struct TactileOutcome {
+  TactileClass winner = TactileClass::None;  ///< the single winning class
+  double score = 0.0;                        ///< the winner's score [0, 1]
+  double touchScore = 0.0;                   ///< best per-sample touch score [0, 1]
+  int bestTouchSample = -1;                  ///< sample with the best touch score
+  double firstContactTime = -1.0;            ///< first sample with any contact [s], −1 if none
+  /// Score of every rich class that occurred (0 if it did not): grasp, slap, punch.
+  std::array<double, 3> richScores{0.0, 0.0, 0.0};
+};
+
+/// Touch score of one sample: max over regions of weight × min(1, F / scale).
+double touchScore(const std::vector<SkinRegion>& regions, const TactileFrame& frame,
+                  const TactileParameters& p);
+
+/// Classifies a trial's skin time series (frames in time order). Rich classes
+/// that occur compete by score; the best wins. Otherwise any contact is touch.
+TactileOutcome classifyTactile(const std::vector<SkinRegion>& regions,
+                               const std::vector<TactileFrame>& frames,
+                               const TactileParameters& p = {});
+
+}  // namespace causact

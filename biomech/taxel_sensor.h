@@ -1,0 +1,55 @@
+// Reads every taxel's normal contact force from Simbody's compliant contact.
+#pragma once
+
+#include <vector>
+
+#include <Simbody.h>
+
+#include "biomech/arm_hand.h"
+#include "biomech/tactile_frame.h"
+
+namespace causact {
+
+/// Skin readout bound to one system (paper §2.1, the pressure-sensing pads).
+///
+/// A taxel's reading is the normal component of the contact force on its
+/// sphere, i.e. along the sphere's radius through the contact point [N]. Each
+/// region also reports the vector sum of the contact forces on its taxels
+/// (frame W), which the tactile classifier uses to check opposition.
+class TaxelSensor {
+ public:
+  /// Binds to the body's surfaces; call after system.realizeTopology().
+  TaxelSensor(const ArmHand& body, const SimTK::ContactTrackerSubsystem& tracker,
+              const SimTK::CompliantContactSubsystem& contact);
+
+  /// Every taxel's normal force and every region's summed force at `state`
+  /// (realized to Stage::Velocity or later). Readings below a taxel's
+  /// threshold are reported as 0. With `touching` given, only contacts with
+  /// those bodies count (e.g. the target object, not the table).
+  TactileFrame read(const SimTK::State& state,
+                    const std::vector<SimTK::MobilizedBodyIndex>* touching = nullptr) const;
+
+  /// Total normal force on the non-sensing arm sleeve [N].
+  double sleeveForce(const SimTK::State& state) const;
+
+  int taxelCount() const { return static_cast<int>(body_.taxels().taxels.size()); }
+  int regionCount() const { return static_cast<int>(body_.taxels().regions.size()); }
+
+ private:
+  struct Hit {
+    int surface;          ///< index into body_.surfaces()
+    SimTK::MobilizedBodyIndex other;  ///< the body touched
+    SimTK::Vec3 force_W;  ///< contact force on the body's surface [N]
+    double normal;        ///< its normal component [N] (compressive positive)
+  };
+  std::vector<Hit> collect(const SimTK::State& state,
+                           const std::vector<SimTK::MobilizedBodyIndex>* touching) const;
+
+  const ArmHand& body_;
+  const SimTK::ContactTrackerSubsystem& tracker_;
+  const SimTK::CompliantContactSubsystem& contact_;
+  std::vector<int> surfaceOf_;  ///< ContactSurfaceIndex → index in body_.surfaces(), or −1
+  std::vector<SimTK::ContactSurfaceIndex> surfaceIndex_;  ///< per body surface
+};
+
+}  // namespace causact

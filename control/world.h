@@ -1,0 +1,77 @@
+// The embodied world: table, arm and hand, and at most one target object.
+#pragma once
+
+#include <functional>
+#include <memory>
+
+#include <Simbody.h>
+
+#include "biomech/arm_hand.h"
+#include "biomech/taxel_sensor.h"
+#include "objects/scene_object.h"
+
+namespace causact {
+
+/// Physical settings of the world.
+struct WorldParameters {
+  ArmParameters arm;
+  HandParameters hand;
+  BodyOptions body;
+  bool gravity = true;
+  double gravityAcceleration = 9.81;   ///< along −W z [m/s²]
+  /// Friction transition velocity of the compliant contact model [m/s].
+  double frictionTransitionVelocity = 0.01;
+  /// Table top (Hertz half-space at z = 0) and object surfaces.
+  double tableStiffness = 2.0e7;       ///< [Pa]
+  double objectStiffness = 2.0e6;      ///< elastic-foundation layer of object meshes [Pa]
+  double surfaceDissipation = 0.5;     ///< [s/m]
+  double surfaceStaticFriction = 0.6;  ///< [-]
+  double surfaceDynamicFriction = 0.5; ///< [-]
+};
+
+/// One Simbody system holding the table, the body and an object at a place.
+///
+/// An object is placed by building a new World: placement is part of the
+/// topology, and everything that changes in a trial lives in the State made
+/// by restState().
+class World {
+ public:
+  /// Adds controller or test forces before the topology is realized.
+  using ForceInstaller = std::function<void(SimTK::GeneralForceSubsystem&, const ArmHand&)>;
+
+  /// `object` may be null (an empty table).
+  World(const WorldParameters& params, std::unique_ptr<SceneObject> object,
+        const TablePlacement& at, const ForceInstaller& addForces = {});
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  /// Arm at rest, hand relaxed, object at rest, t = 0, realized to Velocity.
+  SimTK::State restState() const;
+
+  const WorldParameters& parameters() const { return params_; }
+  const SimTK::MultibodySystem& system() const { return system_; }
+  SimTK::MultibodySystem& updSystem() { return system_; }
+  const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
+  SimTK::GeneralForceSubsystem& updForces() { return forces_; }
+  const SimTK::ContactTrackerSubsystem& tracker() const { return tracker_; }
+  const SimTK::CompliantContactSubsystem& contact() const { return contact_; }
+  const ArmHand& body() const { return body_; }
+  const TaxelSensor& taxels() const { return *taxels_; }
+  /// The target object, or null.
+  const SceneObject* object() const { return object_.get(); }
+  const TablePlacement& placement() const { return at_; }
+
+ private:
+  WorldParameters params_;
+  SimTK::MultibodySystem system_;
+  SimTK::SimbodyMatterSubsystem matter_;
+  SimTK::GeneralForceSubsystem forces_;
+  SimTK::ContactTrackerSubsystem tracker_;
+  SimTK::CompliantContactSubsystem contact_;
+  ArmHand body_;
+  std::unique_ptr<SceneObject> object_;
+  TablePlacement at_;
+  std::unique_ptr<TaxelSensor> taxels_;
+};
+
+}  // namespace causact

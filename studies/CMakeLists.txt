@@ -1,0 +1,1 @@
+# studies: targets are listed explicitly (no file(GLOB)).

@@ -1,0 +1,17 @@
+# Every file under tests/ is a registered test; tests mirror the source tree.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# causact_add_test(NAME SOURCES src... LIBS lib...)
+function(causact_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main causact_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+endfunction()
+
+add_subdirectory(biomech)
+add_subdirectory(retina)
+add_subdirectory(objects)
+add_subdirectory(control)
+add_subdirectory(studies)

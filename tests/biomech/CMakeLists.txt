@@ -1,0 +1,1 @@
+causact_add_test(biomech_arm_hand_test SOURCES arm_hand_test.cpp LIBS causact_control)

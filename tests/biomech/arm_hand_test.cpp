@@ -1,0 +1,147 @@
+// The body: kinematic conventions, anthropometry, passive energy conservation.
+#include "biomech/arm_hand.h"
+#include "biomech/arm_kinematics.h"
+
+#include <gtest/gtest.h>
+
+#include "control/world.h"
+
+namespace causact {
+namespace {
+
+using namespace SimTK;
+
+WorldParameters passiveOnly() {
+  WorldParameters p;
+  p.body.damping = false;
+  p.body.contact = false;
+  p.body.stops = false;
+  return p;
+}
+
+TEST(ArmHand, StraightArmPointsForwardAndAnglesMoveItAsDocumented) {
+  World world(passiveOnly(), nullptr, {});
+  const ArmHand& body = world.body();
+  const ArmParameters& a = body.arm();
+  State s = world.restState();
+  const Vec3 shoulder(a.shoulder_W[0], a.shoulder_W[1], a.shoulder_W[2]);
+  const double reach = a.upperArm.length + a.forearm.length;
+
+  body.setArmAngles(s, {0, 0, 0});
+  world.system().realize(s, Stage::Position);
+  EXPECT_NEAR((body.wristCentre(s) - (shoulder + Vec3(reach, 0, 0))).norm(), 0.0, 1e-12);
+
+  body.setArmAngles(s, {0.3, 0, 0});  // azimuth left
+  world.system().realize(s, Stage::Position);
+  EXPECT_NEAR(body.wristCentre(s)[1], reach * std::sin(0.3), 1e-12);
+
+  body.setArmAngles(s, {0, 0.4, 0});  // pitch down
+  world.system().realize(s, Stage::Position);
+  EXPECT_NEAR(body.wristCentre(s)[2], shoulder[2] - reach * std::sin(0.4), 1e-12);
+
+  body.setArmAngles(s, {0, 0, 0.5});  // elbow flexion raises the forearm
+  world.system().realize(s, Stage::Position);
+  EXPECT_NEAR(body.wristCentre(s)[2], shoulder[2] + a.forearm.length * std::sin(0.5), 1e-12);
+  const ArmAngles q = body.armAngles(s);
+  EXPECT_EQ(q[2], 0.5);
+}
+
+TEST(ArmHand, MassesFollowWinterTable41) {
+  World world(passiveOnly(), nullptr, {});
+  const ArmHand& body = world.body();
+  const State s = world.restState();
+  // Winter (2009) Table 4.1 fractions of a 70 kg body.
+  EXPECT_NEAR(body.upperArm().getBodyMass(s), 0.028 * 70, 1e-12);
+  EXPECT_NEAR(body.forearm().getBodyMass(s), 0.016 * 70, 1e-12);
+  double hand = body.palm().getBodyMass(s);
+  for (std::size_t d = 0; d < body.hand().digits.size(); ++d)
+    hand += body.proximal(d).getBodyMass(s) + body.distal(d).getBodyMass(s);
+  EXPECT_NEAR(hand, 0.006 * 70, 1e-12);
+  EXPECT_EQ(world.matter().getNumMobilities(), ArmHand::kActuatedDofs + body.passiveDofs());
+}
+
+TEST(ArmHand, EveryFingerpadHasAtLeastFourTaxels) {
+  const ArmHand body;
+  const TaxelLayout& layout = body.taxels();
+  for (const auto& g : body.hand().digits) {
+    const int region = layout.regionIndex(g.name + "_pad");
+    ASSERT_GE(region, 0) << g.name;
+    int n = 0;
+    for (const auto& t : layout.taxels) n += t.region == region;
+    EXPECT_GE(n, 4) << g.name;
+  }
+  for (const char* name : {"palm", "back", "knuckles"}) EXPECT_GE(layout.regionIndex(name), 0);
+  // palm and back are less sensitive than the pads
+  EXPECT_GT(body.hand().palmThreshold, body.hand().padThreshold);
+  EXPECT_GT(body.hand().backThreshold, body.hand().padThreshold);
+}
+
+TEST(ArmHand, RestPostureIsClearOfTheTable) {
+  World world(WorldParameters{}, nullptr, {});
+  const State s = world.restState();
+  const TaxelLayout& layout = world.body().taxels();
+  for (const BodySurface& surf : world.body().surfaces()) {
+    const Vec3 p = world.matter().getMobilizedBody(surf.body).getBodyOriginLocation(s);
+    EXPECT_GT(p[2], 0.1);
+  }
+  const TactileFrame f = world.taxels().read(s);
+  for (double v : f.taxelForce) EXPECT_EQ(v, 0.0);
+  EXPECT_EQ(f.taxelForce.size(), layout.taxels.size());
+}
+
+/// With damping, control and contact off, the arm, the wrist and digit springs
+/// and gravity form a conservative system: total energy must be constant.
+TEST(ArmHand, PassiveEnergyIsConserved) {
+  World world(passiveOnly(), nullptr, {});
+  MultibodySystem& system = world.updSystem();
+  State s = world.restState();
+  // start away from equilibrium and moving
+  world.body().setArmAngles(s, {0.2, 0.3, 1.0});
+  for (int i = 0; i < s.getNU(); ++i) s.updU()[i] = 0.5 * std::sin(1.0 + i);
+  system.realize(s, Stage::Dynamics);
+  const double e0 = system.calcEnergy(s);
+
+  RungeKuttaMersonIntegrator integ(system);
+  integ.setAccuracy(1e-11);
+  TimeStepper ts(system, integ);
+  ts.initialize(s);
+  double maxKinetic = 0.0, maxDrift = 0.0;
+  for (int k = 1; k <= 100; ++k) {
+    ts.stepTo(0.01 * k);
+    const State& sk = integ.getState();
+    system.realize(sk, Stage::Dynamics);
+    maxKinetic = std::max(maxKinetic, system.calcKineticEnergy(sk));
+    maxDrift = std::max(maxDrift, std::abs(system.calcEnergy(sk) - e0));
+  }
+  ASSERT_GT(maxKinetic, 0.1);  // the motion is real
+  EXPECT_LT(maxDrift / maxKinetic, 1e-6) << "drift " << maxDrift << " J, KE " << maxKinetic;
+}
+
+}  // namespace
+}  // namespace causact
+
+namespace causact {
+namespace {
+
+TEST(ArmKinematics, ClosedFormMatchesSimbodyAndInvertsIt) {
+  WorldParameters p;
+  p.body.contact = false;
+  World world(p, nullptr, {});
+  const ArmHand& body = world.body();
+  SimTK::State s = world.restState();
+  for (const ArmAngles& q : {ArmAngles{0.0, 0.9, 1.2}, ArmAngles{-0.5, 1.2, 0.8},
+                             ArmAngles{0.7, 0.6, 1.9}, ArmAngles{0.2, 1.4, 0.3}}) {
+    body.setArmAngles(s, q);
+    world.system().realize(s, SimTK::Stage::Position);
+    const SimTK::Vec3 simbody = body.palmCentre(s);
+    const auto closed = palmCentreAt(body.arm(), body.hand(), q);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(closed[i], simbody[i], 1e-12);
+    const auto back = solvePalmCentre(body.arm(), body.hand(), closed);
+    ASSERT_TRUE(back.has_value());
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR((*back)[i], q[i], 1e-9);
+  }
+  EXPECT_FALSE(solvePalmCentre(body.arm(), body.hand(), {2.0, 0.0, 0.0}).has_value());
+}
+
+}  // namespace
+}  // namespace causact

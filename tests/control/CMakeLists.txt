@@ -1,0 +1,2 @@
+causact_add_test(control_scripted_contact_test SOURCES scripted_contact_test.cpp
+  LIBS causact_control causact_objects)

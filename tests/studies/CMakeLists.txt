@@ -1,0 +1,1 @@
+# tests/studies: targets are listed explicitly (no file(GLOB)).
