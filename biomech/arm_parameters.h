@@ -62,9 +62,10 @@ struct ArmParameters {
   /// Passive joint viscosity of shoulder and elbow [N·m·s/rad].
   double jointDamping = 0.05;
 
-  /// Rest posture at the start of every trial [rad]: the hand raised in front
-  /// of the body, above the table.
-  ArmAngles rest{0.0, 0.70, 1.75};
+  /// Rest posture at the start of every trial [rad]: the hand raised at the
+  /// right side of the body, above the table and out of the eye's view of
+  /// the workspace.
+  ArmAngles rest{-0.95, 0.55, 2.20};
 };
 
 }  // namespace causact

@@ -1,1 +1,14 @@
-# studies: targets are listed explicitly (no file(GLOB)).
+# studies: the causact command line, model description, and (later) the studies.
+
+add_library(causact_studies
+  cli_errors.cpp
+  model_description.cpp
+  scene_command.cpp
+)
+target_include_directories(causact_studies PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(causact_studies
+  PUBLIC causact_control causact_objects causact_retina nlohmann_json::nlohmann_json
+  PRIVATE causact_warnings)
+
+add_executable(causact main.cpp)
+target_link_libraries(causact PRIVATE causact_studies CLI11::CLI11 causact_warnings)

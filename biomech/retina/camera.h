@@ -8,11 +8,14 @@
 namespace causact {
 
 /// Pinhole camera: position, aim and field of view; frame W [m].
+///
+/// The defaults are the agent's eye: on the front of the head, left of and
+/// above the (right) shoulder, looking down at the middle of the workspace.
 struct Camera {
-  SimTK::Vec3 eye{-0.10, 0.05, 0.60};   ///< optical centre in W [m]
-  SimTK::Vec3 target{0.35, 0.0, 0.05};  ///< point the optical axis passes through, W [m]
-  SimTK::Vec3 up{0.0, 0.0, 1.0};        ///< approximate up direction, W
-  double fovYDeg = 55.0;                ///< vertical field of view [deg]
+  SimTK::Vec3 eye{0.01, 0.16, 0.62};     ///< optical centre in W [m]
+  SimTK::Vec3 target{0.36, -0.02, 0.0};  ///< point the optical axis passes through, W [m]
+  SimTK::Vec3 up{0.0, 0.0, 1.0};         ///< approximate up direction, W
+  double fovYDeg = 62.0;                 ///< vertical field of view [deg]
   int width = 160;                      ///< image width [px]
   int height = 120;                     ///< image height [px]
 };

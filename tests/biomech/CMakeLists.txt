@@ -1,1 +1,2 @@
 causact_add_test(biomech_arm_hand_test SOURCES arm_hand_test.cpp LIBS causact_control)
+causact_add_test(biomech_tactile_classifier_test SOURCES tactile_classifier_test.cpp LIBS causact_tactile)

@@ -2,3 +2,4 @@
 causact_add_test(retina_test SOURCES retina_test.cpp LIBS causact_retina)
 causact_add_test(retina_offscreen_renderer_test SOURCES offscreen_renderer_test.cpp LIBS causact_retina)
 causact_add_test(retina_png_writer_test SOURCES png_writer_test.cpp LIBS causact_retina)
+causact_add_test(retina_world_test SOURCES retina_world_test.cpp LIBS causact_retina causact_control causact_objects)

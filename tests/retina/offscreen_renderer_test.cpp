@@ -149,7 +149,11 @@ TEST(OffscreenRenderer, ShadowsDarkenTheTableOnly) {
       scene.add(SimTK::DecorativeSphere(0.04).setColor(Vec3(0.2, 0.4, 0.8)));
   SimTK::State s = scene.init();
   scene.place(s, ball, Vec3(0.35, 0, 0.08));
-  const Camera cam;
+  // an oblique view from behind, so the ball does not hide its own shadow
+  Camera cam;
+  cam.eye = Vec3(-0.10, 0.05, 0.60);
+  cam.target = Vec3(0.35, 0.0, 0.05);
+  cam.fovYDeg = 55.0;
   OffscreenRenderer renderer;
   RenderStyle on, off;
   off.shadows = false;

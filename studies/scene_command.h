@@ -1,0 +1,29 @@
+// `causact scene`: a lit, shaded picture of the world (paper Figures 1–2).
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "biomech/arm_parameters.h"
+
+namespace causact {
+
+/// What to draw and where to write it.
+struct SceneRequest {
+  std::string out;                  ///< PNG path; must not exist unless `overwrite`
+  std::string object = "cylinder";  ///< an object name, or "none"
+  double x = 0.35;                  ///< object placement, W x [m]
+  double y = 0.0;                   ///< object placement, W y [m]
+  std::string view = "eye";         ///< "eye" (the retina's viewpoint) or "side"
+  int width = 800;                  ///< [px]
+  int height = 600;                 ///< [px]
+  std::optional<ArmAngles> arm;     ///< arm posture [rad]; rest posture if absent
+  bool overwrite = false;
+};
+
+/// Validates the request, renders and writes the PNG plus a JSON sidecar
+/// (`<out>.json`: parameters and version).
+/// @throws BadInput naming the offending argument; nothing is written then.
+void runScene(const SceneRequest& request);
+
+}  // namespace causact

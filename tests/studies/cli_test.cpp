@@ -1,0 +1,94 @@
+// The causact command line: describe's contract, scene output, bad input → exit 2.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "biomech/retina/png_writer.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandResult {
+  int code;
+  std::string out;
+};
+
+/// Runs the causact binary with `args`; captures stdout (stderr discarded).
+CommandResult causact(const std::string& args) {
+  const std::string cmd = std::string(CAUSACT_BINARY) + " " + args + " 2>/dev/null";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+fs::path freshDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("causact_cli_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+TEST(Cli, DescribeJsonHasTheContractKeys) {
+  const CommandResult r = causact("describe --json");
+  ASSERT_EQ(r.code, 0);
+  const auto m = nlohmann::json::parse(r.out);
+  EXPECT_EQ(m["arm"]["actuated_dofs"], 3);
+  EXPECT_GE(m["hand"]["passive_dofs"].get<int>(), 2 + 2 * 3);
+  ASSERT_TRUE(m["hand"]["taxels"].is_object());
+  for (const char* pad : {"thumb_pad", "index_pad", "middle_pad"})
+    EXPECT_GE(m["hand"]["taxels"][pad].get<int>(), 4) << pad;
+  EXPECT_TRUE(m["hand"]["taxels"].contains("palm"));
+  ASSERT_EQ(m["objects"].size(), 4u);
+  for (const auto& o : m["objects"]) {
+    if (o["name"] == "cylinder") EXPECT_TRUE(o["event"].is_null());
+    if (o["name"] == "lever") EXPECT_EQ(o["event"], "bend");
+    if (o["name"] == "door") EXPECT_EQ(o["event"], "open");
+    if (o["name"] == "plates") EXPECT_EQ(o["event"], "squash");
+  }
+  EXPECT_EQ(m["eye"]["position"].size(), 3u);
+  EXPECT_GT(m["eye"]["fov_y_deg"].get<double>(), 0.0);
+}
+
+TEST(Cli, SceneWritesAPictureAndSidecar) {
+  const fs::path dir = freshDir("scene");
+  const fs::path png = dir / "s.png";
+  const CommandResult r = causact("scene --out " + png.string() + " --object door --at 0.35,0.1 --size 200,150");
+  ASSERT_EQ(r.code, 0);
+  const causact::RgbImage img = causact::readPng(png.string());
+  EXPECT_EQ(img.width, 200);
+  EXPECT_EQ(img.height, 150);
+  std::ifstream side(png.string() + ".json");
+  const auto j = nlohmann::json::parse(side);
+  EXPECT_EQ(j["object"], "door");
+  EXPECT_TRUE(j.contains("version"));
+  // never clobbered without --overwrite
+  EXPECT_EQ(causact("scene --out " + png.string()).code, 2);
+  EXPECT_EQ(causact("scene --out " + png.string() + " --overwrite --size 64,48").code, 0);
+}
+
+TEST(Cli, BadInputExitsTwoAndWritesNothing) {
+  const fs::path dir = freshDir("bad");
+  const std::string out = (dir / "x.png").string();
+  for (const std::string& args : std::vector<std::string>{"scene --out " + out + " --object banana", "scene --out " + out + " --at 2,0",
+        "scene --out " + out + " --at 0.3", "scene --out " + out + " --at 0.3,abc",
+        "scene --out " + out + " --view top", "scene --out " + out + " --arm 9,0,0",
+        "scene --out " + (dir / "missing" / "x.png").string(), "scene", "describe --bogus",
+        "frobnicate"}) {
+    EXPECT_EQ(causact(args).code, 2) << args;
+  }
+  EXPECT_TRUE(fs::is_empty(dir));
+}
+
+}  // namespace
