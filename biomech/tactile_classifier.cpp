@@ -74,8 +74,17 @@ double saturate(double x) { return std::clamp(x, 0.0, 1.0); }
 
 }  // namespace
 
+/// Throws if a frame's sizes do not match the region list.
+static void checkFrame(const std::vector<SkinRegion>& regions, const TactileFrame& frame) {
+  if (frame.regionForce.size() != regions.size() || frame.regionPush.size() != regions.size())
+    throw std::invalid_argument("tactile frame at t = " + std::to_string(frame.t) + " has " +
+                                std::to_string(frame.regionForce.size()) + " region forces, expected " +
+                                std::to_string(regions.size()));
+}
+
 double touchScore(const std::vector<SkinRegion>& regions, const TactileFrame& frame,
                   const TactileParameters& p) {
+  checkFrame(regions, frame);
   double best = 0.0;
   for (std::size_t r = 0; r < regions.size(); ++r)
     if (frame.regionForce[r] > 0.0)
@@ -89,6 +98,7 @@ TactileOutcome classifyTactile(const std::vector<SkinRegion>& regions,
                                const TactileParameters& p) {
   TactileOutcome out;
   if (frames.empty()) return out;
+  for (const TactileFrame& f : frames) checkFrame(regions, f);
   const double dt = sampleSpacing(frames);
 
   int nDigits = 0, thumb = -1, palm = -1;

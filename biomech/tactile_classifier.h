@@ -34,13 +34,16 @@ struct TactileParameters {
   double touchForceScale = 1.0; ///< force at which a region's touch saturates [N]
 
   // Grasp: the thumb (pad or proximal pad) and a finger (pad or proximal pad)
-  // press in opposition, held.
+  // press in opposition, held. Score = ½·min(1, hold / (2·graspHoldTime)) +
+  // ½·min(1, mean squeeze over the longest hold / graspForceScale), where the
+  // squeeze of a sample is the weaker side of its best opposed pair.
   double graspMinForce = 0.3;      ///< each side of the opposition [N]
   double graspOppositionCos = -0.5;///< cos of the angle between their pushes must be below [-]
   double graspHoldTime = 0.15;     ///< continuous opposition needed [s]
   double graspForceScale = 2.0;    ///< squeeze at which the score saturates [N]
 
-  // Slap: a palm contact episode that is brief and strong, knuckles silent.
+  // Slap: a palm contact episode (consecutive samples with palm force) that is
+  // brief and strong, with the knuckles silent during the episode.
   double slapMinPalmForce = 1.5;   ///< peak palm force [N]
   double slapMaxDuration = 0.12;   ///< longest episode that is still transitory [s]
   double slapForceScale = 6.0;     ///< peak at which the score saturates [N]
@@ -67,6 +70,7 @@ double touchScore(const std::vector<SkinRegion>& regions, const TactileFrame& fr
 
 /// Classifies a trial's skin time series (frames in time order). Rich classes
 /// that occur compete by score; the best wins. Otherwise any contact is touch.
+/// @throws std::invalid_argument if a frame's sizes do not match `regions`.
 TactileOutcome classifyTactile(const std::vector<SkinRegion>& regions,
                                const std::vector<TactileFrame>& frames,
                                const TactileParameters& p = {});

@@ -1,5 +1,6 @@
 #include "studies/model_description.h"
 
+#include <iomanip>
 #include <sstream>
 
 #include "biomech/tactile_classifier.h"
@@ -112,6 +113,7 @@ json describeModel(const WorldParameters& world, const Camera& eye,
 
 std::string formatModel(const json& m) {
   std::ostringstream s;
+  s << std::setprecision(4);
   s << "causact " << m["version"].get<std::string>() << "\n"
     << "frame   " << m["frame"].get<std::string>() << "\n\n"
     << "arm     " << m["arm"]["actuated_dofs"] << " actuated DOFs (" << m["arm"]["anthropometry"].get<std::string>()
@@ -120,7 +122,7 @@ std::string formatModel(const json& m) {
     s << "        " << j["name"].get<std::string>() << "  range [" << j["range_rad"][0] << ", "
       << j["range_rad"][1] << "] rad, rest " << j["rest_rad"] << " rad\n";
   s << "hand    " << m["hand"]["passive_dofs"] << " passive DOFs, " << m["hand"]["taxel_total"]
-    << " taxels, mass " << m["hand"]["mass_kg"] << " kg\n";
+    << " taxels, mass " << m["hand"]["mass_kg"].get<double>() << " kg\n";
   for (const auto& [region, count] : m["hand"]["taxels"].items())
     s << "        " << region << ": " << count << "\n";
   s << "objects\n";
