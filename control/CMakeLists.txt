@@ -1,8 +1,19 @@
 # The world assembly and (later) the closed loop: PID, CVODE, trial runner.
 
 add_library(causact_control
+  cvode_integrator.cpp
+  joint_torques.cpp
+  loop_integrator.cpp
+  pid_controller.cpp
   scripted_arm_drive.cpp
+  trial_runner.cpp
   world.cpp
 )
 target_include_directories(causact_control PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(causact_control PUBLIC causact_biomech causact_objects causact_simbody PRIVATE causact_warnings)
+
+# CVODE is linked statically with its symbols hidden: libSimTKmath exports
+# CPodes' copies of the same C names (PLATFORM_NOTES.md).
+find_package(SUNDIALS REQUIRED)
+target_link_libraries(causact_control PRIVATE SUNDIALS::cvode_static SUNDIALS::nvecserial_static)
+target_link_options(causact_control INTERFACE -Wl,--exclude-libs,ALL)

@@ -34,7 +34,7 @@ World::World(const WorldParameters& params, std::unique_ptr<SceneObject> object,
       object_(std::move(object)),
       at_(at) {
   if (params_.gravity)
-    Force::Gravity(forces_, matter_, -ZAxis, params_.gravityAcceleration);
+    gravity_ = Force::Gravity(forces_, matter_, -ZAxis, params_.gravityAcceleration);
   contact_.setTransitionVelocity(params_.frictionTransitionVelocity);
 
   const ContactCliqueId worldClique = ContactSurface::createNewContactClique();
@@ -57,7 +57,7 @@ World::World(const WorldParameters& params, std::unique_ptr<SceneObject> object,
                                    params_.surfaceStaticFriction, params_.surfaceDynamicFriction);
     object_->addTo(matter_, forces_, at_, ctx);
   }
-  if (addForces) addForces(forces_, body_);
+  if (addForces) addForces(system_, forces_, body_);
   system_.realizeTopology();
   taxels_ = std::make_unique<TaxelSensor>(body_, tracker_, contact_);
 }

@@ -36,8 +36,10 @@ struct WorldParameters {
 /// by restState().
 class World {
  public:
-  /// Adds controller or test forces before the topology is realized.
-  using ForceInstaller = std::function<void(SimTK::GeneralForceSubsystem&, const ArmHand&)>;
+  /// Adds controller or test forces (and event triggers) before the topology
+  /// is realized.
+  using ForceInstaller = std::function<void(SimTK::MultibodySystem&, SimTK::GeneralForceSubsystem&,
+                                            const ArmHand&)>;
 
   /// `object` may be null (an empty table).
   World(const WorldParameters& params, std::unique_ptr<SceneObject> object,
@@ -56,6 +58,8 @@ class World {
   const SimTK::ContactTrackerSubsystem& tracker() const { return tracker_; }
   const SimTK::CompliantContactSubsystem& contact() const { return contact_; }
   const ArmHand& body() const { return body_; }
+  /// The gravity force element, or null when gravity is off.
+  const SimTK::Force::Gravity* gravity() const { return params_.gravity ? &gravity_ : nullptr; }
   const TaxelSensor& taxels() const { return *taxels_; }
   /// The target object, or null.
   const SceneObject* object() const { return object_.get(); }
@@ -68,6 +72,7 @@ class World {
   SimTK::GeneralForceSubsystem forces_;
   SimTK::ContactTrackerSubsystem tracker_;
   SimTK::CompliantContactSubsystem contact_;
+  SimTK::Force::Gravity gravity_;
   ArmHand body_;
   std::unique_ptr<SceneObject> object_;
   TablePlacement at_;

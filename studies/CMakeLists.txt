@@ -4,6 +4,7 @@ add_library(causact_studies
   cli_errors.cpp
   model_description.cpp
   scene_command.cpp
+  trial_files.cpp
 )
 target_include_directories(causact_studies PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(causact_studies

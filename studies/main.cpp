@@ -1,5 +1,7 @@
 // causact: the command line. Subcommands are thin; the work lives in the libraries.
+#include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include <CLI/CLI.hpp>
 
@@ -8,6 +10,7 @@
 #include "studies/cli_errors.h"
 #include "studies/model_description.h"
 #include "studies/scene_command.h"
+#include "studies/trial_files.h"
 
 namespace {
 
@@ -37,6 +40,25 @@ int run(int argc, char** argv) {
   sceneCmd->add_option("--arm", arm, "Arm angles Q1,Q2,Q3 [rad] (default: rest posture)");
   sceneCmd->add_option("--size", size, "Image size W,H [px] (default 800,600)");
   sceneCmd->add_flag("--overwrite", scene.overwrite, "Replace an existing output file");
+
+  TrialSpec trial;
+  std::string trialAt = "0.35,0", goal, perturb, integrator = "cvode", trialOut;
+  CLI::App* trialCmd = app.add_subcommand(
+      "trial", "Run one closed-loop trial; write timeseries.csv and trial.json into --out");
+  trialCmd->add_option("--object", trial.object, "cylinder, lever, door, plates or none")
+      ->capture_default_str();
+  trialCmd->add_option("--at", trialAt, "Object location X,Y on the table [m]")->capture_default_str();
+  trialCmd->add_option("--goal", goal, "Goal arm angles Q1,Q2,Q3 [rad]")->required();
+  trialCmd->add_option("--perturb", perturb,
+                       "Perturbation D1,D2,D3 [rad], or two separated by ';' (Algorithm 3)");
+  trialCmd->add_option("--integrator", integrator, "cvode, cpodes or rkmerson")->capture_default_str();
+  trialCmd->add_option("--duration", trial.duration, "Trial length [s]")->capture_default_str();
+  trialCmd->add_option("--accuracy", trial.integrator.accuracy, "Relative tolerance")
+      ->capture_default_str();
+  trialCmd->add_option("--removal-distance", trial.schedule.removalDistance,
+                       "Hand-to-target distance d that removes the last perturbation [m]")
+      ->capture_default_str();
+  trialCmd->add_option("--out", trialOut, "Directory to create (must not hold files)")->required();
 
   try {
     app.parse(argc, argv);
@@ -74,6 +96,39 @@ int run(int argc, char** argv) {
       }
       runScene(scene);
       std::cout << "wrote " << scene.out << "\n";
+      return kExitOk;
+    }
+    if (*trialCmd) {
+      const auto at = parseNumberList(trialAt, 2, "--at");
+      trial.at = {at[0], at[1]};
+      const auto g = parseNumberList(goal, 3, "--goal");
+      trial.schedule.goal = {g[0], g[1], g[2]};
+      if (!perturb.empty()) {
+        std::stringstream ss(perturb);
+        std::string part;
+        while (std::getline(ss, part, ';')) {
+          const auto d = parseNumberList(part, 3, "--perturb");
+          trial.schedule.perturbations.push_back({d[0], d[1], d[2]});
+        }
+      }
+      try {
+        trial.integrator.kind = parseIntegratorKind(integrator);
+        validateTrialSpec(trial);
+      } catch (const std::invalid_argument& e) {
+        throw BadInput(std::string("trial: ") + e.what());
+      }
+      if (std::filesystem::exists(trialOut) &&
+          !(std::filesystem::is_directory(trialOut) && std::filesystem::is_empty(trialOut)))
+        throw BadInput("--out: '" + trialOut + "' exists and is not an empty directory");
+      const TrialRecord record = runTrial(trial);
+      writeTrialDirectory(trialOut, trial, record);
+      const TrialOutcome& o = record.outcome;
+      std::cout << "tactile " << toString(o.tactile.winner) << " (score " << o.tactile.score
+                << "), event "
+                << (o.event.event ? toString(*o.event.event) : std::string("none")) << " (score "
+                << o.event.score << ")"
+                << (o.failure.empty() ? std::string() : ", failure: " + o.failure) << "\n"
+                << "wrote " << trialOut << "/timeseries.csv and trial.json\n";
       return kExitOk;
     }
   } catch (const BadInput& e) {

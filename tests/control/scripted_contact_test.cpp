@@ -38,7 +38,7 @@ ScriptResult runScript(const std::vector<ArmWaypoint>& path, double duration,
                        const std::function<void(const World&, State&)>& setup = {}) {
   WorldParameters params;
   World world(params, makeObject("cylinder"), {kCylX, kCylY},
-              [&](GeneralForceSubsystem& forces, const ArmHand& body) {
+              [&](MultibodySystem&, GeneralForceSubsystem& forces, const ArmHand& body) {
                 Force::Custom(forces, new ScriptedArmDrive(body, path));
               });
   State s = world.restState();

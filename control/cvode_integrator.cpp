@@ -1,0 +1,215 @@
+// SUNDIALS CVODE over Simbody's equations of motion: the project's production
+// integrator. Simbody is the right-hand side: Y = [q; u; z], ẏ from
+// realize(Acceleration). This is the only translation unit that sees CVODE.
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include "control/loop_integrator.h"
+
+namespace causact {
+
+using namespace SimTK;
+
+namespace {
+
+class CvodeLoopIntegrator : public LoopIntegrator {
+ public:
+  CvodeLoopIntegrator(const MultibodySystem& system, const IntegratorSettings& settings,
+                      std::shared_ptr<WitnessSlot> slot)
+      : system_(system), settings_(settings), slot_(std::move(slot)) {
+    if (SUNContext_Create(nullptr, &ctx_) != 0) throw std::runtime_error("SUNContext_Create failed");
+  }
+  ~CvodeLoopIntegrator() override {
+    release();
+    SUNContext_Free(&ctx_);
+  }
+
+  void initialize(const State& state) override {
+    release();
+    steps_ = rhsCalls_ = 0;
+    pendingRoot_ = false;
+    state_ = state;
+    system_.realize(state_, Stage::Acceleration);
+    current_ = state_;
+    scratch_ = state_;
+    n_ = state_.getNY();
+    y_ = N_VNew_Serial(n_, ctx_);
+    fromState(state_, y_);
+    mem_ = CVodeCreate(CV_BDF, ctx_);
+    check(CVodeInit(mem_, &CvodeLoopIntegrator::rhs, state_.getTime(), y_), "CVodeInit");
+    check(CVodeSetUserData(mem_, this), "CVodeSetUserData");
+    check(CVodeSStolerances(mem_, settings_.accuracy, settings_.accuracy * settings_.absoluteScale),
+          "CVodeSStolerances");
+    A_ = SUNDenseMatrix(n_, n_, ctx_);
+    LS_ = SUNLinSol_Dense(y_, A_, ctx_);
+    if (!A_ || !LS_) throw std::runtime_error("CVODE dense linear solver could not be created");
+    check(CVodeSetLinearSolver(mem_, LS_, A_), "CVodeSetLinearSolver");
+    check(CVodeSetMaxNumSteps(mem_, 20000), "CVodeSetMaxNumSteps");
+    check(CVodeSetMaxStep(mem_, settings_.maxStep), "CVodeSetMaxStep");
+    check(CVodeRootInit(mem_, 1, &CvodeLoopIntegrator::root), "CVodeRootInit");
+    int direction = -1;  // positive to non-positive only
+    check(CVodeSetRootDirection(mem_, &direction), "CVodeSetRootDirection");
+    check(CVodeSetNoInactiveRootWarn(mem_), "CVodeSetNoInactiveRootWarn");
+    t_ = state_.getTime();
+  }
+
+  AdvanceResult advanceTo(double tOut) override {
+    // A crossing found inside a step that ended beyond an earlier output time.
+    if (pendingRoot_) {
+      if (rootState_.getTime() <= tOut) {
+        pendingRoot_ = false;
+        current_ = rootState_;
+        return {AdvanceResult::WitnessCrossed, ""};
+      }
+      interpolate(tOut);
+      return {AdvanceResult::ReachedTime, ""};
+    }
+    if (tOut <= t_) {
+      interpolate(tOut);
+      return {AdvanceResult::ReachedTime, ""};
+    }
+    while (t_ < tOut) {
+      if (steps_ >= settings_.maxSteps)
+        return {AdvanceResult::Failed, "CVODE exceeded " + std::to_string(settings_.maxSteps) + " steps"};
+      realtype tReached = t_;
+      const int flag = CVode(mem_, tOut, y_, &tReached, CV_ONE_STEP);
+      if (flag < 0) return {AdvanceResult::Failed, std::string("CVODE: ") + CVodeGetReturnFlagName(flag)};
+      ++steps_;
+      t_ = tReached;
+      // Keep the integrator's state at the accepted step and let Simbody's
+      // auto-update discrete variables (the contact tracker's memory) advance.
+      toState(y_, t_, state_);
+      system_.realize(state_, Stage::Acceleration);
+      state_.autoUpdateDiscreteVariables();
+      if (flag == CV_ROOT_RETURN) {
+        rootState_ = state_;
+        if (t_ <= tOut) {
+          current_ = rootState_;
+          return {AdvanceResult::WitnessCrossed, ""};
+        }
+        pendingRoot_ = true;  // report tOut first, the crossing on the next call
+        interpolate(tOut);
+        return {AdvanceResult::ReachedTime, ""};
+      }
+    }
+    interpolate(tOut);
+    return {AdvanceResult::ReachedTime, ""};
+  }
+
+  const State& state() const override { return current_; }
+  State& updState() override { return current_; }
+
+  void reinitialize() override {
+    // the caller changed discrete variables of current_: restart from it
+    state_ = current_;
+    system_.realize(state_, Stage::Acceleration);
+    fromState(state_, y_);
+    t_ = state_.getTime();
+    pendingRoot_ = false;
+    check(CVodeReInit(mem_, t_, y_), "CVodeReInit");
+  }
+
+  std::int64_t stepCount() const override { return steps_; }
+  std::int64_t rhsCount() const override { return rhsCalls_; }
+
+ private:
+  static int rhs(realtype t, N_Vector y, N_Vector ydot, void* user) {
+    auto* self = static_cast<CvodeLoopIntegrator*>(user);
+    ++self->rhsCalls_;
+    try {
+      toState(y, t, self->state_);
+      self->system_.realize(self->state_, Stage::Acceleration);
+      const Vector& yd = self->state_.getYDot();
+      realtype* out = N_VGetArrayPointer(ydot);
+      for (int i = 0; i < self->n_; ++i) {
+        if (!std::isfinite(yd[i])) return 1;  // recoverable: CVODE retries smaller
+        out[i] = yd[i];
+      }
+      return 0;
+    } catch (const std::exception&) {
+      return 1;
+    }
+  }
+
+  static int root(realtype t, N_Vector y, realtype* g, void* user) {
+    auto* self = static_cast<CvodeLoopIntegrator*>(user);
+    try {
+      State& s = self->scratch_;
+      toState(y, t, s);
+      self->system_.realize(s, Stage::Position);
+      g[0] = self->slot_ ? self->slot_->value(s) : 1.0;
+      return 0;
+    } catch (const std::exception&) {
+      return -1;
+    }
+  }
+
+  /// current_ ← the dense-output solution at t (between accepted steps).
+  void interpolate(double t) {
+    current_ = state_;
+    N_Vector yi = N_VClone(y_);
+    const int flag = CVodeGetDky(mem_, t, 0, yi);
+    if (flag == CV_SUCCESS) toState(yi, t, current_);
+    N_VDestroy(yi);
+    system_.realize(current_, Stage::Acceleration);
+  }
+
+  static void toState(N_Vector y, double t, State& s) {
+    const realtype* a = N_VGetArrayPointer(y);
+    Vector& Y = s.updY();
+    for (int i = 0; i < Y.size(); ++i) Y[i] = a[i];
+    s.setTime(t);
+  }
+  static void fromState(const State& s, N_Vector y) {
+    realtype* a = N_VGetArrayPointer(y);
+    const Vector& Y = s.getY();
+    for (int i = 0; i < Y.size(); ++i) a[i] = Y[i];
+  }
+  static void check(int flag, const char* what) {
+    if (flag < 0) throw std::runtime_error(std::string(what) + " failed: " + CVodeGetReturnFlagName(flag));
+  }
+  void release() {
+    if (mem_) CVodeFree(&mem_);
+    if (LS_) SUNLinSolFree(LS_);
+    if (A_) SUNMatDestroy(A_);
+    if (y_) N_VDestroy(y_);
+    mem_ = nullptr;
+    LS_ = nullptr;
+    A_ = nullptr;
+    y_ = nullptr;
+  }
+
+  const MultibodySystem& system_;
+  IntegratorSettings settings_;
+  std::shared_ptr<WitnessSlot> slot_;
+  SUNContext ctx_ = nullptr;
+  void* mem_ = nullptr;
+  N_Vector y_ = nullptr;
+  SUNMatrix A_ = nullptr;
+  SUNLinearSolver LS_ = nullptr;
+  int n_ = 0;
+  double t_ = 0.0;
+  std::int64_t steps_ = 0;
+  std::int64_t rhsCalls_ = 0;
+  State state_;    ///< at the last accepted step; also the RHS workspace
+  State current_;  ///< what state() reports
+  State scratch_;  ///< root-function workspace
+  State rootState_;  ///< state at the last witness crossing
+  bool pendingRoot_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<LoopIntegrator> makeCvodeIntegrator(const MultibodySystem& system,
+                                                    const IntegratorSettings& settings,
+                                                    std::shared_ptr<WitnessSlot> slot) {
+  return std::make_unique<CvodeLoopIntegrator>(system, settings, std::move(slot));
+}
+
+}  // namespace causact

@@ -1,0 +1,82 @@
+// Integrators of the closed loop: SUNDIALS CVODE, and Simbody's own as references.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include <Simbody.h>
+
+namespace causact {
+
+enum class IntegratorKind { Cvode, CPodes, RKMerson };
+
+/// "cvode", "cpodes", "rkmerson".
+const char* toString(IntegratorKind k);
+/// Inverse of toString; throws std::invalid_argument naming the text.
+IntegratorKind parseIntegratorKind(const std::string& s);
+
+/// Tolerances and limits of an integration.
+struct IntegratorSettings {
+  IntegratorKind kind = IntegratorKind::Cvode;
+  /// Relative error tolerance (Simbody's "accuracy"; CVODE's reltol) [-].
+  double accuracy = 1e-4;
+  /// CVODE absolute tolerance on every state (rad, rad/s, m, rad·s) = accuracy × this.
+  double absoluteScale = 1e-2;
+  double maxStep = 0.02;              ///< largest internal step [s]
+  std::int64_t maxSteps = 2'000'000;  ///< internal steps per trial before giving up
+};
+
+/// A zero crossing (from positive to non-positive) that stops the integration,
+/// e.g. the hand reaching distance d of the target. Evaluated at Stage::Position.
+using Witness = std::function<double(const SimTK::State&)>;
+
+/// Why advanceTo() returned.
+struct AdvanceResult {
+  enum Kind { ReachedTime, WitnessCrossed, Failed } kind = ReachedTime;
+  std::string message;  ///< for Failed: what the integrator reported
+};
+
+/// Advances a Simbody system from a state; the same interface over CVODE
+/// (BDF, dense Newton) and Simbody's CPodes and Runge–Kutta–Merson.
+///
+/// advanceTo(t) stops at t, or earlier at the witness's crossing (localized to
+/// the integrator's accuracy). state() is then the state at that time; a
+/// caller may change discrete variables through updState() and must then call
+/// reinitialize() before the next advanceTo().
+class LoopIntegrator {
+ public:
+  virtual ~LoopIntegrator() = default;
+  virtual void initialize(const SimTK::State& state) = 0;
+  virtual AdvanceResult advanceTo(double t) = 0;
+  virtual const SimTK::State& state() const = 0;
+  virtual SimTK::State& updState() = 0;
+  virtual void reinitialize() = 0;
+  virtual std::int64_t stepCount() const = 0;
+  /// Calls of the equations of motion so far (right-hand-side evaluations).
+  virtual std::int64_t rhsCount() const = 0;
+};
+
+/// The witness slot the system's event machinery reads; set before integrating.
+struct WitnessSlot {
+  Witness witness;
+  double value(const SimTK::State& s) const { return witness ? witness(s) : 1.0; }
+};
+
+/// Registers the event trigger Simbody's integrators need for `slot`
+/// (call before realizeTopology()).
+void addWitnessTrigger(SimTK::MultibodySystem& system, std::shared_ptr<WitnessSlot> slot);
+
+/// Makes an integrator of `settings.kind` for `system`. The system must carry
+/// the witness trigger from addWitnessTrigger() if a witness is used.
+std::unique_ptr<LoopIntegrator> makeLoopIntegrator(const SimTK::MultibodySystem& system,
+                                                   const IntegratorSettings& settings,
+                                                   std::shared_ptr<WitnessSlot> slot);
+
+/// The CVODE backend (defined in cvode_integrator.cpp, the only place CVODE is visible).
+std::unique_ptr<LoopIntegrator> makeCvodeIntegrator(const SimTK::MultibodySystem& system,
+                                                    const IntegratorSettings& settings,
+                                                    std::shared_ptr<WitnessSlot> slot);
+
+}  // namespace causact

@@ -1,0 +1,82 @@
+// One closed-loop trial: its inputs, its recorded time series and its outcome.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "biomech/tactile_classifier.h"
+#include "control/joint_torques.h"
+#include "control/loop_integrator.h"
+#include "control/perturbation_schedule.h"
+#include "control/pid_controller.h"
+#include "control/world.h"
+#include "objects/action_recognition.h"
+
+namespace causact {
+
+/// Everything that determines a trial; re-running the same spec gives
+/// bit-identical results.
+struct TrialSpec {
+  std::string object = "cylinder";  ///< catalog name, or "none"
+  TablePlacement at{0.35, 0.0};     ///< object placement [m]
+  PerturbationSchedule schedule;    ///< goal, perturbations, switching rules
+  double duration = 2.0;            ///< maximum trial length [s]
+  double sampleInterval = 0.002;    ///< recording interval [s]
+  IntegratorSettings integrator;
+  PidGains pid;
+  WorldParameters world;
+  TactileParameters tactile;
+  ActionRecognitionParams recognition;
+};
+
+/// The world at one recorded instant.
+struct TrialSample {
+  double t = 0;                       ///< [s]
+  int phase = 0;                      ///< perturbation phase (PerturbationSchedule)
+  ArmAngles q{}, u{};                 ///< arm angles [rad] and rates [rad/s]
+  ArmAngles goal{};                   ///< active goal [rad]
+  JointTorques torques;               ///< [N·m]
+  std::array<double, 3> hand{};       ///< palm centre, W [m]
+  std::vector<double> regionForce;    ///< skin force per region, any contact [N]
+  double objectDisplacement = 0;      ///< [rad] or [m] (SceneObject::displacement)
+};
+
+/// Failure labels of a trial; "" when it ran to its end.
+struct TrialFailure {
+  static constexpr const char* kNone = "";
+  static constexpr const char* kIntegrator = "integrator";
+};
+
+/// What happened in a trial.
+struct TrialOutcome {
+  TactileOutcome tactile;            ///< from contacts with the target object only
+  EventReport event;                 ///< from the object's own motion only
+  double firstContactTime = -1;      ///< first hand–object contact [s], −1 if none
+  std::vector<double> switchTimes;   ///< when each perturbation phase ended [s]
+  std::vector<double> switchDistances;  ///< palm–target distance at each switch [m]
+  std::vector<ArmAngles> switchAngles;  ///< arm angles at each switch [rad]
+  std::string failure;               ///< TrialFailure label, "" if none
+  std::string failureMessage;        ///< the integrator's words
+  double endTime = 0;                ///< [s]
+  std::int64_t steps = 0;            ///< integrator steps
+  std::int64_t rhsEvaluations = 0;   ///< equations-of-motion evaluations
+};
+
+/// A trial's outcome and time series.
+struct TrialRecord {
+  TrialOutcome outcome;
+  std::vector<TrialSample> samples;
+  std::vector<std::string> regionNames;  ///< names of TrialSample::regionForce
+};
+
+/// Checks a spec before anything runs.
+/// @throws std::invalid_argument naming the bad field (unknown object,
+///         location out of reach, goal outside the joint limits, ...).
+void validateTrialSpec(const TrialSpec& spec);
+
+/// Runs one trial from the rest state. A diverging integration ends the trial
+/// with failure "integrator" (the record keeps everything up to then).
+TrialRecord runTrial(const TrialSpec& spec);
+
+}  // namespace causact

@@ -1,0 +1,176 @@
+// The trial runner: world + PID + perturbation schedule + integrator → record.
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "biomech/arm_kinematics.h"
+#include "biomech/workspace.h"
+#include "control/trial.h"
+#include "objects/object_catalog.h"
+
+namespace causact {
+
+using namespace SimTK;
+
+namespace {
+
+bool finite3(const ArmAngles& a) {
+  return std::isfinite(a[0]) && std::isfinite(a[1]) && std::isfinite(a[2]);
+}
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+}  // namespace
+
+void validateTrialSpec(const TrialSpec& spec) {
+  if (spec.object != "none") {
+    const auto names = objectNames();
+    if (std::find(names.begin(), names.end(), spec.object) == names.end()) {
+      std::string valid;
+      for (const auto& n : names) valid += n + ", ";
+      throw std::invalid_argument("object: unknown object '" + spec.object + "' (valid: " + valid +
+                                  "none)");
+    }
+    const TableWorkspace ws;
+    if (!std::isfinite(spec.at.x) || !std::isfinite(spec.at.y) || !ws.contains(spec.at.x, spec.at.y))
+      throw std::invalid_argument("at: location (" + fmt(spec.at.x) + ", " + fmt(spec.at.y) +
+                                  ") is out of reach; the reachable region is " + ws.describe());
+  }
+  const ArmParameters& arm = spec.world.arm;
+  const ArmAngles& g = spec.schedule.goal;
+  if (!finite3(g)) throw std::invalid_argument("goal: not a finite number");
+  const char* joint[3] = {"shoulder azimuth", "shoulder pitch", "elbow flexion"};
+  for (int j = 0; j < 3; ++j)
+    if (g[j] < arm.range[j].low || g[j] > arm.range[j].high)
+      throw std::invalid_argument("goal: " + std::string(joint[j]) + " " + fmt(g[j]) +
+                                  " rad is outside the joint range [" + fmt(arm.range[j].low) +
+                                  ", " + fmt(arm.range[j].high) + "]");
+  if (spec.schedule.perturbations.size() > 2)
+    throw std::invalid_argument("perturb: at most two perturbations (Δ1;Δ2)");
+  for (const ArmAngles& d : spec.schedule.perturbations)
+    if (!finite3(d)) throw std::invalid_argument("perturb: not a finite number");
+  if (!(spec.duration > 0 && spec.duration <= 60))
+    throw std::invalid_argument("duration: must lie in (0, 60] s, got " + fmt(spec.duration));
+  if (!(spec.sampleInterval > 0 && spec.sampleInterval <= spec.duration))
+    throw std::invalid_argument("sample interval: must lie in (0, duration]");
+  if (!(spec.schedule.removalDistance >= 0))
+    throw std::invalid_argument("removal distance: must be ≥ 0");
+  if (!(spec.schedule.reachTolerance > 0))
+    throw std::invalid_argument("reach tolerance: must be > 0");
+  if (!(spec.integrator.accuracy > 0 && spec.integrator.accuracy <= 0.1))
+    throw std::invalid_argument("accuracy: must lie in (0, 0.1], got " + fmt(spec.integrator.accuracy));
+}
+
+TrialRecord runTrial(const TrialSpec& spec) {
+  validateTrialSpec(spec);
+  const PerturbationSchedule& schedule = spec.schedule;
+  auto slot = std::make_shared<WitnessSlot>();
+  PidController* pid = nullptr;  // owned by its Force::Custom
+  World world(spec.world, spec.object == "none" ? nullptr : makeObject(spec.object), spec.at,
+              [&](MultibodySystem& system, GeneralForceSubsystem& forces, const ArmHand& body) {
+                pid = new PidController(system.getMatterSubsystem(), body, spec.pid);
+                Force::Custom(forces, pid);
+                addWitnessTrigger(system, slot);
+              });
+  const ArmHand& body = world.body();
+  const SceneObject* object = world.object();
+  const MultibodySystem& system = world.system();
+
+  State state = world.restState();
+  const Vec3 target = [&] {
+    if (object) return object->referencePoint(state);
+    const auto p = palmCentreAt(body.arm(), body.hand(), schedule.goal);
+    return Vec3(p[0], p[1], p[2]);
+  }();
+  int phase = 0;
+  auto handToTarget = [&](const State& s) { return (body.palmCentre(s) - target).norm(); };
+  slot->witness = [&](const State& s) {
+    return schedule.witness(phase, body.armAngles(s), handToTarget(s));
+  };
+
+  TrialRecord record;
+  TrialOutcome& out = record.outcome;
+  for (const SkinRegion& r : body.taxels().regions) record.regionNames.push_back(r.name);
+
+  // Leaves the current phase (forced, after a crossing), then any phases whose
+  // end condition already holds.
+  auto switchPhase = [&](State& s, bool forced) {
+    system.realize(s, Stage::Position);
+    while (!schedule.isFinal(phase) && (forced || slot->value(s) <= 0)) {
+      out.switchTimes.push_back(s.getTime());
+      out.switchDistances.push_back(handToTarget(s));
+      out.switchAngles.push_back(body.armAngles(s));
+      ++phase;
+      pid->setGoal(s, schedule.activeGoal(phase));
+      system.realize(s, Stage::Position);
+      forced = false;
+    }
+  };
+
+  pid->setGoal(state, schedule.activeGoal(0));
+  switchPhase(state, false);
+  system.realize(state, Stage::Acceleration);
+
+  const std::vector<MobilizedBodyIndex> targetBodies =
+      object ? object->bodies() : std::vector<MobilizedBodyIndex>{};
+  std::vector<TactileFrame> touchFrames;
+  std::vector<DisplacementSample> displacement;
+  auto recordSample = [&](const State& s) {
+    system.realize(s, Stage::Acceleration);
+    TrialSample x;
+    x.t = s.getTime();
+    x.phase = phase;
+    x.q = body.armAngles(s);
+    x.u = body.armRates(s);
+    x.goal = pid->getGoal(s);
+    x.torques.pid = pid->calcTorque(s);
+    x.torques.gravity = calcGravityTorque(world.matter(), world.gravity(), body, s);
+    x.torques.coriolis = calcCoriolisTorque(world.matter(), body, s);
+    const Vec3 hand = body.palmCentre(s);
+    x.hand = {hand[0], hand[1], hand[2]};
+    x.regionForce = world.taxels().read(s).regionForce;
+    x.objectDisplacement = object ? object->displacement(s) : 0.0;
+    record.samples.push_back(std::move(x));
+    touchFrames.push_back(world.taxels().read(s, &targetBodies));
+    displacement.push_back({s.getTime(), record.samples.back().objectDisplacement});
+  };
+
+  std::unique_ptr<LoopIntegrator> integ = makeLoopIntegrator(system, spec.integrator, slot);
+  integ->initialize(state);
+  recordSample(integ->state());
+
+  const int n = static_cast<int>(std::floor(spec.duration / spec.sampleInterval + 1e-9));
+  for (int k = 1; k <= n && out.failure.empty(); ++k) {
+    const double tk = k * spec.sampleInterval;
+    while (true) {
+      const AdvanceResult r = integ->advanceTo(tk);
+      if (r.kind == AdvanceResult::Failed) {
+        out.failure = TrialFailure::kIntegrator;
+        out.failureMessage = r.message;
+        break;
+      }
+      if (r.kind == AdvanceResult::WitnessCrossed) {
+        switchPhase(integ->updState(), true);
+        integ->reinitialize();
+        continue;
+      }
+      recordSample(integ->state());
+      break;
+    }
+  }
+
+  out.endTime = record.samples.back().t;
+  out.steps = integ->stepCount();
+  out.rhsEvaluations = integ->rhsCount();
+  out.tactile = classifyTactile(body.taxels().regions, touchFrames, spec.tactile);
+  out.firstContactTime = out.tactile.firstContactTime;
+  out.event = recognizeEvent(object ? object->affordedEvent() : std::nullopt, displacement,
+                             spec.recognition);
+  return record;
+}
+
+}  // namespace causact

@@ -1,0 +1,121 @@
+#include "studies/trial_files.h"
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include "biomech/retina/camera.h"
+#include "causact/version.h"
+#include "studies/model_description.h"
+#include "studies/cli_errors.h"
+
+namespace causact {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+json angles(const ArmAngles& a) { return json::array({a[0], a[1], a[2]}); }
+
+/// Writes text to path via a temporary file and a rename.
+void writeAtomically(const fs::path& path, const std::string& text) {
+  const fs::path tmp = path.string() + ".partial";
+  {
+    std::ofstream f(tmp, std::ios::binary);
+    f << text;
+    if (!f) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  fs::rename(tmp, path);
+}
+
+}  // namespace
+
+json trialSpecJson(const TrialSpec& s) {
+  json perturb = json::array();
+  for (const ArmAngles& d : s.schedule.perturbations) perturb.push_back(angles(d));
+  const PidGains& g = s.pid;
+  return {
+      {"object", s.object},
+      {"at_m", {s.at.x, s.at.y}},
+      {"goal_rad", angles(s.schedule.goal)},
+      {"perturbations_rad", perturb},
+      {"removal_distance_m", s.schedule.removalDistance},
+      {"reach_tolerance_rad", s.schedule.reachTolerance},
+      {"duration_s", s.duration},
+      {"sample_interval_s", s.sampleInterval},
+      {"integrator",
+       {{"kind", toString(s.integrator.kind)},
+        {"accuracy", s.integrator.accuracy},
+        {"absolute_scale", s.integrator.absoluteScale},
+        {"max_step_s", s.integrator.maxStep}}},
+      {"pid",
+       {{"kp", g.kp}, {"ki", g.ki}, {"kd", g.kd}, {"torque_limit", g.torqueLimit},
+        {"integral_band_rad", g.integralBand}}},
+  };
+}
+
+json trialOutcomeJson(const TrialOutcome& o) {
+  json switches = json::array();
+  for (std::size_t i = 0; i < o.switchTimes.size(); ++i)
+    switches.push_back({{"t_s", o.switchTimes[i]},
+                        {"hand_to_target_m", o.switchDistances[i]},
+                        {"arm_rad", angles(o.switchAngles[i])}});
+  const TactileOutcome& t = o.tactile;
+  return {
+      {"tactile",
+       {{"class", toString(t.winner)},
+        {"score", t.score},
+        {"touch_score", t.touchScore},
+        {"rich_scores", {{"grasp", t.richScores[0]}, {"slap", t.richScores[1]}, {"punch", t.richScores[2]}}}}},
+      {"event",
+       {{"event", o.event.event ? json(toString(*o.event.event)) : json(nullptr)},
+        {"score", o.event.score},
+        {"peak", o.event.peak},
+        {"t_s", o.event.timeOfEvent}}},
+      {"first_contact_s", o.firstContactTime},
+      {"switches", switches},
+      {"failure", o.failure.empty() ? json(nullptr) : json(o.failure)},
+      {"failure_message", o.failureMessage},
+      {"end_time_s", o.endTime},
+      {"integrator_steps", o.steps},
+      {"rhs_evaluations", o.rhsEvaluations},
+  };
+}
+
+void writeTrialCsv(std::ostream& out, const TrialRecord& r) {
+  out << "t,phase";
+  for (const char* group : {"q", "u", "goal", "tau_pid", "tau_gravity", "tau_coriolis"})
+    for (int j = 1; j <= 3; ++j) out << ',' << group << j;
+  out << ",hand_x,hand_y,hand_z";
+  for (const std::string& name : r.regionNames) out << ",force_" << name;
+  out << ",object_displacement\n";
+  out << std::setprecision(9);
+  for (const TrialSample& s : r.samples) {
+    out << s.t << ',' << s.phase;
+    for (const ArmAngles* v : {&s.q, &s.u, &s.goal, &s.torques.pid, &s.torques.gravity,
+                               &s.torques.coriolis})
+      for (double x : *v) out << ',' << x;
+    for (double x : s.hand) out << ',' << x;
+    for (double x : s.regionForce) out << ',' << x;
+    out << ',' << s.objectDisplacement << '\n';
+  }
+}
+
+void writeTrialDirectory(const std::string& dir, const TrialSpec& spec, const TrialRecord& r) {
+  const fs::path d(dir);
+  if (fs::exists(d) && !(fs::is_directory(d) && fs::is_empty(d)))
+    throw BadInput("--out: '" + dir + "' exists and is not an empty directory");
+  fs::create_directories(d);
+  std::ostringstream csv;
+  writeTrialCsv(csv, r);
+  writeAtomically(d / "timeseries.csv", csv.str());
+  const json record = {{"version", kVersion},
+                       {"spec", trialSpecJson(spec)},
+                       {"outcome", trialOutcomeJson(r.outcome)},
+                       {"model", describeModel(spec.world, Camera{}, TableWorkspace{})}};
+  writeAtomically(d / "trial.json", record.dump(2) + "\n");
+}
+
+}  // namespace causact

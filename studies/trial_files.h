@@ -1,0 +1,28 @@
+// Writing a trial: the time-series CSV and the outcome JSON (DESIGN.md contract).
+#pragma once
+
+#include <iosfwd>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "control/trial.h"
+
+namespace causact {
+
+/// The spec as JSON (everything needed to re-run the trial).
+nlohmann::json trialSpecJson(const TrialSpec& spec);
+/// The outcome as JSON.
+nlohmann::json trialOutcomeJson(const TrialOutcome& outcome);
+
+/// Time series, one row per sample: t, phase, q1..3, u1..3, goal1..3,
+/// tau_pid1..3, tau_gravity1..3, tau_coriolis1..3, hand_x/y/z, one force
+/// column per skin region (force_<region>), object_displacement.
+void writeTrialCsv(std::ostream& out, const TrialRecord& record);
+
+/// Writes `dir`/timeseries.csv and `dir`/trial.json (spec, outcome, version).
+/// `dir` must not exist yet or be empty; files appear only when complete.
+/// @throws BadInput if `dir` holds files already.
+void writeTrialDirectory(const std::string& dir, const TrialSpec& spec, const TrialRecord& record);
+
+}  // namespace causact
