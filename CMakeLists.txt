@@ -34,6 +34,7 @@ configure_file(studies/version.h.in ${CMAKE_BINARY_DIR}/generated/causact/versio
 add_subdirectory(biomech)
 add_subdirectory(biomech/retina)
 add_subdirectory(objects)
+add_subdirectory(learning)
 add_subdirectory(control)
 add_subdirectory(studies)
 

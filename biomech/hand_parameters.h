@@ -88,7 +88,9 @@ struct HandParameters {
   // per unit strain [Pa], dissipation is Hunt–Crossley [s/m]).
   double padSkinStiffness = 1.0e6;   ///< soft fingerpads [Pa]
   double palmSkinStiffness = 2.0e6;  ///< palm, back and knuckles [Pa]
-  double skinDissipation = 0.5;      ///< [s/m]
+  /// Fingertip impacts are strongly damped (restitution ~0.3 at 0.3 m/s;
+  /// Hunt–Crossley e ≈ 1 − c·v gives c ≈ 2 s/m).
+  double skinDissipation = 2.0;      ///< [s/m]
   double skinStaticFriction = 1.0;   ///< [-]
   double skinDynamicFriction = 0.8;  ///< [-]
 

@@ -10,7 +10,9 @@ namespace causact {
 /// An annular sector of the table centred below the shoulder: the locations
 /// where an object can be placed and still be touched by the hand.
 struct TableWorkspace {
-  double minRadius = 0.22;    ///< horizontal distance from below the shoulder [m]
+  /// Horizontal distance from below the shoulder [m]. Nearer than 0.28 m no
+  /// posture within the joint ranges brings the palm to the cylinder.
+  double minRadius = 0.28;
   double maxRadius = 0.50;    ///< [m]
   double minAzimuth = -0.75;  ///< from W x toward W y (left positive) [rad]
   double maxAzimuth = 0.90;   ///< [rad]

@@ -12,8 +12,14 @@ add_library(causact_control
 target_include_directories(causact_control PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(causact_control PUBLIC causact_biomech causact_objects causact_simbody PRIVATE causact_warnings)
 
-# CVODE is linked statically with its symbols hidden: libSimTKmath exports
-# CPodes' copies of the same C names (PLATFORM_NOTES.md).
+# CVODE is linked statically, whole-archive, with its symbols hidden.
+# libSimTKmath exports CPodes' copies of the same C names (N_VNew_Serial, ...);
+# libsundials_cvode.a already holds the serial N_Vector and dense solver.
+# Whole-archive makes the SUNDIALS definitions part of every binary whatever its
+# link order (a regular definition beats a shared library's), and
+# --exclude-libs,ALL keeps them out of the dynamic symbol table so Simbody's own
+# CPodes still binds to its copies (PLATFORM_NOTES.md).
 find_package(SUNDIALS REQUIRED)
-target_link_libraries(causact_control PRIVATE SUNDIALS::cvode_static SUNDIALS::nvecserial_static)
+target_link_libraries(causact_control PRIVATE
+  "$<LINK_LIBRARY:WHOLE_ARCHIVE,SUNDIALS::cvode_static>")
 target_link_options(causact_control INTERFACE -Wl,--exclude-libs,ALL)

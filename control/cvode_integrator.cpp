@@ -40,6 +40,7 @@ class CvodeLoopIntegrator : public LoopIntegrator {
     scratch_ = state_;
     n_ = state_.getNY();
     y_ = N_VNew_Serial(n_, ctx_);
+    yInterp_ = N_VNew_Serial(n_, ctx_);
     fromState(state_, y_);
     mem_ = CVodeCreate(CV_BDF, ctx_);
     check(CVodeInit(mem_, &CvodeLoopIntegrator::rhs, state_.getTime(), y_), "CVodeInit");
@@ -52,6 +53,9 @@ class CvodeLoopIntegrator : public LoopIntegrator {
     check(CVodeSetLinearSolver(mem_, LS_, A_), "CVodeSetLinearSolver");
     check(CVodeSetMaxNumSteps(mem_, 20000), "CVodeSetMaxNumSteps");
     check(CVodeSetMaxStep(mem_, settings_.maxStep), "CVodeSetMaxStep");
+    // A diverging trial shrinks the step toward zero instead of failing: give
+    // up below a step no physical event here needs.
+    check(CVodeSetMinStep(mem_, settings_.minStep), "CVodeSetMinStep");
     check(CVodeRootInit(mem_, 1, &CvodeLoopIntegrator::root), "CVodeRootInit");
     int direction = -1;  // positive to non-positive only
     check(CVodeSetRootDirection(mem_, &direction), "CVodeSetRootDirection");
@@ -123,6 +127,9 @@ class CvodeLoopIntegrator : public LoopIntegrator {
     auto* self = static_cast<CvodeLoopIntegrator*>(user);
     ++self->rhsCalls_;
     try {
+      const realtype* yin = N_VGetArrayPointer(y);
+      for (int i = 0; i < self->n_; ++i)
+        if (!std::isfinite(yin[i])) return -1;  // the state itself diverged: stop
       toState(y, t, self->state_);
       self->system_.realize(self->state_, Stage::Acceleration);
       const Vector& yd = self->state_.getYDot();
@@ -151,12 +158,12 @@ class CvodeLoopIntegrator : public LoopIntegrator {
   }
 
   /// current_ ← the dense-output solution at t (between accepted steps).
+  /// Only Y and t are written: current_ shares state_'s discrete variables
+  /// (copied at initialize and after each witness), and a full State copy per
+  /// sample would cost more than the integration itself.
   void interpolate(double t) {
-    current_ = state_;
-    N_Vector yi = N_VClone(y_);
-    const int flag = CVodeGetDky(mem_, t, 0, yi);
-    if (flag == CV_SUCCESS) toState(yi, t, current_);
-    N_VDestroy(yi);
+    const int flag = CVodeGetDky(mem_, t, 0, yInterp_);
+    toState(flag == CV_SUCCESS ? yInterp_ : y_, flag == CV_SUCCESS ? t : t_, current_);
     system_.realize(current_, Stage::Acceleration);
   }
 
@@ -179,6 +186,8 @@ class CvodeLoopIntegrator : public LoopIntegrator {
     if (LS_) SUNLinSolFree(LS_);
     if (A_) SUNMatDestroy(A_);
     if (y_) N_VDestroy(y_);
+    if (yInterp_) N_VDestroy(yInterp_);
+    yInterp_ = nullptr;
     mem_ = nullptr;
     LS_ = nullptr;
     A_ = nullptr;
@@ -191,6 +200,7 @@ class CvodeLoopIntegrator : public LoopIntegrator {
   SUNContext ctx_ = nullptr;
   void* mem_ = nullptr;
   N_Vector y_ = nullptr;
+  N_Vector yInterp_ = nullptr;
   SUNMatrix A_ = nullptr;
   SUNLinearSolver LS_ = nullptr;
   int n_ = 0;

@@ -48,14 +48,22 @@ class SimbodyLoopIntegrator : public LoopIntegrator {
       integ_ = std::make_unique<RungeKuttaMersonIntegrator>(system);
     integ_->setAccuracy(settings.accuracy);
     integ_->setMaximumStepSize(settings.maxStep);
-    integ_->setInternalStepLimit(static_cast<int>(std::min<std::int64_t>(settings.maxSteps, 1 << 30)));
+    // return to us every so often, so the per-trial step limit can be enforced
+    integ_->setInternalStepLimit(1000);
+    maxSteps_ = settings.maxSteps;
     integ_->setReturnEveryInternalStep(false);
   }
   void initialize(const State& state) override { integ_->initialize(state); }
   AdvanceResult advanceTo(double t) override {
     try {
       while (true) {
+        // never let one stepTo() carry the count past the per-trial limit
+        const std::int64_t left = maxSteps_ - integ_->getNumStepsTaken();
+        integ_->setInternalStepLimit(static_cast<int>(std::max<std::int64_t>(1, std::min<std::int64_t>(1000, left))));
         const auto status = integ_->stepTo(t);
+        if (integ_->getNumStepsTaken() >= maxSteps_)
+          return {AdvanceResult::Failed,
+                  std::string(integ_->getMethodName()) + " exceeded " + std::to_string(maxSteps_) + " steps"};
         switch (status) {
           case Integrator::ReachedReportTime:
           case Integrator::ReachedScheduledEvent:
@@ -89,6 +97,7 @@ class SimbodyLoopIntegrator : public LoopIntegrator {
 
  private:
   std::unique_ptr<Integrator> integ_;
+  std::int64_t maxSteps_ = 0;
   bool witnessed_ = false;
 };
 

@@ -23,9 +23,13 @@ struct IntegratorSettings {
   /// Relative error tolerance (Simbody's "accuracy"; CVODE's reltol) [-].
   double accuracy = 1e-4;
   /// CVODE absolute tolerance on every state (rad, rad/s, m, rad·s) = accuracy × this.
-  double absoluteScale = 1e-2;
+  /// 1 matches Simbody's integrators, whose error weights are 1 per unit of q and u.
+  double absoluteScale = 1.0;
   double maxStep = 0.02;              ///< largest internal step [s]
-  std::int64_t maxSteps = 2'000'000;  ///< internal steps per trial before giving up
+  double minStep = 1e-9;              ///< CVODE: smaller steps mean divergence [s]
+  /// Internal steps per trial before giving up (a healthy 2 s trial in
+  /// contact takes a few thousand).
+  std::int64_t maxSteps = 200'000;
 };
 
 /// A zero crossing (from positive to non-positive) that stops the integration,

@@ -23,8 +23,11 @@ struct PidGains {
   std::array<double, 3> kd{8.0, 8.0, 3.0};            ///< [N·m·s/rad]
   std::array<double, 3> torqueLimit{25.0, 25.0, 12.0};///< |τ| ≤ limit [N·m]
   /// The integral accumulates only while |g − q| is below this band [rad]
-  /// (integral separation: no wind-up during the large-error transport phase).
-  double integralBand = 0.15;
+  /// (integral separation: no wind-up during the large-error transport phase,
+  /// nor while the hand is blocked far from its goal). kp·band exceeds the
+  /// largest gravity torque on each joint (shoulder ~10 N·m, elbow ~2.5 N·m),
+  /// so the proportional term alone always brings a sagging joint into it.
+  double integralBand = 0.30;
 };
 
 /// PID on the three arm joints toward the active goal, as a Simbody force.

@@ -22,7 +22,9 @@ struct TrialSpec {
   TablePlacement at{0.35, 0.0};     ///< object placement [m]
   PerturbationSchedule schedule;    ///< goal, perturbations, switching rules
   double duration = 2.0;            ///< maximum trial length [s]
-  double sampleInterval = 0.002;    ///< recording interval [s]
+  /// Recording interval [s]: 200 Hz resolves the briefest tactile episodes
+  /// (slaps last ≥ 20 ms) while keeping recording well below integration cost.
+  double sampleInterval = 0.005;
   IntegratorSettings integrator;
   PidGains pid;
   WorldParameters world;

@@ -1,5 +1,7 @@
 #include "control/world.h"
 
+#include "objects/primitive_contact.h"
+
 namespace causact {
 
 using namespace SimTK;
@@ -36,6 +38,7 @@ World::World(const WorldParameters& params, std::unique_ptr<SceneObject> object,
   if (params_.gravity)
     gravity_ = Force::Gravity(forces_, matter_, -ZAxis, params_.gravityAcceleration);
   contact_.setTransitionVelocity(params_.frictionTransitionVelocity);
+  addPrimitiveContactTrackers(tracker_);
 
   const ContactCliqueId worldClique = ContactSurface::createNewContactClique();
   const ContactCliqueId bodyClique = ContactSurface::createNewContactClique();
@@ -53,8 +56,11 @@ World::World(const WorldParameters& params, std::unique_ptr<SceneObject> object,
   if (object_) {
     ObjectContext ctx;
     ctx.worldClique = worldClique;
-    ctx.material = ContactMaterial(params_.objectStiffness, params_.surfaceDissipation,
-                                   params_.surfaceStaticFriction, params_.surfaceDynamicFriction);
+    ctx.contactModel = params_.objectContact;
+    const bool mesh = params_.objectContact == ObjectContactModel::ElasticFoundation;
+    ctx.material = ContactMaterial(mesh ? params_.meshFoundationStiffness : params_.objectStiffness,
+                                   params_.surfaceDissipation, params_.surfaceStaticFriction,
+                                   params_.surfaceDynamicFriction);
     object_->addTo(matter_, forces_, at_, ctx);
   }
   if (addForces) addForces(system_, forces_, body_);

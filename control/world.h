@@ -21,9 +21,13 @@ struct WorldParameters {
   double gravityAcceleration = 9.81;   ///< along −W z [m/s²]
   /// Friction transition velocity of the compliant contact model [m/s].
   double frictionTransitionVelocity = 0.01;
+  /// How object surfaces meet the hand: analytic Hertz primitives (default)
+  /// or elastic-foundation meshes.
+  ObjectContactModel objectContact = ObjectContactModel::Hertz;
   /// Table top (Hertz half-space at z = 0) and object surfaces.
   double tableStiffness = 2.0e7;       ///< [Pa]
-  double objectStiffness = 2.0e6;      ///< elastic-foundation layer of object meshes [Pa]
+  double objectStiffness = 2.0e7;      ///< Hertz object surfaces (hard plastic-like) [Pa]
+  double meshFoundationStiffness = 2.0e6;  ///< elastic-foundation layer of object meshes [Pa]
   double surfaceDissipation = 0.5;     ///< [s/m]
   double surfaceStaticFriction = 0.6;  ///< [-]
   double surfaceDynamicFriction = 0.5; ///< [-]

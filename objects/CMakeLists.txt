@@ -8,6 +8,7 @@ add_library(causact_objects
   lever.cpp
   object_catalog.cpp
   object_event.cpp
+  primitive_contact.cpp
   solid_mass_properties.cpp
   squash_plates.cpp
 )

@@ -1,5 +1,7 @@
 #include "objects/cylinder.h"
 
+#include "objects/primitive_contact.h"
+
 #include <stdexcept>
 
 #include "objects/solid_mass_properties.h"
@@ -22,9 +24,7 @@ void Cylinder::addTo(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceS
                      SimTK::DecorativeCylinder(params_.radius, h)
                          .setColor(SimTK::Vec3(0.25, 0.55, 0.85))
                          .setResolution(3));
-  addContactMesh(body, SimTK::Transform(p_CO),
-                 makeCylinderContactMesh(params_.radius, h, params_.contact.maxEdge),
-                 params_.contact.thickness, ctx, /*smooth=*/true);
+  addCylinderContact(body, SimTK::Transform(p_CO), params_.radius, h, params_.contact, ctx);
   body_ = SimTK::MobilizedBody::Weld(matter.updGround(), SimTK::Transform(SimTK::Vec3(at.x, at.y, 0)),
                                      body, SimTK::Transform());
 }

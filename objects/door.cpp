@@ -1,5 +1,7 @@
 #include "objects/door.h"
 
+#include "objects/primitive_contact.h"
+
 #include <stdexcept>
 
 #include "objects/solid_mass_properties.h"
@@ -37,11 +39,9 @@ void Door::addTo(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsy
   const Vec3 com = (postMass.getMass() * p_Ahinge + latchMass.getMass() * p_Alatch) / m;
   const Inertia I_A = postMass.calcInertia() + latchMass.calcInertia();
   Body::Rigid frame(MassProperties(m, com, UnitInertia(I_A / m)));
-  const PolygonalMesh postMesh = makeBrickContactMesh(postHalf, p.contact.maxEdge);
   for (const Vec3& p_APost : {p_Ahinge, p_Alatch}) {
     frame.addDecoration(Transform(p_APost), DecorativeBrick(postHalf).setColor(kPostColour));
-    addContactMesh(frame, Transform(p_APost), postMesh, p.contact.thickness, ctx,
-                   /*smooth=*/false);
+    addBoxContact(frame, Transform(p_APost), postHalf, p.contact, ctx);
   }
   frame_ = MobilizedBody::Weld(matter.updGround(), Transform(Vec3(at.x, at.y, 0)), frame,
                                Transform());
@@ -54,8 +54,7 @@ void Door::addTo(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsy
   // a handle strip on the front face (−x) near the free edge, for looks only
   panel.addDecoration(Transform(Vec3(-t / 2 - 0.002, -0.85 * w, p.panelHeight / 2)),
                       DecorativeBrick(Vec3(0.002, 0.004, 0.02)).setColor(kPostColour));
-  addContactMesh(panel, Transform(p_PpanelCentre), makeBrickContactMesh(panelHalf, p.contact.maxEdge),
-                 p.contact.thickness, ctx, /*smooth=*/false);
+  addBoxContact(panel, Transform(p_PpanelCentre), panelHalf, p.contact, ctx);
   panel_ = MobilizedBody::Pin(frame_, Transform(Vec3(0, w / 2, p.bottomGap)), panel, Transform());
   panel_.setDefaultAngle(0);
 

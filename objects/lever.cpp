@@ -1,5 +1,7 @@
 #include "objects/lever.h"
 
+#include "objects/primitive_contact.h"
+
 #include <stdexcept>
 
 #include "objects/solid_mass_properties.h"
@@ -28,8 +30,7 @@ void Lever::addTo(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubs
   const Vec3 p_AbaseCentre(0, 0, p.baseHeight / 2);
   Body::Rigid base(calcBoxMassProperties(p.density, baseHalf, p_AbaseCentre));
   base.addDecoration(Transform(p_AbaseCentre), DecorativeBrick(baseHalf).setColor(kBaseColour));
-  addContactMesh(base, Transform(p_AbaseCentre), makeBrickContactMesh(baseHalf, p.contact.maxEdge),
-                 p.contact.thickness, ctx, /*smooth=*/false);
+  addBoxContact(base, Transform(p_AbaseCentre), baseHalf, p.contact, ctx);
   base_ = MobilizedBody::Weld(matter.updGround(), Transform(Vec3(at.x, at.y, 0)), base,
                               Transform());
 
@@ -41,8 +42,7 @@ void Lever::addTo(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubs
   // pin axle along y (DecorativeCylinder's own axis)
   bar.addDecoration(Transform(), DecorativeCylinder(0.3 * p.barWidth, 0.75 * p.barWidth)
                                      .setColor(kPinColour));
-  addContactMesh(bar, Transform(p_BbarCentre), makeBrickContactMesh(barHalf, p.contact.maxEdge),
-                 p.contact.thickness, ctx, /*smooth=*/false);
+  addBoxContact(bar, Transform(p_BbarCentre), barHalf, p.contact, ctx);
   // Pin turns about its F/M z axis: R_x(-90°) maps z onto W y
   const Rotation R_zToY(-Pi / 2, XAxis);
   bar_ = MobilizedBody::Pin(base_, Transform(R_zToY, Vec3(0, 0, p.baseHeight)), bar,

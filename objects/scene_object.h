@@ -17,13 +17,20 @@ struct TablePlacement {
   double y = 0.0;  ///< left of the shoulder [m]
 };
 
+/// How object surfaces meet the hand's spheres.
+enum class ObjectContactModel {
+  Hertz,              ///< analytic rounded bricks and capped cylinders (primitive_contact.h)
+  ElasticFoundation,  ///< fine triangle meshes with an elastic layer (contact_mesh.h)
+};
+
 /// What an object needs from the world it is added to.
 struct ObjectContext {
   /// Clique shared by the table and every object surface: object parts never
   /// collide with each other or with the table, only with the hand and arm.
   SimTK::ContactCliqueId worldClique;
-  /// Contact material of object surfaces (rigid-ish, see world_contact.h).
+  /// Contact material of object surfaces.
   SimTK::ContactMaterial material;
+  ObjectContactModel contactModel = ObjectContactModel::Hertz;
 };
 
 /// A target object on the table (paper §2.1, Figure 2).

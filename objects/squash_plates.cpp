@@ -1,5 +1,7 @@
 #include "objects/squash_plates.h"
 
+#include "objects/primitive_contact.h"
+
 #include <stdexcept>
 
 #include "objects/solid_mass_properties.h"
@@ -28,21 +30,19 @@ void SquashPlates::addTo(SimTK::SimbodyMatterSubsystem& matter,
   if (top_.isInSubsystem()) throw std::logic_error("SquashPlates::addTo called twice");
   const SquashPlatesParams& p = params_;
   const Vec3 plateHalf(p.plateSide / 2, p.plateSide / 2, p.plateThickness / 2);
-  const PolygonalMesh plateMesh = makeBrickContactMesh(plateHalf, p.contact.maxEdge);
 
   // bottom plate on the table
   const Vec3 p_AbottomCentre(0, 0, p.plateThickness / 2);
   Body::Rigid bottom(calcBoxMassProperties(p.density, plateHalf, p_AbottomCentre));
   bottom.addDecoration(Transform(p_AbottomCentre), DecorativeBrick(plateHalf).setColor(kBottomColour));
-  addContactMesh(bottom, Transform(p_AbottomCentre), plateMesh, p.contact.thickness, ctx,
-                 /*smooth=*/false);
+  addBoxContact(bottom, Transform(p_AbottomCentre), plateHalf, p.contact, ctx);
   bottom_ = MobilizedBody::Weld(matter.updGround(), Transform(Vec3(at.x, at.y, 0)), bottom,
                                 Transform());
 
   // top plate on a vertical slider; Slider translates along its F/M x: R_y(−90°) maps x onto z
   Body::Rigid top(calcBoxMassProperties(p.density, plateHalf, Vec3(0)));
   top.addDecoration(Transform(), DecorativeBrick(plateHalf).setColor(kTopColour));
-  addContactMesh(top, Transform(), plateMesh, p.contact.thickness, ctx, /*smooth=*/false);
+  addBoxContact(top, Transform(), plateHalf, p.contact, ctx);
   const Rotation R_xToZ(-Pi / 2, YAxis);
   const Vec3 p_AtopRest(0, 0, 1.5 * p.plateThickness + p.restGap);
   top_ = MobilizedBody::Slider(bottom_, Transform(R_xToZ, p_AtopRest), top,

@@ -1,6 +1,7 @@
 # studies: the causact command line, model description, and (later) the studies.
 
 add_library(causact_studies
+  bench_command.cpp
   cli_errors.cpp
   model_description.cpp
   scene_command.cpp
@@ -13,3 +14,8 @@ target_link_libraries(causact_studies
 
 add_executable(causact main.cpp)
 target_link_libraries(causact PRIVATE causact_studies CLI11::CLI11 causact_warnings)
+
+# Google Benchmark micro-benchmarks (run by hand; never part of the tests).
+find_package(benchmark REQUIRED)
+add_executable(causact_benchmarks benchmarks.cpp)
+target_link_libraries(causact_benchmarks PRIVATE causact_studies benchmark::benchmark causact_warnings)

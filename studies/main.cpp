@@ -1,5 +1,6 @@
 // causact: the command line. Subcommands are thin; the work lives in the libraries.
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 
@@ -7,6 +8,7 @@
 
 #include "biomech/retina/camera.h"
 #include "causact/version.h"
+#include "studies/bench_command.h"
 #include "studies/cli_errors.h"
 #include "studies/model_description.h"
 #include "studies/scene_command.h"
@@ -60,6 +62,17 @@ int run(int argc, char** argv) {
       ->capture_default_str();
   trialCmd->add_option("--out", trialOut, "Directory to create (must not hold files)")->required();
 
+  BenchRequest bench;
+  CLI::App* benchCmd = app.add_subcommand(
+      "bench", "Time the standard trials under CVODE, CPodes and RK-Merson (median of repeats)");
+  benchCmd->add_option("--json", bench.jsonPath, "Also write the results to this JSON file");
+  benchCmd->add_option("--repeats", bench.repeats, "Runs per trial and integrator")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
+  benchCmd->add_option("--accuracy", bench.accuracy, "Relative tolerance for all integrators")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-10, 1e-1));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -96,6 +109,17 @@ int run(int argc, char** argv) {
       }
       runScene(scene);
       std::cout << "wrote " << scene.out << "\n";
+      return kExitOk;
+    }
+    if (*benchCmd) {
+      if (!bench.jsonPath.empty() && std::filesystem::exists(bench.jsonPath))
+        throw BadInput("--json: '" + bench.jsonPath + "' exists; choose a new file");
+      const auto result = runBench(bench);
+      std::cout << formatBench(result);
+      if (!bench.jsonPath.empty()) {
+        std::ofstream(bench.jsonPath) << result.dump(2) << "\n";
+        std::cout << "wrote " << bench.jsonPath << "\n";
+      }
       return kExitOk;
     }
     if (*trialCmd) {

@@ -26,10 +26,10 @@ struct ProbeResult {
 /// A sphere on a Slider along `axis_G` starting at `start_G`, pushed along the
 /// axis by `push` [N] into the cylinder at `at`; integrated with CPodes for 1 s.
 ProbeResult pressProbe(const SimTK::Vec3& start_G, const SimTK::UnitVec3& axis_G, double push,
-                       const TablePlacement& at) {
+                       const TablePlacement& at, ObjectContactModel model) {
   using namespace SimTK;
   Cylinder cylinder;
-  ObjectTestWorld world(&cylinder, at);
+  ObjectTestWorld world(&cylinder, at, true, model);
   Body::Rigid probeBody(MassProperties(kProbeMass, Vec3(0), UnitInertia::sphere(kProbeRadius)));
   probeBody.addContactSurface(Transform(), ContactSurface(ContactGeometry::Sphere(kProbeRadius),
                                                           test::testMaterial()));
@@ -79,16 +79,20 @@ TEST(CylinderTest, IsRigidAndReportsNoEvent) {
   EXPECT_EQ(cylinder.displacement(state), 0.0);
 }
 
-TEST(CylinderTest, SidePushIsBalancedByMeshContact) {
+const ObjectContactModel kModels[] = {ObjectContactModel::Hertz,
+                                      ObjectContactModel::ElasticFoundation};
+
+TEST(CylinderTest, SidePushIsBalancedByContactInBothModels) {
   const TablePlacement at{0.35, 0.1};
   const double r = CylinderParams().radius, push = 2.0;  // [N]
   // approach along +x at several heights and off-centre positions
+  for (ObjectContactModel model : kModels)
   for (const SimTK::Vec3& offset : {SimTK::Vec3(0, 0, 0.07), SimTK::Vec3(0, 0.011, 0.03),
                                    SimTK::Vec3(0, -0.017, 0.121)}) {
     const double y = offset[1];
     const double xSurface = at.x - std::sqrt(r * r - y * y);
     const SimTK::Vec3 start(xSurface - kProbeRadius - 0.001, at.y + y, offset[2]);
-    const ProbeResult res = pressProbe(start, SimTK::UnitVec3(SimTK::XAxis), push, at);
+    const ProbeResult res = pressProbe(start, SimTK::UnitVec3(SimTK::XAxis), push, at, model);
     ASSERT_GE(res.contacts, 1) << offset;
     // the slider carries no x reaction: the contact force's x balances the push
     EXPECT_NEAR(res.force_G[0], -push, 0.03 * push) << offset;
@@ -96,19 +100,21 @@ TEST(CylinderTest, SidePushIsBalancedByMeshContact) {
     const SimTK::Vec3 radial(-std::sqrt(r * r - y * y), y, 0);
     const SimTK::Vec3 normalDir = radial / radial.norm();
     EXPECT_GT(SimTK::dot(res.force_G, normalDir), 0.97 * res.force_G.norm()) << offset;
-    EXPECT_GE(res.springs, 3) << offset;
+    if (model == ObjectContactModel::ElasticFoundation) EXPECT_GE(res.springs, 3) << offset;
   }
 }
 
-TEST(CylinderTest, TopPushIsBalancedByMeshContact) {
+TEST(CylinderTest, TopPushIsBalancedByContactInBothModels) {
   const TablePlacement at{0.35, 0.1};
   const double h = CylinderParams().height, push = 1.5;  // [N] down, plus the probe's weight
   const SimTK::Vec3 start(at.x + 0.013, at.y - 0.004, h + kProbeRadius + 0.001);
-  const ProbeResult res = pressProbe(start, SimTK::UnitVec3(-SimTK::ZAxis), push, at);
-  ASSERT_GE(res.contacts, 1);
-  const double load = push + kProbeMass * ObjectTestWorld::kGravity;
-  EXPECT_NEAR(res.force_G[2], load, 0.03 * load);
-  EXPECT_GE(res.springs, 3);
+  for (ObjectContactModel model : kModels) {
+    const ProbeResult res = pressProbe(start, SimTK::UnitVec3(-SimTK::ZAxis), push, at, model);
+    ASSERT_GE(res.contacts, 1);
+    const double load = push + kProbeMass * ObjectTestWorld::kGravity;
+    EXPECT_NEAR(res.force_G[2], load, 0.03 * load);
+    if (model == ObjectContactModel::ElasticFoundation) EXPECT_GE(res.springs, 3);
+  }
 }
 
 }  // namespace

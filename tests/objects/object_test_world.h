@@ -10,6 +10,7 @@
 #include <Simbody.h>
 
 #include "objects/action_recognition.h"
+#include "objects/primitive_contact.h"
 #include "objects/scene_object.h"
 
 namespace causact::test {
@@ -59,12 +60,15 @@ struct ObjectTestWorld {
   SimTK::ContactCliqueId worldClique = SimTK::ContactSurface::createNewContactClique();
   static constexpr double kGravity = 9.81;  ///< [m/s²]
 
-  /// Adds gravity (if `withGravity`) and `object` at `at`.
+  /// Adds gravity (if `withGravity`) and `object` at `at`, its surfaces in
+  /// contact model `model` (the Hertz primitives' trackers are registered).
   explicit ObjectTestWorld(SceneObject* object, TablePlacement at = {0.35, 0.1},
-                           bool withGravity = true)
+                           bool withGravity = true,
+                           ObjectContactModel model = ObjectContactModel::Hertz)
       : object_(object) {
+    addPrimitiveContactTrackers(tracker);
     if (withGravity) SimTK::Force::Gravity(forces, matter, SimTK::Vec3(0, 0, -kGravity));
-    if (object_) object_->addTo(matter, forces, at, ObjectContext{worldClique, testMaterial()});
+    if (object_) object_->addTo(matter, forces, at, ObjectContext{worldClique, testMaterial(), model});
   }
 
   /// realizeTopology, default state, object at rest, realized to Position.

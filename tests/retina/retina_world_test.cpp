@@ -86,7 +86,7 @@ TEST(RetinaWorldTest, CylinderMovedRightMovesCentroidRight) {
   const TableWorkspace ws;
   const CameraAxes axes = calcCameraAxes(Camera{});
   ASSERT_GT(SimTK::dot(axes.right_W, Vec3(0, -1, 0)), 0.0);
-  for (double x : {0.25, 0.35, 0.45}) {
+  for (double x : {0.30, 0.35, 0.45}) {
     SCOPED_TRACE("x = " + std::to_string(x));
     std::vector<double> ys;
     for (double y = 0.25; y >= -0.2 - 1e-9; y -= 0.075) ys.push_back(y);  // 7 placements, −y

@@ -1,0 +1,181 @@
+#include "learning/causative_trainer.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "learning/motor_programs.h"
+#include "learning/random_draws.h"
+#include "learning/replay_training.h"
+#include "learning/simple_trainer.h"
+
+namespace causact::learning {
+namespace {
+
+const char* enabledName(EnabledNetwork e) {
+  return e == EnabledNetwork::CausativeAction ? "causative" : "simple";
+}
+
+void fillCausativeOutcome(TrialRecord& r, const CausativeResult& res, CausativeAction affords) {
+  r.failed = res.failed;
+  r.score = res.score;
+  r.outcome = res.failed ? "failed" : res.event ? getName(*res.event) : "none";
+  r.success = !res.failed && res.event && *res.event == affords;
+}
+
+}  // namespace
+
+CausativeActionNetwork::CausativeActionNetwork(Cascade cascade, JointRanges goalRanges)
+    : cascade_(std::move(cascade)), goalRanges_(goalRanges) {
+  if (cascade_.getContextSize() != 6 || cascade_.getComponentCount() != 6)
+    throw std::invalid_argument(
+        "CausativeActionNetwork: the cascade must map 6 context units to 6 components");
+  for (int j = 0; j < 3; ++j)
+    if (!(goalRanges_.hi[j] > goalRanges_.lo[j]))
+      throw std::invalid_argument("CausativeActionNetwork: empty goal range");
+}
+
+std::array<double, 3> CausativeActionNetwork::makePlanningInput(CausativeAction planned) {
+  std::array<double, 3> u{};
+  u[static_cast<int>(planned)] = 1.0;
+  return u;
+}
+
+Eigen::VectorXd CausativeActionNetwork::makeContext(const std::array<double, 3>& goal,
+                                                    const std::array<double, 3>& planning) const {
+  Eigen::VectorXd c(6);
+  c.head<3>() = scaleGoal(goal, goalRanges_);
+  c.tail<3>() << planning[0], planning[1], planning[2];
+  return c;
+}
+
+PerturbationPair CausativeActionNetwork::calcPerturbations(const std::array<double, 3>& goal,
+                                                           CausativeAction planned) const {
+  const auto v = cascade_.calcSelection(makeContext(goal, makePlanningInput(planned))).values;
+  return {{v[0], v[1], v[2]}, {v[3], v[4], v[5]}};
+}
+
+CausativeActionNetwork makeCausativeActionNetwork(const CausativeConfig& c, std::mt19937_64& rng) {
+  CascadeParams p;
+  p.contextSize = 6;
+  p.hidden = c.hidden;
+  p.initRange = c.initRange;
+  for (const PerturbationRanges* r : {&c.delta1, &c.delta2})
+    for (int j = 0; j < 3; ++j)
+      p.components.push_back({r->lo[j], r->hi[j], c.code.buckets, c.code.peak, c.code.flank});
+  return {Cascade(p, rng), c.goalRanges};
+}
+
+CausativeTrainerState makeCausativeTrainerState(const CausativeConfig& c, std::uint64_t seed) {
+  if (c.objects.empty()) throw std::invalid_argument("CausativeConfig: no objects");
+  CausativeTrainerState s{CausativeActionNetwork{}, PlanActivationNetwork{},
+                          ReplayStore(c.replay.storeCapacity), 0, 0, std::mt19937_64(seed)};
+  s.network = makeCausativeActionNetwork(c, s.rng);
+  PlanActivationParams pp;
+  pp.categories.clear();
+  for (const auto& o : c.objects) pp.categories.push_back(o.name);
+  pp.hidden = c.planHidden;
+  pp.initRange = c.initRange;
+  s.plan = PlanActivationNetwork(pp, s.rng);
+  return s;
+}
+
+TrialRecord runCausativeTrial(const CausativeConfig& c, CausativeTrainerState& s,
+                              const ReachNetwork& reach, StageWorld& world,
+                              const std::vector<Location>& seen) {
+  if (seen.empty()) throw std::invalid_argument("runCausativeTrial: no seen locations");
+  if (c.objects.empty()) throw std::invalid_argument("runCausativeTrial: no objects");
+  TrialRecord r;
+  r.trial = s.trial;
+  r.noise = c.replay.noise.calcAmplitude(s.noiseStep);
+  r.threshold = c.replay.threshold.calcThreshold(s.trial);
+
+  const Location& at = seen[drawIndex(s.rng, seen.size())];
+  const CausativeObject& object = c.objects[drawIndex(s.rng, c.objects.size())];
+  r.location = at.name;
+  r.request = object.name;
+
+  r.goal = reach.calcGoal(world.perceive(at, object.name));
+  const ActionPlan plan = s.plan.calcPlan(object.name);
+  // exploring: "cause" is activated experimentally and enables the causative network
+  const MotorProgramSelection sel = selectMotorProgram(makeMotorProgramInput(MotorProgram::Cause));
+  r.enabled = enabledName(sel.enabled);
+  // the planned caused action is input from the start, before any event
+  r.planningInput = CausativeActionNetwork::makePlanningInput(plan.getPlannedAction());
+
+  const CascadeSelection pick =
+      s.network.getCascade().calcSelection(s.network.makeContext(r.goal, r.planningInput),
+                                           r.noise, s.rng);
+  const std::array<double, 3> d1{pick.values[0], pick.values[1], pick.values[2]};
+  const std::array<double, 3> d2{pick.values[3], pick.values[4], pick.values[5]};
+  r.perturbation = pick.values;
+
+  const CausativeResult res = world.causativeAction(at, object.name, r.goal, d1, d2);
+  fillCausativeOutcome(r, res, object.affords);
+  if (!res.failed && res.event) {
+    const CausativeAction a = *res.event;
+    if (res.score >= r.threshold) {
+      Eigen::VectorXd target(6);
+      for (int k = 0; k < 6; ++k) target[k] = pick.values[k];
+      s.store.add({s.network.makeContext(r.goal, CausativeActionNetwork::makePlanningInput(a)),
+                   target, res.score});
+      r.logged = true;
+      retrainOnStore(s.network.updCascade(), s.store, c.replay.learningRate,
+                     c.replay.epochsPerRetrain, s.rng);
+    }
+    // the category present when a occurred → [cause, a]
+    s.plan.learn(object.name, a, c.planLearningRate, 1.0, c.planStepsPerEvent);
+  }
+  r.storeSize = s.store.size();
+  ++s.trial;
+  if (c.replay.noise.clock == AnnealClock::Trial || r.logged) ++s.noiseStep;
+  return r;
+}
+
+std::vector<TrialRecord> trainCausative(const CausativeConfig& c, CausativeTrainerState& s,
+                                        const ReachNetwork& reach, StageWorld& world,
+                                        const std::vector<Location>& seen, int trials) {
+  std::vector<TrialRecord> out;
+  out.reserve(std::max(0, trials));
+  for (int i = 0; i < trials; ++i) out.push_back(runCausativeTrial(c, s, reach, world, seen));
+  return out;
+}
+
+TrialRecord runCausativeEvaluationTrial(const ReachNetwork& reach,
+                                        const CausativeActionNetwork& causative,
+                                        const PlanActivationNetwork& planNet,
+                                        const CausativeObject& object, StageWorld& world,
+                                        const Location& at) {
+  TrialRecord r;
+  r.location = at.name;
+  r.request = object.name;
+  r.goal = reach.calcGoal(world.perceive(at, object.name));
+  const ActionPlan plan = planNet.calcPlan(object.name);
+  if (plan.steps[0] != PlanUnit::Cause) {
+    r.enabled = "";
+    r.outcome = "no-cause-plan";
+    return r;
+  }
+  // executing the plan: its first step selects the motor program "cause"
+  r.enabled = enabledName(selectMotorProgram(makeMotorProgramInput(MotorProgram::Cause)).enabled);
+  const CausativeAction planned = plan.getPlannedAction();
+  r.planningInput = CausativeActionNetwork::makePlanningInput(planned);
+  const PerturbationPair d = causative.calcPerturbations(r.goal, planned);
+  r.perturbation = {d.delta1[0], d.delta1[1], d.delta1[2], d.delta2[0], d.delta2[1], d.delta2[2]};
+  fillCausativeOutcome(r, world.causativeAction(at, object.name, r.goal, d.delta1, d.delta2),
+                       object.affords);
+  return r;
+}
+
+double evaluateCausative(const ReachNetwork& reach, const CausativeActionNetwork& causative,
+                         const PlanActivationNetwork& plan,
+                         const std::vector<CausativeObject>& objects, StageWorld& world,
+                         const std::vector<Location>& locations, int trialsPerObject) {
+  int n = 0, ok = 0;
+  for (const auto& at : locations)
+    for (const auto& o : objects)
+      for (int k = 0; k < trialsPerObject; ++k, ++n)
+        ok += runCausativeEvaluationTrial(reach, causative, plan, o, world, at).success ? 1 : 0;
+  return n ? static_cast<double>(ok) / n : 0.0;
+}
+
+}  // namespace causact::learning

@@ -1,0 +1,131 @@
+// Every parameter of the learner's three stages (paper Appendix, Algorithms 1–3), with defaults
+// and units, and a tiny `smoke` preset for tests and CI.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "learning/plan_activation.h"
+#include "learning/schedules.h"
+#include "learning/stage_world.h"
+
+namespace causact::learning {
+
+/// Arm joint ranges (azimuth, pitch, elbow) [rad]; networks code goals over them.
+/// Defaults: biomech's ArmParameters ranges.
+struct JointRanges {
+  std::array<double, 3> lo{-1.05, -0.50, 0.0};  ///< [rad]
+  std::array<double, 3> hi{1.40, 1.50, 2.50};   ///< [rad]
+};
+
+/// Ranges over which the reach network's inputs are scaled to [−1, 1].
+struct PerceptRanges {
+  std::array<double, 3> lo{-1.0, -1.0, 0.2};  ///< centroid x, y [1]; depth [m]
+  std::array<double, 3> hi{1.0, 1.0, 1.5};    ///< centroid x, y [1]; depth [m]
+};
+
+/// Range of each perturbation component (coarse-coded over it) [rad].
+struct PerturbationRanges {
+  std::array<double, 3> lo{-0.8, -0.8, -0.8};  ///< [rad]
+  std::array<double, 3> hi{0.8, 0.8, 0.8};     ///< [rad]
+};
+
+/// How logged items are replayed (Appendix: "after each trial, the network is trained on all
+/// the logged training items").
+struct ReplayParams {
+  std::size_t storeCapacity = 200;  ///< FIFO size (paper: 200) [items]
+  double learningRate = 0.5;        ///< SGD rate at score 1; an item's rate is rate × score [1]
+  int epochsPerRetrain = 5;         ///< passes over the store after each logged trial
+  NoiseSchedule noise;              ///< exploration noise
+  ThresholdSchedule threshold;      ///< minimum score to log
+};
+
+/// Stage 1: the reach network (paper §2.3.1, Algorithm 1).
+struct ReachConfig {
+  int trials = 1000;                  ///< training trials
+  std::string object = "cylinder";    ///< target object name
+  int hidden = 3;                     ///< hidden units (paper: 3)
+  double initRange = 0.5;             ///< initial weights uniform in ±initRange
+  PerceptRanges percept;
+  JointRanges joints;
+  ReplayParams replay{200, 0.5, 5, {1.0, 700, AnnealShape::Linear, 3.0, AnnealClock::Trial},
+                      {0.0, 0.3, 700}};
+};
+
+/// Coarse-code settings shared by the cascades (paper §2.3.2).
+struct CodeParams {
+  int buckets = 10;     ///< units per component (paper: 10)
+  double peak = 1.0;    ///< winner's activation
+  double flank = 0.5;   ///< flanks' activation
+};
+
+/// Stage 2: the simple-action network (paper §2.3.2, Algorithm 2).
+struct SimpleConfig {
+  int trials = 1500;                  ///< training trials (over the seen locations)
+  std::string object = "cylinder";    ///< target object name
+  int hidden = 15;                    ///< hidden units per cascade network (paper: 15)
+  double initRange = 0.5;
+  CodeParams code;
+  PerturbationRanges perturbation;    ///< range of Δ
+  JointRanges goalRanges;             ///< goal input scaled from these to [−1, 1]
+  ReplayParams replay{200, 0.3, 5, {1.0, 1000, AnnealShape::Linear, 3.0, AnnealClock::Trial},
+                      {0.0, 0.3, 1000}};
+};
+
+/// An articulated object of stage 3 and the event it affords (evaluation: success).
+struct CausativeObject {
+  std::string name;            ///< object (and category) name
+  CausativeAction affords;     ///< its event
+};
+
+/// Stage 3: the causative-action and plan activation networks (paper §2.3.3, Algorithm 3).
+struct CausativeConfig {
+  int trials = 1500;  ///< training trials (over seen locations × objects)
+  std::vector<CausativeObject> objects{{"lever", CausativeAction::Bend},
+                                       {"door", CausativeAction::Open},
+                                       {"plates", CausativeAction::Squash}};
+  int hidden = 15;                    ///< hidden units per cascade network (6 networks: Δ1, Δ2)
+  double initRange = 0.5;
+  CodeParams code;
+  PerturbationRanges delta1;          ///< range of Δ1
+  PerturbationRanges delta2;          ///< range of Δ2
+  JointRanges goalRanges;             ///< goal input scaled from these to [−1, 1]
+  ReplayParams replay{200, 0.3, 5, {1.0, 1000, AnnealShape::Linear, 3.0, AnnealClock::Trial},
+                      {0.0, 0.3, 1000}};
+  int planHidden = 6;                 ///< plan activation hidden units
+  double planLearningRate = 0.5;      ///< plan activation SGD rate at score 1
+  int planStepsPerEvent = 20;         ///< plan activation SGD steps per recognised event
+};
+
+/// The whole learner.
+struct LearnerConfig {
+  ReachConfig reach;
+  SimpleConfig simple;
+  CausativeConfig causative;
+};
+
+/// Defaults above.
+inline LearnerConfig makeDefaultLearnerConfig() { return {}; }
+
+/// A few trials per stage (noise and threshold schedules shortened to match): for tests and CI.
+inline LearnerConfig makeSmokeLearnerConfig() {
+  LearnerConfig c;
+  c.reach.trials = 12;
+  c.reach.replay.noise.annealSteps = 8;
+  c.reach.replay.threshold.riseTrials = 8;
+  c.reach.replay.epochsPerRetrain = 2;
+  c.simple.trials = 12;
+  c.simple.replay.noise.annealSteps = 8;
+  c.simple.replay.threshold.riseTrials = 8;
+  c.simple.replay.epochsPerRetrain = 2;
+  c.causative.trials = 12;
+  c.causative.replay.noise.annealSteps = 8;
+  c.causative.replay.threshold.riseTrials = 8;
+  c.causative.replay.epochsPerRetrain = 2;
+  c.causative.planStepsPerEvent = 5;
+  return c;
+}
+
+}  // namespace causact::learning

@@ -1,0 +1,77 @@
+// Saving and restoring trained networks and trainer state: the `causact-model` text format.
+#pragma once
+
+#include <istream>
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include "learning/causative_trainer.h"
+#include "learning/reach_trainer.h"
+#include "learning/simple_trainer.h"
+
+namespace causact::learning {
+
+/// Format version written by this build, and the only one it reads.
+inline constexpr int kModelFileVersion = 1;
+
+/// The stages trained so far, each as its full trainer state (networks, replay store,
+/// schedule clocks, RNG), so training resumes with identical results.
+struct ModelFile {
+  std::optional<ReachTrainerState> reach;
+  std::optional<SimpleTrainerState> simple;
+  std::optional<CausativeTrainerState> causative;
+
+  bool operator==(const ModelFile& o) const {
+    return reach == o.reach && simple == o.simple && causative == o.causative;
+  }
+};
+
+/// Writes `model` in the causact-model format, version 1 (plain text, whitespace-separated
+/// tokens; '#' starts a comment to the end of the line; doubles as %.17g, so a round trip is
+/// exact):
+///
+///     causact-model 1
+///     reach-trainer                       (each section optional, at most once, any order)
+///       trial <int> noise-step <int>
+///       rng <n> <n unsigned integers>     (std::mt19937_64 stream state)
+///       reach-network
+///         percept-ranges <lo hi> ×3       (centroid x, y [1]; depth [m])
+///         joint-ranges <lo hi> ×3         [rad]
+///         <mlp>
+///       <replay-store>
+///     end-reach-trainer
+///     simple-trainer
+///       trial … rng …
+///       simple-network  goal-ranges <lo hi> ×3  <cascade>
+///       <replay-store>
+///     end-simple-trainer
+///     causative-trainer
+///       trial … rng …
+///       causative-network  goal-ranges <lo hi> ×3  <cascade>
+///       plan-network <n> <category names>  <mlp>
+///       <replay-store>
+///     end-causative-trainer
+///     end-model
+///
+///   <mlp>          = mlp <inputs> <hidden> <outputs> sigmoid|linear
+///                    w1 <hidden·inputs, row-major> b1 <hidden> w2 <outputs·hidden> b2 <outputs>
+///   <cascade>      = cascade <context size> <components>
+///                    then per component: code <lo> <hi> <buckets> <peak> <flank> <mlp>
+///   <replay-store> = replay-store <capacity> <count>
+///                    then per item (oldest first): item <n> <input…> <m> <target…> <score>
+///
+/// @throws std::invalid_argument if a category name is empty or holds whitespace or '#'.
+void writeModelFile(std::ostream& out, const ModelFile& model);
+
+/// Reads a causact-model file.
+/// @throws std::runtime_error naming the line and what is wrong (bad header or version,
+///   unexpected token, bad or non-finite number, inconsistent sizes, truncation).
+ModelFile readModelFile(std::istream& in);
+
+/// writeModelFile to `path`. @throws std::runtime_error if it cannot be written.
+void saveModelFile(const std::string& path, const ModelFile& model);
+/// readModelFile from `path`. @throws std::runtime_error (also if it cannot be opened).
+ModelFile loadModelFile(const std::string& path);
+
+}  // namespace causact::learning

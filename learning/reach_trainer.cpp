@@ -1,0 +1,131 @@
+#include "learning/reach_trainer.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "learning/random_draws.h"
+#include "learning/replay_training.h"
+
+namespace causact::learning {
+
+ReachNetwork::ReachNetwork(Mlp net, PerceptRanges percept, JointRanges joints)
+    : net_(std::move(net)), percept_(percept), joints_(joints) {
+  const MlpShape s = net_.getShape();
+  if (s.inputs != 3 || s.outputs != 3)
+    throw std::invalid_argument("ReachNetwork: the network must map 3 inputs to 3 outputs");
+  for (int j = 0; j < 3; ++j)
+    if (!(percept_.hi[j] > percept_.lo[j]) || !(joints_.hi[j] > joints_.lo[j]))
+      throw std::invalid_argument("ReachNetwork: empty percept or joint range");
+}
+
+Eigen::VectorXd ReachNetwork::makeInput(const Percept& p) const {
+  const std::array<double, 3> v{p.centroidX, p.centroidY, p.depth};
+  Eigen::VectorXd x(3);
+  for (int j = 0; j < 3; ++j)
+    x[j] = 2.0 * (v[j] - percept_.lo[j]) / (percept_.hi[j] - percept_.lo[j]) - 1.0;
+  return x;
+}
+
+Eigen::VectorXd ReachNetwork::makeTarget(const std::array<double, 3>& angles) const {
+  Eigen::VectorXd t(3);
+  for (int j = 0; j < 3; ++j)
+    t[j] = std::clamp((angles[j] - joints_.lo[j]) / (joints_.hi[j] - joints_.lo[j]), 0.0, 1.0);
+  return t;
+}
+
+std::array<double, 3> ReachNetwork::toAngles(const Eigen::VectorXd& y) const {
+  std::array<double, 3> a{};
+  for (int j = 0; j < 3; ++j) a[j] = joints_.lo[j] + y[j] * (joints_.hi[j] - joints_.lo[j]);
+  return a;
+}
+
+std::array<double, 3> ReachNetwork::calcGoal(const Percept& p) const {
+  return toAngles(net_.calcOutput(makeInput(p)));
+}
+
+bool ReachNetwork::operator==(const ReachNetwork& o) const {
+  return net_ == o.net_ && percept_.lo == o.percept_.lo && percept_.hi == o.percept_.hi &&
+         joints_.lo == o.joints_.lo && joints_.hi == o.joints_.hi;
+}
+
+ReachNetwork makeReachNetwork(const ReachConfig& c, std::mt19937_64& rng) {
+  return {Mlp({3, c.hidden, 3, OutputActivation::Sigmoid}, rng, c.initRange), c.percept, c.joints};
+}
+
+ReachTrainerState makeReachTrainerState(const ReachConfig& c, std::uint64_t seed) {
+  ReachTrainerState s{ReachNetwork{}, ReplayStore(c.replay.storeCapacity), 0, 0,
+                      std::mt19937_64(seed)};
+  s.network = makeReachNetwork(c, s.rng);
+  return s;
+}
+
+TrialRecord runReachTrial(const ReachConfig& c, ReachTrainerState& s, StageWorld& world) {
+  TrialRecord r;
+  r.trial = s.trial;
+  r.request = "reach";
+  r.noise = c.replay.noise.calcAmplitude(s.noiseStep);
+  r.threshold = c.replay.threshold.calcThreshold(s.trial);
+
+  const Location at = world.randomReachableLocation(s.rng);
+  r.location = at.name;
+  const Percept p = world.perceive(at, c.object);
+  std::array<double, 3> goal = s.network.calcGoal(p);
+  const JointRanges& jr = s.network.getJointRanges();
+  for (int j = 0; j < 3; ++j) {
+    const double half = r.noise * (jr.hi[j] - jr.lo[j]);
+    // draw even at zero noise so the random sequence does not depend on the schedule
+    const double n = drawUniform(s.rng, -half, half);
+    goal[j] = r.noise > 0 ? reflectIntoRange(goal[j] + n, jr.lo[j], jr.hi[j]) : goal[j];
+  }
+  r.goal = goal;
+
+  const ReachResult res = world.reach(at, goal);
+  r.failed = res.failed;
+  r.success = res.touched && !res.failed;
+  r.outcome = res.failed ? "failed" : res.touched ? "touch" : "none";
+  r.score = res.touchScore;
+  if (r.success && res.touchScore >= r.threshold) {
+    s.store.add({s.network.makeInput(p), s.network.makeTarget(res.bestTouchAngles),
+                 res.touchScore});
+    r.logged = true;
+    retrainOnStore(s.network.updNetwork(), s.store, c.replay.learningRate,
+                   c.replay.epochsPerRetrain, s.rng);
+  }
+  r.storeSize = s.store.size();
+  ++s.trial;
+  if (c.replay.noise.clock == AnnealClock::Trial || r.logged) ++s.noiseStep;
+  return r;
+}
+
+std::vector<TrialRecord> trainReach(const ReachConfig& c, ReachTrainerState& s, StageWorld& world,
+                                    int trials) {
+  std::vector<TrialRecord> out;
+  out.reserve(std::max(0, trials));
+  for (int i = 0; i < trials; ++i) out.push_back(runReachTrial(c, s, world));
+  return out;
+}
+
+TrialRecord runReachEvaluationTrial(const ReachNetwork& net, const std::string& object,
+                                    StageWorld& world, const Location& at) {
+  TrialRecord r;
+  r.location = at.name;
+  r.request = "reach";
+  r.goal = net.calcGoal(world.perceive(at, object));
+  const ReachResult res = world.reach(at, r.goal);
+  r.failed = res.failed;
+  r.success = res.touched && !res.failed;
+  r.outcome = res.failed ? "failed" : res.touched ? "touch" : "none";
+  r.score = res.touchScore;
+  return r;
+}
+
+double evaluateReach(const ReachNetwork& net, const std::string& object, StageWorld& world,
+                     const std::vector<Location>& locations, int trialsPerLocation) {
+  int n = 0, ok = 0;
+  for (const auto& at : locations)
+    for (int k = 0; k < trialsPerLocation; ++k, ++n)
+      ok += runReachEvaluationTrial(net, object, world, at).success ? 1 : 0;
+  return n ? static_cast<double>(ok) / n : 0.0;
+}
+
+}  // namespace causact::learning

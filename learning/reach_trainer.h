@@ -1,0 +1,87 @@
+// Stage 1: learning goal arm states for reaching (paper §2.3.1, Appendix Algorithm 1).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "learning/learner_config.h"
+#include "learning/mlp.h"
+#include "learning/replay_store.h"
+#include "learning/stage_world.h"
+#include "learning/trial_record.h"
+
+namespace causact::learning {
+
+/// The reach network: percept → goal joint angles (3 → 3 hidden → 3, logistic), with the
+/// scalings it was trained with. Inputs are mapped from `percept` ranges to [−1, 1];
+/// outputs in [0, 1] are mapped onto the joint ranges.
+class ReachNetwork {
+ public:
+  ReachNetwork() = default;
+  /// @throws std::invalid_argument if `net` is not 3 → · → 3 or a range is empty.
+  ReachNetwork(Mlp net, PerceptRanges percept, JointRanges joints);
+
+  const Mlp& getNetwork() const { return net_; }
+  Mlp& updNetwork() { return net_; }
+  const PerceptRanges& getPerceptRanges() const { return percept_; }
+  const JointRanges& getJointRanges() const { return joints_; }
+
+  Eigen::VectorXd makeInput(const Percept& p) const;
+  /// Joint angles [rad] → network target in [0, 1]³ (clamped).
+  Eigen::VectorXd makeTarget(const std::array<double, 3>& angles) const;
+  /// Network output → joint angles [rad].
+  std::array<double, 3> toAngles(const Eigen::VectorXd& output) const;
+  /// Goal motor state for a percept, noise free [rad].
+  std::array<double, 3> calcGoal(const Percept& p) const;
+
+  bool operator==(const ReachNetwork& o) const;
+
+ private:
+  Mlp net_;
+  PerceptRanges percept_;
+  JointRanges joints_;
+};
+
+/// A fresh, randomly initialised reach network for `config`.
+ReachNetwork makeReachNetwork(const ReachConfig& config, std::mt19937_64& rng);
+
+/// Everything stage 1 changes while it learns; a value (copy, save, restore).
+struct ReachTrainerState {
+  ReachNetwork network;
+  ReplayStore store;           ///< (percept input → target in [0,1]³, touch score)
+  int trial = 0;               ///< trials run so far (drives the threshold schedule)
+  int noiseStep = 0;           ///< noise-schedule clock (trials or logged items)
+  std::mt19937_64 rng;         ///< all of stage 1's randomness
+
+  bool operator==(const ReachTrainerState& o) const {
+    return network == o.network && store == o.store && trial == o.trial &&
+           noiseStep == o.noiseStep && rng == o.rng;
+  }
+};
+
+/// Initial state: the engine seeded with `seed`, then a random network drawn from it.
+ReachTrainerState makeReachTrainerState(const ReachConfig& config, std::uint64_t seed);
+
+/// One trial of Algorithm 1: a random reachable location; percept; goal = network output +
+/// annealed noise (reflected into the joint ranges); reach; if touched with a touch score at
+/// or above the rising threshold, log (percept → best touch angles, score) and retrain on the
+/// whole store (epochsPerRetrain shuffled passes, rate × score per item).
+TrialRecord runReachTrial(const ReachConfig& config, ReachTrainerState& state, StageWorld& world);
+
+/// `trials` trials of runReachTrial.
+std::vector<TrialRecord> trainReach(const ReachConfig& config, ReachTrainerState& state,
+                                    StageWorld& world, int trials);
+
+/// Noise-free reach to the object at `at` (evaluation); success = touched.
+TrialRecord runReachEvaluationTrial(const ReachNetwork& network, const std::string& object,
+                                    StageWorld& world, const Location& at);
+
+/// Touch rate of noise-free reaches, `trialsPerLocation` at each of `locations`.
+double evaluateReach(const ReachNetwork& network, const std::string& object, StageWorld& world,
+                     const std::vector<Location>& locations, int trialsPerLocation = 1);
+
+}  // namespace causact::learning

@@ -1,0 +1,25 @@
+#include "learning/replay_store.h"
+
+#include <stdexcept>
+
+#include "learning/random_draws.h"
+
+namespace causact::learning {
+
+ReplayStore::ReplayStore(std::size_t capacity) : capacity_(capacity) {
+  if (capacity_ == 0) throw std::invalid_argument("ReplayStore: capacity must be at least 1");
+}
+
+void ReplayStore::add(ReplayItem item) {
+  if (items_.size() == capacity_) items_.pop_front();
+  items_.push_back(std::move(item));
+}
+
+std::vector<std::size_t> drawEpochOrder(std::size_t n, std::mt19937_64& rng) {
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  for (std::size_t i = n; i > 1; --i) std::swap(order[i - 1], order[drawIndex(rng, i)]);
+  return order;
+}
+
+}  // namespace causact::learning

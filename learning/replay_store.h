@@ -1,0 +1,57 @@
+// The FIFO of the most recent logged training items (paper Appendix, Algorithms 1–3).
+#pragma once
+
+#include <cstddef>
+#include <deque>
+#include <random>
+#include <vector>
+
+#include <Eigen/Dense>
+
+namespace causact::learning {
+
+/// One logged training item.
+struct ReplayItem {
+  Eigen::VectorXd input;   ///< network input (or context)
+  Eigen::VectorXd target;  ///< network target (or target components)
+  double score = 0;        ///< reward score; scales the item's learning rate
+
+  bool operator==(const ReplayItem& o) const {
+    return score == o.score && input.size() == o.input.size() &&
+           target.size() == o.target.size() && input == o.input && target == o.target;
+  }
+};
+
+/// Keeps the `capacity` most recent items (paper: 200); the oldest is dropped first.
+/// Iteration is in insertion order, oldest first.
+class ReplayStore {
+ public:
+  using const_iterator = std::deque<ReplayItem>::const_iterator;
+
+  /// @throws std::invalid_argument if capacity is 0.
+  explicit ReplayStore(std::size_t capacity = 200);
+
+  /// Appends `item`, dropping the oldest item when full.
+  void add(ReplayItem item);
+  void clear() { items_.clear(); }
+  std::size_t size() const { return items_.size(); }
+  bool empty() const { return items_.empty(); }
+  std::size_t capacity() const { return capacity_; }
+  /// i-th item, 0 = oldest. @throws std::out_of_range.
+  const ReplayItem& at(std::size_t i) const { return items_.at(i); }
+  const_iterator begin() const { return items_.begin(); }
+  const_iterator end() const { return items_.end(); }
+
+  bool operator==(const ReplayStore& o) const {
+    return capacity_ == o.capacity_ && items_ == o.items_;
+  }
+
+ private:
+  std::size_t capacity_;
+  std::deque<ReplayItem> items_;
+};
+
+/// A random permutation of 0..n−1 (Fisher–Yates over drawIndex): the order of one replay epoch.
+std::vector<std::size_t> drawEpochOrder(std::size_t n, std::mt19937_64& rng);
+
+}  // namespace causact::learning

@@ -1,0 +1,149 @@
+#include "learning/simple_trainer.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "learning/motor_programs.h"
+#include "learning/random_draws.h"
+#include "learning/replay_training.h"
+
+namespace causact::learning {
+namespace {
+
+const char* enabledName(EnabledNetwork e) {
+  return e == EnabledNetwork::CausativeAction ? "causative" : "simple";
+}
+
+void fillSimpleOutcome(TrialRecord& r, const SimpleResult& res, SimpleProgram program) {
+  r.failed = res.failed;
+  r.score = res.score;
+  r.outcome = res.failed ? "failed" : res.richClass ? getName(*res.richClass)
+                                    : res.touched ? "touch" : "none";
+  r.success = !res.failed && res.richClass && *res.richClass == program;
+}
+
+}  // namespace
+
+Eigen::Vector3d scaleGoal(const std::array<double, 3>& goal, const JointRanges& g) {
+  Eigen::Vector3d x;
+  for (int j = 0; j < 3; ++j) x[j] = 2.0 * (goal[j] - g.lo[j]) / (g.hi[j] - g.lo[j]) - 1.0;
+  return x;
+}
+
+SimpleActionNetwork::SimpleActionNetwork(Cascade cascade, JointRanges goalRanges)
+    : cascade_(std::move(cascade)), goalRanges_(goalRanges) {
+  if (cascade_.getContextSize() != 6 || cascade_.getComponentCount() != 3)
+    throw std::invalid_argument("SimpleActionNetwork: the cascade must map 6 context units to 3 components");
+  for (int j = 0; j < 3; ++j)
+    if (!(goalRanges_.hi[j] > goalRanges_.lo[j]))
+      throw std::invalid_argument("SimpleActionNetwork: empty goal range");
+}
+
+Eigen::VectorXd SimpleActionNetwork::makeContext(const std::array<double, 3>& goal,
+                                                 SimpleProgram program) const {
+  Eigen::VectorXd c = Eigen::VectorXd::Zero(6);
+  c.head<3>() = scaleGoal(goal, goalRanges_);
+  c[3 + static_cast<int>(program)] = 1.0;
+  return c;
+}
+
+std::array<double, 3> SimpleActionNetwork::calcPerturbation(const std::array<double, 3>& goal,
+                                                            SimpleProgram program) const {
+  const CascadeSelection s = cascade_.calcSelection(makeContext(goal, program));
+  return {s.values[0], s.values[1], s.values[2]};
+}
+
+SimpleActionNetwork makeSimpleActionNetwork(const SimpleConfig& c, std::mt19937_64& rng) {
+  CascadeParams p;
+  p.contextSize = 6;
+  p.hidden = c.hidden;
+  p.initRange = c.initRange;
+  for (int j = 0; j < 3; ++j)
+    p.components.push_back({c.perturbation.lo[j], c.perturbation.hi[j], c.code.buckets,
+                            c.code.peak, c.code.flank});
+  return {Cascade(p, rng), c.goalRanges};
+}
+
+SimpleTrainerState makeSimpleTrainerState(const SimpleConfig& c, std::uint64_t seed) {
+  SimpleTrainerState s{SimpleActionNetwork{}, ReplayStore(c.replay.storeCapacity), 0, 0,
+                       std::mt19937_64(seed)};
+  s.network = makeSimpleActionNetwork(c, s.rng);
+  return s;
+}
+
+TrialRecord runSimpleTrial(const SimpleConfig& c, SimpleTrainerState& s, const ReachNetwork& reach,
+                           StageWorld& world, const std::vector<Location>& seen) {
+  if (seen.empty()) throw std::invalid_argument("runSimpleTrial: no seen locations");
+  TrialRecord r;
+  r.trial = s.trial;
+  r.noise = c.replay.noise.calcAmplitude(s.noiseStep);
+  r.threshold = c.replay.threshold.calcThreshold(s.trial);
+
+  const Location& at = seen[drawIndex(s.rng, seen.size())];
+  const auto program = static_cast<SimpleProgram>(drawIndex(s.rng, 3));
+  r.location = at.name;
+  r.request = getName(program);
+  // the requested program wins the competition; its enable signal picks the network
+  const MotorProgramSelection sel = selectMotorProgram(makeMotorProgramInput(toMotorProgram(program)));
+  r.enabled = enabledName(sel.enabled);
+
+  r.goal = reach.calcGoal(world.perceive(at, c.object));
+  const Eigen::VectorXd context = s.network.makeContext(r.goal, program);
+  const CascadeSelection pick = s.network.getCascade().calcSelection(context, r.noise, s.rng);
+  const std::array<double, 3> delta{pick.values[0], pick.values[1], pick.values[2]};
+  r.perturbation.assign(delta.begin(), delta.end());
+
+  const SimpleResult res = world.simpleAction(at, r.goal, delta);
+  fillSimpleOutcome(r, res, program);
+  if (!res.failed && res.richClass && res.score >= r.threshold) {
+    // the item maps the goal plus the class that *occurred* onto the perturbation applied
+    Eigen::VectorXd target(3);
+    target << delta[0], delta[1], delta[2];
+    s.store.add({s.network.makeContext(r.goal, *res.richClass), target, res.score});
+    r.logged = true;
+    retrainOnStore(s.network.updCascade(), s.store, c.replay.learningRate,
+                   c.replay.epochsPerRetrain, s.rng);
+  }
+  r.storeSize = s.store.size();
+  ++s.trial;
+  if (c.replay.noise.clock == AnnealClock::Trial || r.logged) ++s.noiseStep;
+  return r;
+}
+
+std::vector<TrialRecord> trainSimple(const SimpleConfig& c, SimpleTrainerState& s,
+                                     const ReachNetwork& reach, StageWorld& world,
+                                     const std::vector<Location>& seen, int trials) {
+  std::vector<TrialRecord> out;
+  out.reserve(std::max(0, trials));
+  for (int i = 0; i < trials; ++i) out.push_back(runSimpleTrial(c, s, reach, world, seen));
+  return out;
+}
+
+TrialRecord runSimpleEvaluationTrial(const ReachNetwork& reach, const SimpleActionNetwork& simple,
+                                     const std::string& object, StageWorld& world,
+                                     const Location& at, SimpleProgram program) {
+  TrialRecord r;
+  r.location = at.name;
+  r.request = getName(program);
+  r.enabled = enabledName(
+      selectMotorProgram(makeMotorProgramInput(toMotorProgram(program))).enabled);
+  r.goal = reach.calcGoal(world.perceive(at, object));
+  const std::array<double, 3> delta = simple.calcPerturbation(r.goal, program);
+  r.perturbation.assign(delta.begin(), delta.end());
+  fillSimpleOutcome(r, world.simpleAction(at, r.goal, delta), program);
+  return r;
+}
+
+double evaluateSimple(const ReachNetwork& reach, const SimpleActionNetwork& simple,
+                      const std::string& object, StageWorld& world,
+                      const std::vector<Location>& locations, int trialsPerProgram) {
+  int n = 0, ok = 0;
+  for (const auto& at : locations)
+    for (int p = 0; p < 3; ++p)
+      for (int k = 0; k < trialsPerProgram; ++k, ++n)
+        ok += runSimpleEvaluationTrial(reach, simple, object, world, at,
+                                       static_cast<SimpleProgram>(p)).success ? 1 : 0;
+  return n ? static_cast<double>(ok) / n : 0.0;
+}
+
+}  // namespace causact::learning

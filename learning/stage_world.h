@@ -1,0 +1,74 @@
+// The interface through which the stage trainers see the world (paper §2.3, Appendix).
+// Implemented by the simulator (studies/) and by analytic fakes in tests; learning/ knows no physics.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <random>
+#include <string>
+
+namespace causact::learning {
+
+/// Retinal input of the reach network (paper §2.3.1).
+struct Percept {
+  double centroidX = 0;  ///< target's retinal centroid, image right [−1, 1]
+  double centroidY = 0;  ///< target's retinal centroid, image up [−1, 1]
+  double depth = 0;      ///< eye-to-target distance from the physics [m]
+};
+
+/// Simple motor programs (paper §2.3.2).
+enum class SimpleProgram { Grasp, Slap, Punch };
+/// Caused actions: the action-planning units of the causative network (paper §2.3.3).
+enum class CausativeAction { Squash, Bend, Open };
+
+/// A place on the table where the object stands (frame W).
+struct Location {
+  std::string name;  ///< e.g. a row name of the locations file
+  double x = 0;      ///< [m]
+  double y = 0;      ///< [m]
+};
+
+/// Outcome of a plain reach (stage 1).
+struct ReachResult {
+  bool touched = false;                   ///< any tactile signal
+  double touchScore = 0;                  ///< best touch score of the trial [0–1]
+  std::array<double, 3> bestTouchAngles{};///< arm joint angles at the best touch [rad]
+  bool failed = false;                    ///< the simulation failed (never logged)
+};
+
+/// Outcome of a perturbed reach (stage 2).
+struct SimpleResult {
+  std::optional<SimpleProgram> richClass; ///< the rich tactile class that won, if any
+  double score = 0;                       ///< its score [0–1]
+  bool touched = false;
+  bool failed = false;
+};
+
+/// Outcome of a two-perturbation reach on an articulated object (stage 3).
+struct CausativeResult {
+  std::optional<CausativeAction> event;   ///< event recognised from the object's motion, if any
+  double score = 0;                       ///< its score [0–1]
+  bool failed = false;
+};
+
+/// Runs trials; every angle is an arm joint angle (azimuth, pitch, elbow) [rad].
+class StageWorld {
+ public:
+  virtual ~StageWorld() = default;
+  /// A location anywhere in the arm's reachable region (stage 1).
+  virtual Location randomReachableLocation(std::mt19937_64& rng) = 0;
+  /// What the retina reports for `object` standing at `at`.
+  virtual Percept perceive(const Location& at, const std::string& object) = 0;
+  /// PID reach toward `goal` with the cylinder at `at`.
+  virtual ReachResult reach(const Location& at, const std::array<double, 3>& goal) = 0;
+  /// Reach toward goal + perturbation, the perturbation removed at distance d (paper §2.3.2).
+  virtual SimpleResult simpleAction(const Location& at, const std::array<double, 3>& goal,
+                                    const std::array<double, 3>& perturbation) = 0;
+  /// goal + Δ1 until reached, then goal + Δ2 until distance d, then goal (Algorithm 3).
+  virtual CausativeResult causativeAction(const Location& at, const std::string& object,
+                                          const std::array<double, 3>& goal,
+                                          const std::array<double, 3>& delta1,
+                                          const std::array<double, 3>& delta2) = 0;
+};
+
+}  // namespace causact::learning

@@ -1,0 +1,42 @@
+#include "learning/trial_record.h"
+
+#include <cstdio>
+
+namespace causact::learning {
+namespace {
+
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+}  // namespace
+
+void writeLearningCurveCsv(std::ostream& out, const std::vector<TrialRecord>& records) {
+  out << "trial,location,request,outcome,success,score,noise,threshold,logged,store_size,failed,"
+         "enabled\n";
+  for (const auto& r : records)
+    out << r.trial << ',' << csvField(r.location) << ',' << csvField(r.request) << ','
+        << csvField(r.outcome) << ',' << (r.success ? 1 : 0) << ',' << number(r.score) << ','
+        << number(r.noise) << ',' << number(r.threshold) << ',' << (r.logged ? 1 : 0) << ','
+        << r.storeSize << ',' << (r.failed ? 1 : 0) << ',' << csvField(r.enabled) << '\n';
+}
+
+double calcSuccessRate(const std::vector<TrialRecord>& records, std::size_t begin,
+                       std::size_t end) {
+  if (end > records.size()) end = records.size();
+  if (begin >= end) return 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = begin; i < end; ++i) n += records[i].success ? 1 : 0;
+  return static_cast<double>(n) / static_cast<double>(end - begin);
+}
+
+}  // namespace causact::learning

@@ -1,0 +1,47 @@
+// One row of a stage's learning curve (Algorithms 1–3), and its CSV form.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace causact::learning {
+
+/// What happened in one training (or evaluation) trial.
+struct TrialRecord {
+  int trial = 0;                       ///< trial index within the stage, from 0
+  std::string location;                ///< location name
+  std::string request;                 ///< "reach", the program, or the object
+  std::string outcome;                 ///< "touch"/"none", the rich class, or the event
+  bool success = false;                ///< touched / class == program / event == afforded
+  double score = 0;                    ///< outcome score [0–1]
+  double noise = 0;                    ///< exploration noise amplitude used [fraction of range]
+  double threshold = 0;                ///< logging threshold in force [score units]
+  bool logged = false;                 ///< an item was logged
+  std::size_t storeSize = 0;           ///< items in the replay store after the trial
+  bool failed = false;                 ///< the world reported a simulation failure
+  std::string enabled;                 ///< network the motor program enabled ("simple"/"causative"/"")
+  std::array<double, 3> goal{};        ///< goal motor state [rad]
+  std::vector<double> perturbation;    ///< Δ (3) or Δ1, Δ2 (6) applied [rad]
+  std::array<double, 3> planningInput{};///< action-planning units fed to the causative network
+
+  bool operator==(const TrialRecord& o) const {
+    return trial == o.trial && location == o.location && request == o.request &&
+           outcome == o.outcome && success == o.success && score == o.score &&
+           noise == o.noise && threshold == o.threshold && logged == o.logged &&
+           storeSize == o.storeSize && failed == o.failed && enabled == o.enabled &&
+           goal == o.goal && perturbation == o.perturbation && planningInput == o.planningInput;
+  }
+};
+
+/// Writes a header line and one row per record:
+/// trial,location,request,outcome,success,score,noise,threshold,logged,store_size,failed,enabled.
+void writeLearningCurveCsv(std::ostream& out, const std::vector<TrialRecord>& records);
+
+/// Fraction of successful records in [begin, end) (0 for an empty range).
+double calcSuccessRate(const std::vector<TrialRecord>& records, std::size_t begin,
+                       std::size_t end);
+
+}  // namespace causact::learning

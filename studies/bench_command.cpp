@@ -1,0 +1,114 @@
+#include "studies/bench_command.h"
+
+#include <algorithm>
+#include <chrono>
+#include <iomanip>
+#include <sstream>
+
+#include "biomech/arm_kinematics.h"
+#include "causact/version.h"
+#include "control/trial.h"
+
+namespace causact {
+
+using nlohmann::json;
+
+namespace {
+
+struct StandardTrial {
+  std::string name;
+  TrialSpec spec;
+};
+
+/// The three standard trials, 2 s each, from the rest posture.
+std::vector<StandardTrial> standardTrials() {
+  const ArmParameters arm;
+  const HandParameters hand;
+  std::vector<StandardTrial> trials;
+  {
+    // free reach: palm to a point in the air, no object, nothing touched
+    TrialSpec s;
+    s.object = "none";
+    s.schedule.goal = *solvePalmCentre(arm, hand, {0.38, -0.05, 0.25});
+    trials.push_back({"free_reach", s});
+  }
+  {
+    // reach whose goal closes the hand's C around the cylinder: contact
+    TrialSpec s;
+    s.object = "cylinder";
+    s.at = {0.40, 0.0};
+    s.schedule.goal = *solvePalmCentre(arm, hand, {0.40 - 0.044, -0.044, 0.085});
+    trials.push_back({"contact_reach", s});
+  }
+  {
+    // perturbed strike: approach from above-left, removed near the cylinder
+    TrialSpec s;
+    s.object = "cylinder";
+    s.at = {0.40, 0.0};
+    s.schedule.goal = *solvePalmCentre(arm, hand, {0.40 - 0.044, -0.044, 0.085});
+    s.schedule.perturbations = {{0.2, -0.4, 0.0}};
+    trials.push_back({"perturbed_strike", s});
+  }
+  return trials;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+json runBench(const BenchRequest& request) {
+  json result = {{"version", kVersion},
+                 {"repeats", request.repeats},
+                 {"accuracy", request.accuracy},
+                 {"integrators", json::object()},
+                 {"ratio_cvode_over_cpodes", json::object()},
+                 {"realtime_factor", json::object()},
+                 {"steps", json::object()},
+                 {"outcomes", json::object()}};
+  for (StandardTrial& trial : standardTrials()) {
+    json times = json::object(), steps = json::object();
+    for (IntegratorKind kind : {IntegratorKind::Cvode, IntegratorKind::CPodes, IntegratorKind::RKMerson}) {
+      trial.spec.integrator.kind = kind;
+      trial.spec.integrator.accuracy = request.accuracy;
+      std::vector<double> walls;
+      TrialOutcome outcome;
+      for (int r = 0; r < request.repeats; ++r) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const TrialRecord rec = runTrial(trial.spec);
+        walls.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        outcome = rec.outcome;
+      }
+      const std::string key = std::string(toString(kind)) + "_s";
+      times[key] = median(walls);
+      steps[toString(kind)] = outcome.steps;
+      result["outcomes"][trial.name][toString(kind)] = {
+          {"tactile", toString(outcome.tactile.winner)},
+          {"failure", outcome.failure.empty() ? json(nullptr) : json(outcome.failure)}};
+    }
+    result["integrators"][trial.name] = times;
+    result["steps"][trial.name] = steps;
+    result["ratio_cvode_over_cpodes"][trial.name] =
+        times["cvode_s"].get<double>() / times["cpodes_s"].get<double>();
+    result["realtime_factor"][trial.name] = trial.spec.duration / times["cvode_s"].get<double>();
+  }
+  return result;
+}
+
+std::string formatBench(const json& r) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(3);
+  s << "trial              cvode [s]  cpodes [s]  rkmerson [s]  cvode/cpodes  realtime(cvode)\n";
+  for (const auto& [name, t] : r["integrators"].items())
+    s << std::left << std::setw(18) << name << std::right << std::setw(10) << t["cvode_s"].get<double>()
+      << std::setw(12) << t["cpodes_s"].get<double>() << std::setw(14) << t["rkmerson_s"].get<double>()
+      << std::setw(14) << r["ratio_cvode_over_cpodes"][name].get<double>() << std::setw(16)
+      << std::setprecision(1) << r["realtime_factor"][name].get<double>() << "x\n"
+      << std::setprecision(3);
+  return s.str();
+}
+
+}  // namespace causact

@@ -1,0 +1,26 @@
+// `causact bench`: wall time of standard trials under each integrator.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace causact {
+
+/// What to measure.
+struct BenchRequest {
+  int repeats = 3;           ///< runs per (trial, integrator); the median is reported
+  double accuracy = 1e-4;    ///< the same relative tolerance for every integrator
+  std::string jsonPath;      ///< optional: write the results here
+};
+
+/// Runs the standard trials (a free reach, a reach ending in contact with the
+/// cylinder, a perturbed strike) with CVODE, CPodes and RK-Merson; returns
+/// integrators.<trial>.{cvode_s,cpodes_s,rkmerson_s}, ratio.<trial>
+/// (cvode/cpodes), realtime_factor.<trial> (CVODE), and step counts.
+nlohmann::json runBench(const BenchRequest& request);
+
+/// A short table of runBench()'s result.
+std::string formatBench(const nlohmann::json& result);
+
+}  // namespace causact

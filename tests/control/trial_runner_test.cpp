@@ -1,0 +1,266 @@
+// The trial runner: perturbation switches where the schedule defines them,
+// recorded phases and goals, determinism, input validation, and a gentle
+// reach that is classified as touch.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "biomech/arm_kinematics.h"
+#include "control/trial.h"
+#include "objects/cylinder.h"
+
+namespace causact {
+namespace {
+
+constexpr double kCylX = 0.40, kCylY = 0.0;
+
+/// The cylinder's reference point from its definition: centre of the default
+/// cylinder, (x, y, height/2) [m].
+std::array<double, 3> cylinderCentre() { return {kCylX, kCylY, 0.5 * CylinderParams{}.height}; }
+
+double distance(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                   (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+double angleNorm(const ArmAngles& a, const ArmAngles& b) {
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                   (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+ArmAngles plus(const ArmAngles& a, const ArmAngles& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+
+/// A reach to the near side of the cylinder at (0.4, 0).
+TrialSpec reachToCylinder() {
+  TrialSpec spec;
+  spec.object = "cylinder";
+  spec.at = {kCylX, kCylY};
+  const auto g = solvePalmCentre(spec.world.arm, spec.world.hand, {0.34, -0.02, 0.08});
+  if (!g) throw std::runtime_error("goal out of reach");
+  spec.schedule.goal = *g;
+  spec.duration = 1.0;
+  spec.sampleInterval = 0.002;
+  return spec;
+}
+
+/// Linear interpolation of the recorded palm–target distance at time t.
+double sampledDistanceAt(const TrialRecord& r, double t) {
+  for (std::size_t i = 1; i < r.samples.size(); ++i)
+    if (r.samples[i].t >= t) {
+      const TrialSample &a = r.samples[i - 1], &b = r.samples[i];
+      const double w = (t - a.t) / (b.t - a.t);
+      return (1 - w) * distance(a.hand, cylinderCentre()) + w * distance(b.hand, cylinderCentre());
+    }
+  return NAN;
+}
+
+TEST(TrialRunner, PerturbationIsRemovedAtDistanceD) {
+  TrialSpec spec = reachToCylinder();
+  const ArmAngles delta{0.0, -0.3, 0.0};  // raises the arm
+  spec.schedule.perturbations = {delta};
+  spec.schedule.removalDistance = 0.12;  // not the default, so the test sees it is used
+  const double d = spec.schedule.removalDistance;
+  // the start is far outside d, so the removal is a crossing and not immediate
+  {
+    const auto rest = palmCentreAt(spec.world.arm, spec.world.hand, spec.world.arm.rest);
+    ASSERT_GT(distance(rest, cylinderCentre()), 3 * d);
+  }
+  const TrialRecord r = runTrial(spec);
+  ASSERT_EQ(r.outcome.failure, "") << r.outcome.failureMessage;
+  ASSERT_EQ(r.outcome.switchTimes.size(), 1u);
+  ASSERT_EQ(r.outcome.switchDistances.size(), 1u);
+  const double ts = r.outcome.switchTimes[0];
+  EXPECT_NEAR(r.outcome.switchDistances[0], d, 1e-4);
+  // independently, from the recorded palm positions around the switch (2 ms
+  // apart, the distance is smooth there: linear interpolation error ≲ 1e-4 m)
+  EXPECT_NEAR(sampledDistanceAt(r, ts), d, 5e-4);
+
+  const ArmAngles perturbed = plus(spec.schedule.goal, delta);
+  int before = 0, after = 0;
+  for (const TrialSample& x : r.samples) {
+    ASSERT_NE(x.t, ts);
+    if (x.t < ts) {
+      ++before;
+      EXPECT_EQ(x.phase, 0) << "t " << x.t;
+      EXPECT_EQ(x.goal, perturbed) << "t " << x.t;
+      EXPECT_GT(distance(x.hand, cylinderCentre()), d) << "t " << x.t;  // first crossing
+    } else {
+      ++after;
+      EXPECT_EQ(x.phase, 1) << "t " << x.t;
+      EXPECT_EQ(x.goal, spec.schedule.goal) << "t " << x.t;
+    }
+  }
+  EXPECT_GT(before, 10);
+  EXPECT_GT(after, 10);
+}
+
+TEST(TrialRunner, TwoPerturbationsSwitchOnReachThenOnDistance) {
+  // Algorithm 3: Δ1 holds until ‖q − (θg + Δ1)‖ = reachTolerance, then Δ2
+  // until the palm is within d of the target.
+  TrialSpec spec = reachToCylinder();
+  const ArmAngles d1{-0.4, -0.4, 0.0}, d2{0.0, -0.2, 0.0};
+  spec.schedule.perturbations = {d1, d2};
+  spec.duration = 1.6;
+  spec.schedule.removalDistance = 0.11;  // not the defaults
+  spec.schedule.reachTolerance = 0.06;
+  const double d = spec.schedule.removalDistance, tol = spec.schedule.reachTolerance;
+  const TrialRecord r = runTrial(spec);
+  ASSERT_EQ(r.outcome.failure, "") << r.outcome.failureMessage;
+  ASSERT_EQ(r.outcome.switchTimes.size(), 2u);
+  const ArmAngles g1 = plus(spec.schedule.goal, d1), g2 = plus(spec.schedule.goal, d2);
+  EXPECT_NEAR(angleNorm(r.outcome.switchAngles[0], g1), tol, 1e-4);
+  EXPECT_GT(r.outcome.switchDistances[0], d + 0.05);  // far from the target at the first switch
+  EXPECT_NEAR(r.outcome.switchDistances[1], d, 1e-4);
+  EXPECT_LT(r.outcome.switchTimes[0], r.outcome.switchTimes[1]);
+  EXPECT_NEAR(sampledDistanceAt(r, r.outcome.switchTimes[1]), d, 5e-4);
+
+  for (const TrialSample& x : r.samples) {
+    const int expected = x.t < r.outcome.switchTimes[0] ? 0 : x.t < r.outcome.switchTimes[1] ? 1 : 2;
+    ASSERT_EQ(x.phase, expected) << "t " << x.t;
+    EXPECT_EQ(x.goal, expected == 0 ? g1 : expected == 1 ? g2 : spec.schedule.goal) << "t " << x.t;
+    if (expected == 0) {
+      EXPECT_GT(angleNorm(x.q, g1), tol) << "t " << x.t;
+    }
+    if (expected == 1) {
+      EXPECT_GT(distance(x.hand, cylinderCentre()), d) << "t " << x.t;
+    }
+  }
+}
+
+void expectSameSamples(const TrialSample& a, const TrialSample& b) {
+  EXPECT_EQ(a.t, b.t);
+  EXPECT_EQ(a.phase, b.phase);
+  EXPECT_EQ(a.q, b.q);
+  EXPECT_EQ(a.u, b.u);
+  EXPECT_EQ(a.goal, b.goal);
+  EXPECT_EQ(a.torques.pid, b.torques.pid);
+  EXPECT_EQ(a.torques.gravity, b.torques.gravity);
+  EXPECT_EQ(a.torques.coriolis, b.torques.coriolis);
+  EXPECT_EQ(a.hand, b.hand);
+  EXPECT_EQ(a.regionForce, b.regionForce);
+  EXPECT_EQ(a.objectDisplacement, b.objectDisplacement);
+}
+
+TEST(TrialRunner, SameSpecGivesIdenticalRecords) {
+  TrialSpec spec = reachToCylinder();
+  spec.schedule.perturbations = {{0.0, -0.3, 0.0}};
+  const TrialRecord a = runTrial(spec), b = runTrial(spec);
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  for (std::size_t i = 0; i < a.samples.size(); ++i) {
+    SCOPED_TRACE("sample " + std::to_string(i));
+    expectSameSamples(a.samples[i], b.samples[i]);
+    if (HasFailure()) break;
+  }
+  EXPECT_EQ(a.regionNames, b.regionNames);
+  const TrialOutcome &x = a.outcome, &y = b.outcome;
+  EXPECT_EQ(x.tactile.winner, y.tactile.winner);
+  EXPECT_EQ(x.tactile.score, y.tactile.score);
+  EXPECT_EQ(x.tactile.touchScore, y.tactile.touchScore);
+  EXPECT_EQ(x.tactile.bestTouchSample, y.tactile.bestTouchSample);
+  EXPECT_EQ(x.tactile.firstContactTime, y.tactile.firstContactTime);
+  EXPECT_EQ(x.tactile.richScores, y.tactile.richScores);
+  EXPECT_EQ(x.event.event, y.event.event);
+  EXPECT_EQ(x.event.score, y.event.score);
+  EXPECT_EQ(x.event.peak, y.event.peak);
+  EXPECT_EQ(x.event.timeOfEvent, y.event.timeOfEvent);
+  EXPECT_EQ(x.firstContactTime, y.firstContactTime);
+  EXPECT_EQ(x.switchTimes, y.switchTimes);
+  EXPECT_EQ(x.switchDistances, y.switchDistances);
+  EXPECT_EQ(x.switchAngles, y.switchAngles);
+  EXPECT_EQ(x.failure, y.failure);
+  EXPECT_EQ(x.failureMessage, y.failureMessage);
+  EXPECT_EQ(x.endTime, y.endTime);
+  EXPECT_EQ(x.steps, y.steps);
+  EXPECT_EQ(x.rhsEvaluations, y.rhsEvaluations);
+  // the trial had contact and a switch, so the comparison covers them
+  EXPECT_GE(x.firstContactTime, 0.0);
+  EXPECT_EQ(x.switchTimes.size(), 1u);
+}
+
+/// validateTrialSpec throws std::invalid_argument whose message starts with `field`.
+void expectRejected(const TrialSpec& spec, const std::string& field) {
+  try {
+    validateTrialSpec(spec);
+    ADD_FAILURE() << "accepted a spec with a bad " << field;
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(field + ":", 0), 0u) << e.what();
+  }
+}
+
+TEST(TrialRunner, ValidationNamesTheBadField) {
+  const TrialSpec good = reachToCylinder();
+  EXPECT_NO_THROW(validateTrialSpec(good));
+
+  TrialSpec s = good;
+  s.object = "banana";
+  expectRejected(s, "object");
+
+  // Out of reach: the TableWorkspace annulus sector (r in [0.22, 0.50] m,
+  // azimuth in [−0.75, 0.90] rad).
+  for (const TablePlacement at : {TablePlacement{0.60, 0.0}, TablePlacement{0.10, 0.0},
+                                  TablePlacement{0.30, -0.30}, TablePlacement{0.20, 0.35}}) {
+    s = good;
+    s.at = at;
+    expectRejected(s, "at");
+  }
+  s = good;
+  s.at = {0.45, 0.10};
+  EXPECT_NO_THROW(validateTrialSpec(s));
+
+  const auto& range = good.world.arm.range;
+  for (int j = 0; j < 3; ++j) {
+    s = good;
+    s.schedule.goal[j] = range[j].low - 1e-3;
+    expectRejected(s, "goal");
+    s.schedule.goal[j] = range[j].high + 1e-3;
+    expectRejected(s, "goal");
+    s.schedule.goal[j] = range[j].high;  // the range is closed
+    EXPECT_NO_THROW(validateTrialSpec(s)) << "joint " << j;
+  }
+
+  s = good;
+  s.schedule.perturbations = {{0, -0.1, 0}, {0, -0.1, 0}, {0, -0.1, 0}};
+  expectRejected(s, "perturb");
+  s.schedule.perturbations.pop_back();
+  EXPECT_NO_THROW(validateTrialSpec(s));
+
+  for (double duration : {0.0, -1.0}) {
+    s = good;
+    s.duration = duration;
+    expectRejected(s, "duration");
+  }
+  // runTrial validates too
+  s = good;
+  s.object = "banana";
+  EXPECT_THROW(runTrial(s), std::invalid_argument);
+}
+
+TEST(TrialRunner, GentleSideReachIsATouch) {
+  // Palm centre 6.4 cm short of the cylinder's axis along the arm and 8 cm to
+  // its right, at 8.5 cm: the relaxed fingers curl round onto the cylinder's
+  // right side and rest there (the posture of ScriptedContact's fingertip
+  // touch, reached here by the PID from rest).
+  TrialSpec spec;
+  spec.object = "cylinder";
+  spec.at = {kCylX, kCylY};
+  const double az = std::atan2(kCylY, kCylX);
+  const double along = -0.064, normal = -0.080;
+  const auto g = solvePalmCentre(
+      spec.world.arm, spec.world.hand,
+      {kCylX + along * std::cos(az) - normal * std::sin(az), kCylY + along * std::sin(az) + normal * std::cos(az), 0.085});
+  ASSERT_TRUE(g.has_value());
+  spec.schedule.goal = *g;
+  spec.duration = 1.5;
+  const TrialRecord r = runTrial(spec);
+  ASSERT_EQ(r.outcome.failure, "") << r.outcome.failureMessage;
+  EXPECT_GE(r.outcome.firstContactTime, 0.0);
+  EXPECT_EQ(r.outcome.tactile.winner, TactileClass::Touch);
+  EXPECT_GT(r.outcome.tactile.touchScore, 0.0);
+  for (double rich : r.outcome.tactile.richScores) EXPECT_EQ(rich, 0.0);
+  EXPECT_TRUE(r.outcome.switchTimes.empty());
+}
+
+}  // namespace
+}  // namespace causact

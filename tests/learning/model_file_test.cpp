@@ -1,0 +1,151 @@
+// causact-model files: exact round trip, resume with identical results, clear errors on
+// corrupt or truncated files.
+#include "learning/model_file.h"
+
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "fake_worlds.h"
+
+using namespace causact::learning;
+using causact::learning::testing::FakeWorld;
+using causact::learning::testing::seenLocations;
+
+namespace {
+
+/// All three stages after a few smoke trials on the fake world (stores non-empty).
+ModelFile trainedModel() {
+  LearnerConfig c = makeSmokeLearnerConfig();
+  c.reach.trials = 60;
+  FakeWorld world;
+  ModelFile m;
+  m.reach = makeReachTrainerState(c.reach, 1);
+  trainReach(c.reach, *m.reach, world, c.reach.trials);
+  m.simple = makeSimpleTrainerState(c.simple, 2);
+  trainSimple(c.simple, *m.simple, m.reach->network, world, seenLocations(), 80);
+  m.causative = makeCausativeTrainerState(c.causative, 3);
+  trainCausative(c.causative, *m.causative, m.reach->network, world, seenLocations(), 120);
+  return m;
+}
+
+std::string toText(const ModelFile& m) {
+  std::ostringstream os;
+  writeModelFile(os, m);
+  return os.str();
+}
+
+ModelFile fromText(const std::string& s) {
+  std::istringstream is(s);
+  return readModelFile(is);
+}
+
+std::string errorOf(const std::string& text) {
+  try {
+    fromText(text);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(ModelFile, SmokeConfigRunsEveryStage) {
+  const ModelFile m = trainedModel();
+  EXPECT_EQ(m.reach->trial, 60);
+  EXPECT_EQ(m.simple->trial, 80);
+  EXPECT_EQ(m.causative->trial, 120);
+  EXPECT_GT(m.reach->store.size(), 0u);
+}
+
+TEST(ModelFile, RoundTripIsExact) {
+  const ModelFile m = trainedModel();
+  ASSERT_GT(m.simple->store.size() + m.causative->store.size(), 0u);
+  const std::string text = toText(m);
+  EXPECT_EQ(text.rfind("causact-model 1\n", 0), 0u);
+  const ModelFile back = fromText(text);
+  EXPECT_TRUE(back == m);
+  EXPECT_EQ(toText(back), text);
+  ModelFile partial;
+  partial.reach = m.reach;
+  EXPECT_TRUE(fromText(toText(partial)) == partial);
+}
+
+TEST(ModelFile, ResumeGivesIdenticalResults) {
+  const ReachConfig c = makeSmokeLearnerConfig().reach;
+  FakeWorld w1, w2;
+  ReachTrainerState straight = makeReachTrainerState(c, 5);
+  const auto all = trainReach(c, straight, w1, 40);
+  ReachTrainerState part = makeReachTrainerState(c, 5);
+  auto head = trainReach(c, part, w2, 25);
+  ModelFile m;
+  m.reach = part;
+  ReachTrainerState resumed = *fromText(toText(m)).reach;
+  const auto tail = trainReach(c, resumed, w2, 15);
+  head.insert(head.end(), tail.begin(), tail.end());
+  EXPECT_EQ(head, all);
+  EXPECT_EQ(resumed, straight);
+}
+
+TEST(ModelFile, TruncatedFileThrowsWithAClearMessage) {
+  const std::string text = toText(trainedModel());
+  for (std::size_t cut : {std::size_t{0}, std::size_t{5}, std::size_t{16}, text.size() / 7,
+                          text.size() / 3, text.size() / 2, text.size() - 12, text.size() - 4}) {
+    const std::string e = errorOf(text.substr(0, cut));
+    EXPECT_NE(e.find("causact-model"), std::string::npos) << "cut " << cut << ": " << e;
+  }
+  const std::string mid = errorOf(text.substr(0, text.size() / 2));
+  EXPECT_NE(mid.find("truncated"), std::string::npos) << mid;
+  for (std::size_t cut = 17; cut < text.size(); cut += text.size() / 40)
+    EXPECT_THROW(fromText(text.substr(0, cut)), std::runtime_error) << cut;
+}
+
+TEST(ModelFile, CorruptFileThrowsNamingTheProblem) {
+  const std::string text = toText(trainedModel());
+  EXPECT_NE(errorOf("hello\n").find("not a causact model file"), std::string::npos);
+  EXPECT_NE(errorOf("causact-model 2\nend-model\n").find("unsupported format version"),
+            std::string::npos);
+  // a number replaced by garbage
+  std::string bad = text;
+  const std::size_t w2 = bad.find(" w2 ");
+  bad.replace(w2 + 4, 1, "x");
+  const std::string e = errorOf(bad);
+  EXPECT_NE(e.find("expected a number"), std::string::npos) << e;
+  EXPECT_NE(e.find("line"), std::string::npos) << e;
+  // an impossible size
+  std::string big = text;
+  big.replace(big.find("mlp 3 3 3"), 9, "mlp 3 3 -3");
+  EXPECT_NE(errorOf(big).find("output count"), std::string::npos) << errorOf(big);
+  // a keyword misspelt
+  std::string kw = text;
+  kw.replace(kw.find("replay-store"), 12, "replay-stoer");
+  EXPECT_NE(errorOf(kw).find("expected 'replay-store'"), std::string::npos) << errorOf(kw);
+  // non-finite value
+  std::string nan = text;
+  nan.replace(nan.find(" b1 ") + 4, 0, "nan ");
+  EXPECT_NE(errorOf(nan).find("non-finite value 'nan'"), std::string::npos) << errorOf(nan);
+  // trailing content and duplicate sections
+  EXPECT_NE(errorOf(text + "more\n").find("after 'end-model'"), std::string::npos);
+  std::string twice = text;
+  const std::size_t reach = twice.find("reach-trainer"), reachEnd = twice.find("end-reach-trainer");
+  twice.insert(reach, twice.substr(reach, reachEnd + 18 - reach));
+  EXPECT_NE(errorOf(twice).find("appears twice"), std::string::npos) << errorOf(twice);
+  // every single-byte corruption is either read or rejected with runtime_error, never a crash
+  for (std::size_t i = 17; i < text.size(); i += text.size() / 40) {
+    std::string c = text;
+    c[i] = c[i] == '7' ? 'Q' : '7';
+    try {
+      fromText(c);
+    } catch (const std::runtime_error&) {
+    }
+  }
+}
+
+TEST(ModelFile, SaveAndLoadFiles) {
+  const ModelFile m = trainedModel();
+  const std::string path = ::testing::TempDir() + "/causact_model_test.txt";
+  saveModelFile(path, m);
+  EXPECT_TRUE(loadModelFile(path) == m);
+  EXPECT_THROW(loadModelFile(path + ".missing"), std::runtime_error);
+}

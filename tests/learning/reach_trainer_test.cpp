@@ -1,0 +1,98 @@
+// Algorithm 1 on an analytic fake world: the touch rate improves; runs are reproducible.
+#include "learning/reach_trainer.h"
+
+#include <gtest/gtest.h>
+
+#include "fake_worlds.h"
+
+using namespace causact::learning;
+using causact::learning::testing::FakeWorld;
+
+namespace {
+
+ReachConfig testConfig() {
+  ReachConfig c;
+  c.trials = 600;
+  c.replay.noise.initial = 1.0;
+  c.replay.noise.annealSteps = 400;
+  c.replay.threshold = {0.0, 0.2, 400};
+  c.replay.learningRate = 0.5;
+  c.replay.epochsPerRetrain = 5;
+  return c;
+}
+
+std::vector<Location> gridLocations() {
+  std::vector<Location> v;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) v.push_back({"g", 0.27 + 0.05 * i, -0.27 + 0.108 * j});
+  return v;
+}
+
+}  // namespace
+
+TEST(ReachTrainer, FakeWorldTouchRateImproves) {
+  const ReachConfig c = testConfig();
+  FakeWorld world;
+  ReachTrainerState s = makeReachTrainerState(c, 1);
+  const double before = evaluateReach(s.network, c.object, world, gridLocations());
+  const auto curve = trainReach(c, s, world, c.trials);
+  ASSERT_EQ(curve.size(), 600u);
+  const double first = calcSuccessRate(curve, 0, 100), last = calcSuccessRate(curve, 500, 600);
+  const double after = evaluateReach(s.network, c.object, world, gridLocations());
+  EXPECT_GT(last, first + 0.4) << "first " << first << " last " << last;
+  EXPECT_GE(after, 0.9) << "before " << before;
+  EXPECT_EQ(curve.back().noise, 0.0);
+  EXPECT_DOUBLE_EQ(curve.back().threshold, 0.2);
+  EXPECT_LE(curve.back().storeSize, 200u);
+  for (const auto& r : curve) {
+    if (r.logged) {
+      EXPECT_GE(r.score, r.threshold);
+    }
+    if (!r.success) {
+      EXPECT_FALSE(r.logged);
+    }
+  }
+}
+
+TEST(ReachTrainer, SameSeedSameCurve) {
+  ReachConfig c = testConfig();
+  c.trials = 150;
+  FakeWorld w1, w2, w3;
+  ReachTrainerState a = makeReachTrainerState(c, 77), b = makeReachTrainerState(c, 77),
+                    d = makeReachTrainerState(c, 78);
+  const auto ca = trainReach(c, a, w1, c.trials);
+  const auto cb = trainReach(c, b, w2, c.trials);
+  const auto cd = trainReach(c, d, w3, c.trials);
+  EXPECT_EQ(ca, cb);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(ca, cd);
+}
+
+TEST(ReachTrainer, NoTouchLogsNothing) {
+  ReachConfig c = testConfig();
+  FakeWorld world;
+  world.touchTolerance = 0.0;
+  ReachTrainerState s = makeReachTrainerState(c, 3);
+  const ReachNetwork start = s.network;
+  const auto curve = trainReach(c, s, world, 20);
+  EXPECT_EQ(s.store.size(), 0u);
+  EXPECT_EQ(s.network, start);
+  EXPECT_EQ(curve[19].trial, 19);
+}
+
+TEST(ReachTrainer, LoggedItemClockAnnealsOnlyWhenItemsAreLogged) {
+  ReachConfig c = testConfig();
+  c.replay.noise.clock = AnnealClock::LoggedItem;  // Algorithm 1: noise reduced per logged item
+  FakeWorld never;
+  never.touchTolerance = 0.0;
+  ReachTrainerState s = makeReachTrainerState(c, 3);
+  const auto idle = trainReach(c, s, never, 30);
+  EXPECT_EQ(idle.back().noise, c.replay.noise.initial);
+  EXPECT_EQ(s.noiseStep, 0);
+  FakeWorld world;
+  const auto busy = trainReach(c, s, world, 200);
+  int logged = 0;
+  for (const auto& r : busy) logged += r.logged ? 1 : 0;
+  EXPECT_EQ(s.noiseStep, logged);
+  EXPECT_LT(busy.back().noise, c.replay.noise.initial);
+}

@@ -1,0 +1,59 @@
+// FIFO of logged items (paper Appendix: the most recent 200) and score-weighted replay.
+#include "learning/replay_store.h"
+
+#include <gtest/gtest.h>
+
+#include "learning/replay_training.h"
+
+using namespace causact::learning;
+
+namespace {
+ReplayItem item(double v, double score = 1.0) {
+  return {Eigen::VectorXd::Constant(1, v), Eigen::VectorXd::Constant(1, 0.5), score};
+}
+}  // namespace
+
+TEST(ReplayStore, DefaultCapacityIs200) { EXPECT_EQ(ReplayStore().capacity(), 200u); }
+
+TEST(ReplayStore, KeepsTheMostRecentInInsertionOrder) {
+  ReplayStore s(5);
+  for (int i = 0; i < 3; ++i) s.add(item(i));
+  ASSERT_EQ(s.size(), 3u);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(s.at(i).input[0], i);
+  for (int i = 3; i < 12; ++i) s.add(item(i));
+  ASSERT_EQ(s.size(), 5u);  // oldest dropped first
+  int expect = 7;
+  for (const ReplayItem& it : s) EXPECT_EQ(it.input[0], expect++);
+  EXPECT_THROW(ReplayStore(0), std::invalid_argument);
+}
+
+TEST(ReplayStore, EpochOrderIsAPermutation) {
+  std::mt19937_64 rng(1);
+  auto order = drawEpochOrder(50, rng);
+  std::sort(order.begin(), order.end());
+  for (std::size_t i = 0; i < 50; ++i) EXPECT_EQ(order[i], i);
+}
+
+TEST(ReplayStore, ScoreWeightsTheLearningRate) {
+  std::mt19937_64 init(9);
+  const Mlp start({1, 4, 1}, init);
+  // an item with score 0 changes nothing
+  ReplayStore zero;
+  zero.add(item(0.3, 0.0));
+  Mlp a = start;
+  std::mt19937_64 rng(1);
+  retrainOnStore(a, zero, 0.5, 3, rng);
+  EXPECT_EQ(a, start);
+  // doubling the score doubles the first step
+  ReplayStore one, two;
+  one.add(item(0.3, 0.4));
+  two.add(item(0.3, 0.8));
+  Mlp b = start, c = start;
+  std::mt19937_64 r1(1), r2(1);
+  retrainOnStore(b, one, 0.5, 1, r1);
+  retrainOnStore(c, two, 0.5, 1, r2);
+  const Eigen::VectorXd d1 = b.getParameters() - start.getParameters();
+  const Eigen::VectorXd d2 = c.getParameters() - start.getParameters();
+  EXPECT_GT(d1.norm(), 0);
+  EXPECT_LT((d2 - 2 * d1).norm(), 1e-12 * d1.norm());
+}

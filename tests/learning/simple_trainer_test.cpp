@@ -1,0 +1,78 @@
+// Algorithm 2 on an analytic fake world: the rate of the requested class improves.
+#include "learning/simple_trainer.h"
+
+#include <gtest/gtest.h>
+
+#include "fake_worlds.h"
+#include "learning/motor_programs.h"
+
+using namespace causact::learning;
+using causact::learning::testing::FakeWorld;
+using causact::learning::testing::seenLocations;
+
+namespace {
+
+SimpleConfig testConfig() {
+  SimpleConfig c;
+  c.trials = 800;
+  c.replay.noise.initial = 1.0;
+  c.replay.noise.annealSteps = 500;
+  c.replay.threshold = {0.0, 0.2, 500};
+  c.replay.learningRate = 0.3;
+  c.replay.epochsPerRetrain = 2;
+  return c;
+}
+
+ReachNetwork someReach() {
+  std::mt19937_64 rng(5);
+  return makeReachNetwork(ReachConfig{}, rng);
+}
+
+}  // namespace
+
+TEST(SimpleTrainer, FakeWorldSuccessImproves) {
+  const SimpleConfig c = testConfig();
+  FakeWorld world;
+  const ReachNetwork reach = someReach();
+  SimpleTrainerState s = makeSimpleTrainerState(c, 2);
+  const auto curve = trainSimple(c, s, reach, world, seenLocations(), c.trials);
+  const double first = calcSuccessRate(curve, 0, 150), last = calcSuccessRate(curve, 650, 800);
+  const double eval = evaluateSimple(reach, s.network, c.object, world, seenLocations());
+  EXPECT_GT(last, first + 0.4) << "first " << first << " last " << last;
+  EXPECT_GE(eval, 0.9);
+  for (const auto& r : curve) {
+    EXPECT_EQ(r.enabled, "simple");  // grasp/slap/punch enable the simple-action network
+    EXPECT_EQ(r.perturbation.size(), 3u);
+  }
+}
+
+TEST(SimpleTrainer, LogsTheClassThatOccurred) {
+  SimpleConfig c = testConfig();
+  FakeWorld world;
+  const ReachNetwork reach = someReach();
+  SimpleTrainerState s = makeSimpleTrainerState(c, 9);
+  std::size_t checked = 0;
+  for (int i = 0; i < 300; ++i) {
+    const TrialRecord r = runSimpleTrial(c, s, reach, world, seenLocations());
+    if (!r.logged) continue;
+    const ReplayItem& it = s.store.at(s.store.size() - 1);
+    // program one-hot of the logged item is the class that occurred, not the request
+    int cls = 0;
+    for (int k = 1; k < 3; ++k)
+      if (it.input[3 + k] > it.input[3 + cls]) cls = k;
+    EXPECT_EQ(r.outcome, getName(static_cast<SimpleProgram>(cls)));
+    for (int j = 0; j < 3; ++j) EXPECT_EQ(it.target[j], r.perturbation[j]);
+    ++checked;
+  }
+  EXPECT_GT(checked, 5u);
+}
+
+TEST(SimpleTrainer, SameSeedSameCurve) {
+  SimpleConfig c = testConfig();
+  FakeWorld w1, w2;
+  const ReachNetwork reach = someReach();
+  SimpleTrainerState a = makeSimpleTrainerState(c, 4), b = makeSimpleTrainerState(c, 4);
+  EXPECT_EQ(trainSimple(c, a, reach, w1, seenLocations(), 200),
+            trainSimple(c, b, reach, w2, seenLocations(), 200));
+  EXPECT_EQ(a, b);
+}

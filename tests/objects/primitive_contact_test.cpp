@@ -1,0 +1,118 @@
+// Analytic Hertz contact with rounded bricks and capped cylinders.
+#include "objects/primitive_contact.h"
+
+#include <gtest/gtest.h>
+
+namespace causact {
+namespace {
+
+using namespace SimTK;
+
+constexpr double kR = 0.0055;  // probe sphere radius [m]
+constexpr double kRho = kPrimitiveEdgeRadius;
+
+TEST(PrimitiveContact, BrickFaceIsAFlatPlane) {
+  const Vec3 h(0.01, 0.02, 0.03);
+  const double depth = 0.0004;
+  const auto g = calcSphereBrickContact(h, Vec3(h[0] + kR - depth, 0.3 * h[1], -0.2 * h[2]), kR);
+  EXPECT_NEAR(g.depth, depth, 1e-15);
+  EXPECT_NEAR((Vec3(g.normal) - Vec3(1, 0, 0)).norm(), 0.0, 1e-15);
+  EXPECT_FALSE(std::isfinite(g.surfaceRadius));
+  EXPECT_EQ(calcEffectiveRadius(g, kR), kR);
+  EXPECT_NEAR(g.point[0], h[0], 1e-15);
+}
+
+TEST(PrimitiveContact, BrickCornerIsRoundedWithTheEdgeRadius) {
+  const Vec3 h(0.01, 0.02, 0.03);
+  const Vec3 coreCorner = h - Vec3(kRho);
+  const UnitVec3 diag(1, 1, 1);
+  const double gap = 0.001;  // separation between surfaces
+  const Vec3 c = coreCorner + (kRho + kR + gap) * Vec3(diag);
+  const auto g = calcSphereBrickContact(h, c, kR);
+  EXPECT_NEAR(g.depth, -gap, 1e-14);
+  EXPECT_NEAR((Vec3(g.normal) - Vec3(diag)).norm(), 0.0, 1e-14);
+  EXPECT_EQ(g.surfaceRadius, kRho);
+  EXPECT_NEAR(calcEffectiveRadius(g, kR), kR * kRho / (kR + kRho), 1e-15);
+}
+
+TEST(PrimitiveContact, CentreInsideTheBoxPushesOutThroughTheNearestFace) {
+  const Vec3 h(0.01, 0.02, 0.03);
+  const auto g = calcSphereBrickContact(h, Vec3(0, 0.019, 0), kR);
+  EXPECT_NEAR((Vec3(g.normal) - Vec3(0, 1, 0)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR(g.depth, kR + 0.001, 1e-15);
+}
+
+TEST(PrimitiveContact, CylinderSideCapAndRim) {
+  const double R = 0.03, depth = 0.0003;
+  // side, below the cap: normal radial, singly curved with the cylinder radius
+  const double a = 0.7;
+  const Vec3 side(std::cos(a) * (R + kR - depth), std::sin(a) * (R + kR - depth), -0.05);
+  auto g = calcSphereCylinderContact(R, side, kR);
+  EXPECT_NEAR(g.depth, depth, 1e-15);
+  EXPECT_NEAR((Vec3(g.normal) - Vec3(std::cos(a), std::sin(a), 0)).norm(), 0.0, 1e-14);
+  EXPECT_EQ(g.surfaceRadius, R);
+  EXPECT_TRUE(g.singlyCurved);
+  const double Rp = 1 / (1 / kR + 1 / R);
+  EXPECT_NEAR(calcEffectiveRadius(g, kR), std::sqrt(Rp * kR), 1e-15);
+  // cap: flat, normal up
+  g = calcSphereCylinderContact(R, Vec3(0.01, -0.005, kR - depth), kR);
+  EXPECT_NEAR(g.depth, depth, 1e-15);
+  EXPECT_NEAR((Vec3(g.normal) - Vec3(0, 0, 1)).norm(), 0.0, 1e-15);
+  EXPECT_FALSE(std::isfinite(g.surfaceRadius));
+  // rim: 45° above the edge
+  const UnitVec3 out(1, 0, 1);
+  const Vec3 rimCore(R - kRho, 0, -kRho);
+  g = calcSphereCylinderContact(R, rimCore + (kRho + kR - depth) * Vec3(out), kR);
+  EXPECT_NEAR(g.depth, depth, 1e-14);
+  EXPECT_NEAR((Vec3(g.normal) - Vec3(out)).norm(), 0.0, 1e-14);
+  EXPECT_EQ(g.surfaceRadius, kRho);
+}
+
+TEST(PrimitiveContact, DepthIsContinuousAcrossFaceEdgeAndCornerRegions) {
+  const Vec3 h(0.01, 0.02, 0.03);
+  // sweep a sphere centre along a path crossing face → edge → face regions
+  double last = calcSphereBrickContact(h, Vec3(h[0] + kR, -0.03, 0.0), kR).depth;
+  for (int i = 1; i <= 600; ++i) {
+    const Vec3 c(h[0] + kR - 0.0002, -0.03 + 0.0001 * i, 0.028 + 0.00001 * i);
+    const double d = calcSphereBrickContact(h, c, kR).depth;
+    if (i > 1) EXPECT_LT(std::abs(d - last), 2e-4) << i;
+    last = d;
+  }
+}
+
+/// The Hertz force on a brick face equals Simbody's own half-space–sphere
+/// force at the same penetration (an independent implementation).
+TEST(PrimitiveContact, BrickFaceForceEqualsHalfSpaceSphereForce) {
+  auto forceAt = [](bool brick, double depth) {
+    MultibodySystem system;
+    SimbodyMatterSubsystem matter(system);
+    GeneralForceSubsystem forces(system);
+    ContactTrackerSubsystem tracker(system);
+    CompliantContactSubsystem contact(system, tracker);
+    addPrimitiveContactTrackers(tracker);
+    const ContactMaterial mat(2e6, 0.5, 0.0, 0.0);
+    if (brick)  // top face at z = 0
+      matter.Ground().updBody().addContactSurface(
+          Transform(Vec3(0, 0, -0.05)), ContactSurface(ContactGeometry::Brick(Vec3(0.05)), mat));
+    else  // half-space occupying x > 0, rotated so it occupies z < 0
+      matter.Ground().updBody().addContactSurface(
+          Transform(Rotation(Pi / 2, YAxis), Vec3(0)),
+          ContactSurface(ContactGeometry::HalfSpace(), mat));
+    Body::Rigid ball(MassProperties(0.01, Vec3(0), UnitInertia::sphere(kR)));
+    ball.addContactSurface(Transform(), ContactSurface(ContactGeometry::Sphere(kR), mat));
+    MobilizedBody::Translation probe(matter.Ground(), Transform(), ball, Transform());
+    State s = system.realizeTopology();
+    probe.setQToFitTranslation(s, Vec3(0.001, 0.002, kR - depth));
+    system.realize(s, Stage::Dynamics);
+    EXPECT_EQ(contact.getNumContactForces(s), 1);
+    return contact.getContactForce(s, 0).getForceOnSurface2()[1].norm();
+  };
+  for (double depth : {1e-5, 1e-4, 5e-4}) {
+    const double ref = forceAt(false, depth);
+    ASSERT_GT(ref, 0.0);
+    EXPECT_NEAR(forceAt(true, depth), ref, 1e-9 * ref) << depth;
+  }
+}
+
+}  // namespace
+}  // namespace causact
