@@ -3,13 +3,16 @@
 add_library(causact_studies
   bench_command.cpp
   cli_errors.cpp
+  locations.cpp
   model_description.cpp
   scene_command.cpp
+  simulated_stage_world.cpp
+  train_command.cpp
   trial_files.cpp
 )
 target_include_directories(causact_studies PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(causact_studies
-  PUBLIC causact_control causact_objects causact_retina nlohmann_json::nlohmann_json
+  PUBLIC causact_control causact_objects causact_retina causact_learning nlohmann_json::nlohmann_json
   PRIVATE causact_warnings)
 
 add_executable(causact main.cpp)

@@ -12,6 +12,7 @@
 #include "studies/cli_errors.h"
 #include "studies/model_description.h"
 #include "studies/scene_command.h"
+#include "studies/train_command.h"
 #include "studies/trial_files.h"
 
 namespace {
@@ -73,6 +74,17 @@ int run(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(1e-10, 1e-1));
 
+  TrainRequest train;
+  CLI::App* trainCmd =
+      app.add_subcommand("train", "Train a developmental stage: reach (Algorithm 1) or simple (Algorithm 2)");
+  trainCmd->add_option("stage", train.stage, "reach or simple")->required();
+  trainCmd->add_option("--out", train.out, "Directory to create for the model and learning curve")
+      ->required();
+  trainCmd->add_option("--models", train.models, "Directory with the reach model (for simple)");
+  trainCmd->add_option("--config", train.config, "default or smoke")->capture_default_str();
+  trainCmd->add_option("--locations", train.locations, "Locations CSV name,x,y,set (default: built-in)");
+  trainCmd->add_option("--seed", train.seed, "Random seed")->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -109,6 +121,10 @@ int run(int argc, char** argv) {
       }
       runScene(scene);
       std::cout << "wrote " << scene.out << "\n";
+      return kExitOk;
+    }
+    if (*trainCmd) {
+      runTrain(train);
       return kExitOk;
     }
     if (*benchCmd) {

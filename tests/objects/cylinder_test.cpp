@@ -100,7 +100,9 @@ TEST(CylinderTest, SidePushIsBalancedByContactInBothModels) {
     const SimTK::Vec3 radial(-std::sqrt(r * r - y * y), y, 0);
     const SimTK::Vec3 normalDir = radial / radial.norm();
     EXPECT_GT(SimTK::dot(res.force_G, normalDir), 0.97 * res.force_G.norm()) << offset;
-    if (model == ObjectContactModel::ElasticFoundation) EXPECT_GE(res.springs, 3) << offset;
+    if (model == ObjectContactModel::ElasticFoundation) {
+      EXPECT_GE(res.springs, 3) << offset;
+    }
   }
 }
 
@@ -113,7 +115,9 @@ TEST(CylinderTest, TopPushIsBalancedByContactInBothModels) {
     ASSERT_GE(res.contacts, 1);
     const double load = push + kProbeMass * ObjectTestWorld::kGravity;
     EXPECT_NEAR(res.force_G[2], load, 0.03 * load);
-    if (model == ObjectContactModel::ElasticFoundation) EXPECT_GE(res.springs, 3);
+    if (model == ObjectContactModel::ElasticFoundation) {
+      EXPECT_GE(res.springs, 3);
+    }
   }
 }
 

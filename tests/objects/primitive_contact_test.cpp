@@ -75,7 +75,9 @@ TEST(PrimitiveContact, DepthIsContinuousAcrossFaceEdgeAndCornerRegions) {
   for (int i = 1; i <= 600; ++i) {
     const Vec3 c(h[0] + kR - 0.0002, -0.03 + 0.0001 * i, 0.028 + 0.00001 * i);
     const double d = calcSphereBrickContact(h, c, kR).depth;
-    if (i > 1) EXPECT_LT(std::abs(d - last), 2e-4) << i;
+    if (i > 1) {
+      EXPECT_LT(std::abs(d - last), 2e-4) << i;
+    }
     last = d;
   }
 }

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "biomech/retina/png_writer.h"
+#include "learning/model_file.h"
 
 namespace {
 
@@ -52,10 +53,18 @@ TEST(Cli, DescribeJsonHasTheContractKeys) {
   EXPECT_TRUE(m["hand"]["taxels"].contains("palm"));
   ASSERT_EQ(m["objects"].size(), 4u);
   for (const auto& o : m["objects"]) {
-    if (o["name"] == "cylinder") EXPECT_TRUE(o["event"].is_null());
-    if (o["name"] == "lever") EXPECT_EQ(o["event"], "bend");
-    if (o["name"] == "door") EXPECT_EQ(o["event"], "open");
-    if (o["name"] == "plates") EXPECT_EQ(o["event"], "squash");
+    if (o["name"] == "cylinder") {
+      EXPECT_TRUE(o["event"].is_null());
+    }
+    if (o["name"] == "lever") {
+      EXPECT_EQ(o["event"], "bend");
+    }
+    if (o["name"] == "door") {
+      EXPECT_EQ(o["event"], "open");
+    }
+    if (o["name"] == "plates") {
+      EXPECT_EQ(o["event"], "squash");
+    }
   }
   EXPECT_EQ(m["eye"]["position"].size(), 3u);
   EXPECT_GT(m["eye"]["fov_y_deg"].get<double>(), 0.0);
@@ -88,6 +97,56 @@ TEST(Cli, BadInputExitsTwoAndWritesNothing) {
         "frobnicate"}) {
     EXPECT_EQ(causact(args).code, 2) << args;
   }
+  EXPECT_TRUE(fs::is_empty(dir));
+}
+
+std::size_t countLines(const fs::path& p) {
+  std::ifstream f(p);
+  std::size_t n = 0;
+  std::string line;
+  while (std::getline(f, line)) ++n;
+  return n;
+}
+
+TEST(Cli, SmokeTrainingOfReachThenSimpleWritesSelfContainedModels) {
+  const fs::path dir = freshDir("train");
+  const fs::path reach = dir / "reach", simple = dir / "simple";
+  ASSERT_EQ(causact("train reach --config smoke --seed 5 --out " + reach.string()).code, 0);
+  const auto r = causact::learning::loadModelFile((reach / "model.causact").string());
+  EXPECT_TRUE(r.reach.has_value());
+  EXPECT_FALSE(r.simple.has_value());
+  EXPECT_EQ(countLines(reach / "learning_reach.csv"), 1u + 12u);  // header + smoke trials
+  std::ifstream runFile(reach / "run.json");
+  const auto run = nlohmann::json::parse(runFile);
+  EXPECT_EQ(run["seed"], 5);
+  EXPECT_EQ(run["stage"], "reach");
+  EXPECT_TRUE(run.contains("version"));
+
+  ASSERT_EQ(causact("train simple --config smoke --seed 5 --models " + reach.string() + " --out " +
+                    simple.string())
+                .code,
+            0);
+  const auto s = causact::learning::loadModelFile((simple / "model.causact").string());
+  ASSERT_TRUE(s.reach.has_value());  // self-contained: the reach network travels along
+  EXPECT_TRUE(*s.reach == *r.reach);
+  EXPECT_TRUE(s.simple.has_value());
+  EXPECT_EQ(countLines(simple / "learning_simple.csv"), 1u + 12u);
+
+  // the same seed and config reproduce the model exactly
+  const fs::path again = dir / "again";
+  ASSERT_EQ(causact("train reach --config smoke --seed 5 --out " + again.string()).code, 0);
+  EXPECT_TRUE(causact::learning::loadModelFile((again / "model.causact").string()) == r);
+}
+
+TEST(Cli, TrainRejectsBadInputWithoutWriting) {
+  const fs::path dir = freshDir("train_bad");
+  const std::string out = (dir / "m").string();
+  for (const std::string& args : std::vector<std::string>{
+           "train fly --out " + out, "train reach --config huge --out " + out,
+           "train simple --config smoke --out " + out,
+           "train simple --config smoke --models " + (dir / "nowhere").string() + " --out " + out,
+           "train reach --config smoke --locations " + (dir / "none.csv").string() + " --out " + out})
+    EXPECT_EQ(causact(args).code, 2) << args;
   EXPECT_TRUE(fs::is_empty(dir));
 }
 

@@ -1,0 +1,77 @@
+#include "studies/locations.h"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "studies/cli_errors.h"
+
+namespace causact {
+
+std::vector<NamedLocation> defaultLocations() {
+  std::vector<NamedLocation> out;
+  auto add = [&](const std::string& name, double r, double azimuth, const std::string& set) {
+    out.push_back({{name, r * std::cos(azimuth), r * std::sin(azimuth)}, set});
+  };
+  int k = 0;
+  // seen: two arcs × three directions
+  for (double r : {0.34, 0.44})
+    for (double a : {-0.45, 0.0, 0.45}) add("seen" + std::to_string(++k), r, a, "seen");
+  k = 0;
+  // unseen: between the seen directions and on a middle arc
+  for (double r : {0.31, 0.39, 0.47})
+    for (double a : {-0.22, 0.22}) add("unseen" + std::to_string(++k), r, a, "unseen");
+  return out;
+}
+
+std::vector<NamedLocation> readLocationsCsv(const std::string& path,
+                                            const TableWorkspace& workspace) {
+  std::ifstream in(path);
+  if (!in) throw BadInput("--locations: cannot read '" + path + "'");
+  std::string line;
+  if (!std::getline(in, line)) throw BadInput("--locations: '" + path + "' is empty");
+  std::vector<NamedLocation> out;
+  std::set<std::string> names;
+  int lineNo = 1;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    if (line.empty()) continue;
+    const std::string where = path + ":" + std::to_string(lineNo) + ": ";
+    std::stringstream ss(line);
+    std::string name, xs, ys, set;
+    if (!std::getline(ss, name, ',') || !std::getline(ss, xs, ',') || !std::getline(ss, ys, ',') ||
+        !std::getline(ss, set))
+      throw BadInput("--locations: " + where + "expected name,x,y,set");
+    if (!set.empty() && set.back() == '\r') set.pop_back();
+    const auto xy = parseNumberList(xs + "," + ys, 2, "--locations: " + where + "x,y");
+    if (name.empty() || set.empty())
+      throw BadInput("--locations: " + where + "name and set must not be empty");
+    if (!names.insert(name).second)
+      throw BadInput("--locations: " + where + "duplicate name '" + name + "'");
+    if (!workspace.contains(xy[0], xy[1]))
+      throw BadInput("--locations: " + where + "'" + name + "' is out of reach; the region is " +
+                     workspace.describe());
+    out.push_back({{name, xy[0], xy[1]}, set});
+  }
+  if (out.empty()) throw BadInput("--locations: '" + path + "' has no locations");
+  return out;
+}
+
+std::vector<learning::Location> locationsInSet(const std::vector<NamedLocation>& all,
+                                               const std::string& set) {
+  std::vector<learning::Location> out;
+  for (const NamedLocation& l : all)
+    if (l.set == set) out.push_back(l.at);
+  return out;
+}
+
+std::string locationsCsv(const std::vector<NamedLocation>& all) {
+  std::ostringstream s;
+  s.precision(9);
+  s << "name,x,y,set\n";
+  for (const NamedLocation& l : all) s << l.at.name << ',' << l.at.x << ',' << l.at.y << ',' << l.set << '\n';
+  return s.str();
+}
+
+}  // namespace causact

@@ -1,0 +1,36 @@
+// Target locations for training and evaluation: the paper's seen and unseen
+// positions (Fig. 9A/B), as a CSV file `name,x,y,set`.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "biomech/workspace.h"
+#include "learning/stage_world.h"
+
+namespace causact {
+
+/// A location and the set it belongs to ("seen", "unseen", or any other name).
+struct NamedLocation {
+  learning::Location at;
+  std::string set;
+};
+
+/// The built-in locations: six seen ones on two arcs of the workspace and six
+/// unseen ones between and beside them, inside the same region.
+std::vector<NamedLocation> defaultLocations();
+
+/// Reads `name,x,y,set` rows (a header line first). Every location must lie in
+/// `workspace` and names must be unique.
+/// @throws BadInput naming the file, line and field.
+std::vector<NamedLocation> readLocationsCsv(const std::string& path,
+                                            const TableWorkspace& workspace = {});
+
+/// The locations of one set, in file order.
+std::vector<learning::Location> locationsInSet(const std::vector<NamedLocation>& all,
+                                               const std::string& set);
+
+/// Writes the rows as a CSV file with a header.
+std::string locationsCsv(const std::vector<NamedLocation>& all);
+
+}  // namespace causact

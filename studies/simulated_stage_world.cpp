@@ -1,0 +1,101 @@
+#include "studies/simulated_stage_world.h"
+
+#include <algorithm>
+
+#include "objects/object_catalog.h"
+
+namespace causact {
+
+using learning::CausativeAction;
+using learning::SimpleProgram;
+
+SimulatedStageWorld::SimulatedStageWorld(TrialSpec trial, Camera eye, TableWorkspace workspace)
+    : trial_(std::move(trial)), retina_(eye), workspace_(workspace) {}
+
+learning::Location SimulatedStageWorld::randomReachableLocation(std::mt19937_64& rng) {
+  // uniform over the workspace's area: rejection from its bounding box
+  std::uniform_real_distribution<double> ux(0.0, workspace_.maxRadius);
+  std::uniform_real_distribution<double> uy(-workspace_.maxRadius, workspace_.maxRadius);
+  while (true) {
+    const double x = ux(rng), y = uy(rng);
+    if (workspace_.contains(x, y)) return {"random", x, y};
+  }
+}
+
+learning::Percept SimulatedStageWorld::perceive(const learning::Location& at,
+                                                const std::string& object) {
+  World world(trial_.world, makeObject(object), {at.x, at.y});
+  const SimTK::State state = world.restState();
+  const RetinalPercept p = retina_.see(world.system(), state, world.object()->bodies(),
+                                       world.object()->referencePoint(state));
+  return {p.centroidX, p.centroidY, p.depth};
+}
+
+ArmAngles SimulatedStageWorld::clampGoal(const std::array<double, 3>& goal) const {
+  ArmAngles g;
+  for (int j = 0; j < 3; ++j)
+    g[j] = std::clamp(goal[j], trial_.world.arm.range[j].low, trial_.world.arm.range[j].high);
+  return g;
+}
+
+TrialRecord SimulatedStageWorld::run(const std::string& object, const learning::Location& at,
+                                     const std::array<double, 3>& goal,
+                                     std::vector<ArmAngles> perturbations) {
+  TrialSpec spec = trial_;
+  spec.object = object;
+  spec.at = {at.x, at.y};
+  spec.schedule.goal = clampGoal(goal);
+  spec.schedule.perturbations = std::move(perturbations);
+  TrialRecord record = runTrial(spec);
+  ++trials_;
+  if (!record.outcome.failure.empty()) ++failures_;
+  return record;
+}
+
+learning::ReachResult SimulatedStageWorld::reach(const learning::Location& at,
+                                                 const std::array<double, 3>& goal) {
+  const TrialRecord r = run("cylinder", at, goal, {});
+  learning::ReachResult out;
+  out.failed = !r.outcome.failure.empty();
+  out.touched = r.outcome.firstContactTime >= 0;
+  out.touchScore = r.outcome.tactile.touchScore;
+  const int best = r.outcome.tactile.bestTouchSample;
+  if (best >= 0 && best < static_cast<int>(r.samples.size())) out.bestTouchAngles = r.samples[best].q;
+  return out;
+}
+
+learning::SimpleResult SimulatedStageWorld::simpleAction(const learning::Location& at,
+                                                         const std::array<double, 3>& goal,
+                                                         const std::array<double, 3>& delta) {
+  const TrialRecord r = run("cylinder", at, goal, {delta});
+  learning::SimpleResult out;
+  out.failed = !r.outcome.failure.empty();
+  out.touched = r.outcome.firstContactTime >= 0;
+  switch (r.outcome.tactile.winner) {
+    case TactileClass::Grasp: out.richClass = SimpleProgram::Grasp; break;
+    case TactileClass::Slap: out.richClass = SimpleProgram::Slap; break;
+    case TactileClass::Punch: out.richClass = SimpleProgram::Punch; break;
+    default: break;
+  }
+  if (out.richClass) out.score = r.outcome.tactile.score;
+  return out;
+}
+
+learning::CausativeResult SimulatedStageWorld::causativeAction(
+    const learning::Location& at, const std::string& object, const std::array<double, 3>& goal,
+    const std::array<double, 3>& delta1, const std::array<double, 3>& delta2) {
+  const TrialRecord r = run(object, at, goal, {delta1, delta2});
+  learning::CausativeResult out;
+  out.failed = !r.outcome.failure.empty();
+  if (r.outcome.event.event) {
+    switch (*r.outcome.event.event) {
+      case ObjectEvent::Bend: out.event = CausativeAction::Bend; break;
+      case ObjectEvent::Open: out.event = CausativeAction::Open; break;
+      case ObjectEvent::Squash: out.event = CausativeAction::Squash; break;
+    }
+    out.score = r.outcome.event.score;
+  }
+  return out;
+}
+
+}  // namespace causact

@@ -1,0 +1,49 @@
+// The simulator seen through the learner's interface (learning::StageWorld).
+#pragma once
+
+#include "biomech/retina/retina.h"
+#include "biomech/workspace.h"
+#include "control/trial.h"
+#include "learning/stage_world.h"
+
+namespace causact {
+
+/// Runs the trainers' trials in the full world: the retina for percepts,
+/// runTrial() for reaches, with every physical setting taken from `trial`.
+class SimulatedStageWorld : public learning::StageWorld {
+ public:
+  /// `trial` supplies duration, integrator, PID, world, tactile and event
+  /// settings and the perturbation schedule's d and reach tolerance.
+  SimulatedStageWorld(TrialSpec trial, Camera eye = {}, TableWorkspace workspace = {});
+
+  learning::Location randomReachableLocation(std::mt19937_64& rng) override;
+  learning::Percept perceive(const learning::Location& at, const std::string& object) override;
+  learning::ReachResult reach(const learning::Location& at,
+                              const std::array<double, 3>& goal) override;
+  learning::SimpleResult simpleAction(const learning::Location& at,
+                                      const std::array<double, 3>& goal,
+                                      const std::array<double, 3>& perturbation) override;
+  learning::CausativeResult causativeAction(const learning::Location& at,
+                                            const std::string& object,
+                                            const std::array<double, 3>& goal,
+                                            const std::array<double, 3>& delta1,
+                                            const std::array<double, 3>& delta2) override;
+
+  /// Trials run so far and how many of them failed (integrator).
+  int trialCount() const { return trials_; }
+  int failureCount() const { return failures_; }
+
+ private:
+  /// The goal clamped into the joint ranges (network outputs may stray).
+  ArmAngles clampGoal(const std::array<double, 3>& goal) const;
+  TrialRecord run(const std::string& object, const learning::Location& at,
+                  const std::array<double, 3>& goal, std::vector<ArmAngles> perturbations);
+
+  TrialSpec trial_;
+  Retina retina_;
+  TableWorkspace workspace_;
+  int trials_ = 0;
+  int failures_ = 0;
+};
+
+}  // namespace causact

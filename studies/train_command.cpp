@@ -1,0 +1,114 @@
+#include "studies/train_command.h"
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "causact/version.h"
+#include "learning/learner_config.h"
+#include "learning/model_file.h"
+#include "learning/reach_trainer.h"
+#include "learning/simple_trainer.h"
+#include "learning/trial_record.h"
+#include "studies/cli_errors.h"
+#include "studies/locations.h"
+#include "studies/simulated_stage_world.h"
+
+namespace causact {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+learning::LearnerConfig learnerConfig(const std::string& name) {
+  if (name == "default") return learning::makeDefaultLearnerConfig();
+  if (name == "smoke") return learning::makeSmokeLearnerConfig();
+  throw BadInput("--config: unknown configuration '" + name + "' (expected default or smoke)");
+}
+
+void writeText(const fs::path& path, const std::string& text) {
+  const fs::path tmp = path.string() + ".partial";
+  {
+    std::ofstream f(tmp, std::ios::binary);
+    f << text;
+    if (!f) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  fs::rename(tmp, path);
+}
+
+}  // namespace
+
+void runTrain(const TrainRequest& r) {
+  if (r.stage != "reach" && r.stage != "simple")
+    throw BadInput("train: unknown stage '" + r.stage + "' (expected reach or simple)");
+  const learning::LearnerConfig config = learnerConfig(r.config);
+  const std::vector<NamedLocation> locations =
+      r.locations.empty() ? defaultLocations() : readLocationsCsv(r.locations);
+  const std::vector<learning::Location> seen = locationsInSet(locations, "seen");
+  if (r.stage == "simple" && seen.empty())
+    throw BadInput("--locations: no location in set 'seen' to train on");
+  learning::ModelFile model;
+  if (r.stage == "simple") {
+    if (r.models.empty()) throw BadInput("--models: train simple needs the reach model directory");
+    const fs::path in = fs::path(r.models) / "model.causact";
+    if (!fs::exists(in)) throw BadInput("--models: '" + in.string() + "' does not exist");
+    try {
+      model = learning::loadModelFile(in.string());
+    } catch (const std::exception& e) {
+      throw BadInput("--models: " + in.string() + ": " + e.what());
+    }
+    if (!model.reach) throw BadInput("--models: '" + in.string() + "' holds no reach network");
+  }
+  if (r.out.empty()) throw BadInput("--out: a directory is required");
+  if (fs::exists(r.out) && !(fs::is_directory(r.out) && fs::is_empty(r.out)))
+    throw BadInput("--out: '" + r.out + "' exists and is not an empty directory");
+
+  SimulatedStageWorld world{TrialSpec{}};
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<learning::TrialRecord> curve;
+  int trials = 0;
+  if (r.stage == "reach") {
+    learning::ReachTrainerState state = learning::makeReachTrainerState(config.reach, r.seed);
+    trials = config.reach.trials;
+    curve = learning::trainReach(config.reach, state, world, trials);
+    model.reach = state;
+  } else {
+    learning::SimpleTrainerState state = learning::makeSimpleTrainerState(config.simple, r.seed);
+    trials = config.simple.trials;
+    curve = learning::trainSimple(config.simple, state, model.reach->network, world, seen, trials);
+    model.simple = state;
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  fs::create_directories(r.out);
+  std::ostringstream modelText, curveText;
+  learning::writeModelFile(modelText, model);
+  learning::writeLearningCurveCsv(curveText, curve);
+  writeText(fs::path(r.out) / "model.causact", modelText.str());
+  writeText(fs::path(r.out) / ("learning_" + r.stage + ".csv"), curveText.str());
+  writeText(fs::path(r.out) / "locations.csv", locationsCsv(locations));
+  const json run = {{"version", kVersion},
+                    {"command", "train"},
+                    {"stage", r.stage},
+                    {"seed", r.seed},
+                    {"config", r.config},
+                    {"trials", trials},
+                    {"simulated_trials", world.trialCount()},
+                    {"failed_trials", world.failureCount()},
+                    {"success_rate_last_quarter",
+                     learning::calcSuccessRate(curve, curve.size() * 3 / 4, curve.size())},
+                    {"wall_s", wall},
+                    {"trials_per_s", world.trialCount() / wall},
+                    {"models_from", r.models.empty() ? json(nullptr) : json(r.models)}};
+  writeText(fs::path(r.out) / "run.json", run.dump(2) + "\n");
+  std::cout << "trained " << r.stage << ": " << trials << " trials in " << wall << " s, success "
+            << run["success_rate_last_quarter"].get<double>() << " over the last quarter\n"
+            << "wrote " << r.out << "\n";
+}
+
+}  // namespace causact
