@@ -3,10 +3,12 @@
 add_library(causact_studies
   bench_command.cpp
   cli_errors.cpp
+  evaluate_command.cpp
   locations.cpp
   model_description.cpp
   scene_command.cpp
   simulated_stage_world.cpp
+  statistics.cpp
   train_command.cpp
   trial_files.cpp
 )
@@ -14,6 +16,9 @@ target_include_directories(causact_studies PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_
 target_link_libraries(causact_studies
   PUBLIC causact_control causact_objects causact_retina causact_learning nlohmann_json::nlohmann_json
   PRIVATE causact_warnings)
+
+find_package(Boost 1.74 REQUIRED)
+target_link_libraries(causact_studies PRIVATE Boost::headers)
 
 add_executable(causact main.cpp)
 target_link_libraries(causact PRIVATE causact_studies CLI11::CLI11 causact_warnings)

@@ -10,6 +10,7 @@
 #include "causact/version.h"
 #include "studies/bench_command.h"
 #include "studies/cli_errors.h"
+#include "studies/evaluate_command.h"
 #include "studies/model_description.h"
 #include "studies/scene_command.h"
 #include "studies/train_command.h"
@@ -85,6 +86,17 @@ int run(int argc, char** argv) {
   trainCmd->add_option("--locations", train.locations, "Locations CSV name,x,y,set (default: built-in)");
   trainCmd->add_option("--seed", train.seed, "Random seed")->capture_default_str();
 
+  EvaluateRequest evaluate;
+  std::string evalStages;
+  CLI::App* evalCmd = app.add_subcommand(
+      "evaluate", "Evaluate trained stages at the seen and unseen locations (summary.json, evaluation.csv)");
+  evalCmd->add_option("--models", evaluate.models, "Directory with model.causact")->required();
+  evalCmd->add_option("--out", evaluate.out, "Directory to create")->required();
+  evalCmd->add_option("--locations", evaluate.locations, "Locations CSV name,x,y,set");
+  evalCmd->add_option("--trials", evaluate.trials, "Trials per cell")->capture_default_str();
+  evalCmd->add_option("--seed", evaluate.seed, "Seed of the location jitter")->capture_default_str();
+  evalCmd->add_option("--stages", evalStages, "Comma-separated: reach,simple (default: all trained)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -121,6 +133,14 @@ int run(int argc, char** argv) {
       }
       runScene(scene);
       std::cout << "wrote " << scene.out << "\n";
+      return kExitOk;
+    }
+    if (*evalCmd) {
+      std::stringstream ss(evalStages);
+      std::string s;
+      while (std::getline(ss, s, ','))
+        if (!s.empty()) evaluate.stages.push_back(s);
+      runEvaluate(evaluate);
       return kExitOk;
     }
     if (*trainCmd) {

@@ -132,6 +132,25 @@ TEST(Cli, SmokeTrainingOfReachThenSimpleWritesSelfContainedModels) {
   EXPECT_TRUE(s.simple.has_value());
   EXPECT_EQ(countLines(simple / "learning_simple.csv"), 1u + 12u);
 
+  // evaluation of both stages at every location of the built-in sets
+  const fs::path eval = dir / "eval";
+  ASSERT_EQ(causact("evaluate --models " + simple.string() + " --out " + eval.string()).code, 0);
+  std::ifstream summaryFile(eval / "summary.json");
+  const auto summary = nlohmann::json::parse(summaryFile);
+  for (const char* stage : {"reach", "simple"})
+    for (const char* set : {"seen", "unseen"}) {
+      ASSERT_TRUE(summary[stage].contains(set)) << stage << " " << set;
+      const double v = summary[stage][set].get<double>();
+      EXPECT_GE(v, 0.0);
+      EXPECT_LE(v, 1.0);
+    }
+  for (const char* p : {"grasp", "slap", "punch"}) EXPECT_TRUE(summary["simple"]["per_program"].contains(p));
+  EXPECT_TRUE(summary["p_values"].contains("reach_seen_gt_unseen"));
+  EXPECT_EQ(summary["trials_per_cell"], 1);
+  const std::size_t nLocations = countLines(simple / "locations.csv") - 1;
+  EXPECT_EQ(countLines(eval / "evaluation.csv"), 1 + nLocations * (1 + 3));
+  EXPECT_EQ(causact("evaluate --models " + simple.string() + " --out " + eval.string()).code, 2);
+
   // the same seed and config reproduce the model exactly
   const fs::path again = dir / "again";
   ASSERT_EQ(causact("train reach --config smoke --seed 5 --out " + again.string()).code, 0);

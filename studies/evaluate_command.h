@@ -1,0 +1,29 @@
+// `causact evaluate`: the paper's evaluation protocol (§3, Fig. 7) for the stages trained so far.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace causact {
+
+/// What to evaluate and where to write it.
+struct EvaluateRequest {
+  std::string models;               ///< directory with model.causact
+  std::string out;                  ///< directory to create (must not hold files)
+  std::string locations;            ///< CSV; default: the model's locations.csv, else built-in
+  int trials = 1;                   ///< trials per (stage, request, location) cell
+  std::uint64_t seed = 1;           ///< for the location jitter of repeated trials
+  std::vector<std::string> stages;  ///< "reach", "simple"; default: every trained stage
+};
+
+/// Noise-free trials at every location of every set; writes `out`/evaluation.csv
+/// (stage, request, location, set, x, y, success, outcome, failure, score per
+/// trial) and `out`/summary.json (rates per stage and set averaged over
+/// locations, per program, seen-vs-unseen one-sided t-test p-values over
+/// locations, trials per cell, seed, version). Repeated trials in a cell move
+/// the object by a seeded uniform offset of up to 1 cm (the first is exact).
+/// @throws BadInput for a bad request (nothing is written then).
+void runEvaluate(const EvaluateRequest& request);
+
+}  // namespace causact

@@ -1,0 +1,23 @@
+// The paper's statistics (§3): unpaired t-tests over per-location success rates.
+#pragma once
+
+#include <vector>
+
+namespace causact {
+
+/// Result of an unpaired two-sample t-test.
+struct TTestResult {
+  double t = 0;         ///< t statistic of mean(a) − mean(b)
+  double dof = 0;       ///< degrees of freedom
+  double pOneSided = 1; ///< P(T ≥ t): evidence that mean(a) > mean(b)
+  double pTwoSided = 1; ///< P(|T| ≥ |t|)
+};
+
+/// Student's unpaired t-test with pooled variance (the paper's "unpaired
+/// t-test"), via Boost.Math's Student t distribution. With fewer than two
+/// values in a sample, or zero variance in both, p is 1 (t = 0) or 0 (means
+/// differ exactly with no spread).
+/// @throws std::invalid_argument if a sample is empty.
+TTestResult calcUnpairedTTest(const std::vector<double>& a, const std::vector<double>& b);
+
+}  // namespace causact

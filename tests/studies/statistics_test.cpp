@@ -1,0 +1,30 @@
+// The t-test against a hand-computed textbook example.
+#include "studies/statistics.h"
+
+#include <gtest/gtest.h>
+
+namespace causact {
+namespace {
+
+// Two samples of five: a = 1..5 (mean 3, SS 10), b = 3..7 (mean 5, SS 10).
+// Pooled variance = 20 / 8 = 2.5; se = sqrt(2.5 · (1/5 + 1/5)) = 1;
+// t = (3 − 5) / 1 = −2 with 8 degrees of freedom. Student t tables give the
+// two-sided p for |t| = 2, ν = 8 as 0.0805 (one-sided 0.0403).
+TEST(Statistics, UnpairedTTestMatchesTheHandComputedExample) {
+  const TTestResult r = calcUnpairedTTest({1, 2, 3, 4, 5}, {3, 4, 5, 6, 7});
+  EXPECT_DOUBLE_EQ(r.t, -2.0);
+  EXPECT_DOUBLE_EQ(r.dof, 8.0);
+  EXPECT_NEAR(r.pTwoSided, 0.0805, 5e-4);
+  EXPECT_NEAR(r.pOneSided, 1.0 - 0.0403, 5e-4);  // P(T ≥ −2)
+  const TTestResult s = calcUnpairedTTest({3, 4, 5, 6, 7}, {1, 2, 3, 4, 5});
+  EXPECT_NEAR(s.pOneSided, 0.0403, 5e-4);
+}
+
+TEST(Statistics, DegenerateSamples) {
+  EXPECT_EQ(calcUnpairedTTest({1, 1}, {1, 1}).pTwoSided, 1.0);
+  EXPECT_EQ(calcUnpairedTTest({1, 1}, {0, 0}).pOneSided, 0.0);
+  EXPECT_THROW(calcUnpairedTTest({}, {1}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace causact
