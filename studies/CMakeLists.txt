@@ -4,6 +4,7 @@ add_library(causact_studies
   bench_command.cpp
   cli_errors.cpp
   evaluate_command.cpp
+  learner_config_json.cpp
   locations.cpp
   model_description.cpp
   scene_command.cpp

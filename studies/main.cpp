@@ -82,7 +82,9 @@ int run(int argc, char** argv) {
   trainCmd->add_option("--out", train.out, "Directory to create for the model and learning curve")
       ->required();
   trainCmd->add_option("--models", train.models, "Directory with the reach model (for simple)");
-  trainCmd->add_option("--config", train.config, "default or smoke")->capture_default_str();
+  trainCmd->add_option("--config", train.config,
+                       "default, smoke, or a JSON file {\"preset\": ..., overrides}")
+      ->capture_default_str();
   trainCmd->add_option("--locations", train.locations, "Locations CSV name,x,y,set (default: built-in)");
   trainCmd->add_option("--seed", train.seed, "Random seed")->capture_default_str();
 

@@ -15,6 +15,7 @@
 #include "learning/simple_trainer.h"
 #include "learning/trial_record.h"
 #include "studies/cli_errors.h"
+#include "studies/learner_config_json.h"
 #include "studies/locations.h"
 #include "studies/simulated_stage_world.h"
 
@@ -24,12 +25,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-learning::LearnerConfig learnerConfig(const std::string& name) {
-  if (name == "default") return learning::makeDefaultLearnerConfig();
-  if (name == "smoke") return learning::makeSmokeLearnerConfig();
-  throw BadInput("--config: unknown configuration '" + name + "' (expected default or smoke)");
-}
 
 void writeText(const fs::path& path, const std::string& text) {
   const fs::path tmp = path.string() + ".partial";
@@ -46,7 +41,7 @@ void writeText(const fs::path& path, const std::string& text) {
 void runTrain(const TrainRequest& r) {
   if (r.stage != "reach" && r.stage != "simple")
     throw BadInput("train: unknown stage '" + r.stage + "' (expected reach or simple)");
-  const learning::LearnerConfig config = learnerConfig(r.config);
+  const learning::LearnerConfig config = resolveLearnerConfig(r.config);
   const std::vector<NamedLocation> locations =
       r.locations.empty() ? defaultLocations() : readLocationsCsv(r.locations);
   const std::vector<learning::Location> seen = locationsInSet(locations, "seen");
@@ -92,6 +87,7 @@ void runTrain(const TrainRequest& r) {
   writeText(fs::path(r.out) / "model.causact", modelText.str());
   writeText(fs::path(r.out) / ("learning_" + r.stage + ".csv"), curveText.str());
   writeText(fs::path(r.out) / "locations.csv", locationsCsv(locations));
+  writeText(fs::path(r.out) / "config.json", learnerConfigJson(config).dump(2) + "\n");
   const json run = {{"version", kVersion},
                     {"command", "train"},
                     {"stage", r.stage},

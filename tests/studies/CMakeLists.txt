@@ -3,3 +3,4 @@ causact_add_test(studies_cli_test SOURCES cli_test.cpp
 target_compile_definitions(studies_cli_test PRIVATE CAUSACT_BINARY="$<TARGET_FILE:causact>")
 add_dependencies(studies_cli_test causact)
 causact_add_test(studies_statistics_test SOURCES statistics_test.cpp LIBS causact_studies)
+causact_add_test(studies_learner_config_json_test SOURCES learner_config_json_test.cpp LIBS causact_studies)

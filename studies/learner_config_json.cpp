@@ -1,0 +1,172 @@
+#include "studies/learner_config_json.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include "studies/cli_errors.h"
+
+namespace causact {
+
+using nlohmann::json;
+using namespace learning;
+
+namespace {
+
+json scheduleJson(const ReplayParams& r) {
+  return {{"store_capacity", r.storeCapacity},
+          {"learning_rate", r.learningRate},
+          {"epochs_per_retrain", r.epochsPerRetrain},
+          {"noise",
+           {{"initial", r.noise.initial},
+            {"anneal_steps", r.noise.annealSteps},
+            {"shape", r.noise.shape == AnnealShape::Linear ? "linear" : "exponential"},
+            {"sharpness", r.noise.sharpness},
+            {"clock", r.noise.clock == AnnealClock::Trial ? "trial" : "logged_item"}}},
+          {"threshold",
+           {{"initial", r.threshold.initial},
+            {"final", r.threshold.final},
+            {"rise_trials", r.threshold.riseTrials}}}};
+}
+
+json rangesJson(const std::array<double, 3>& lo, const std::array<double, 3>& hi) {
+  return {{"lo", lo}, {"hi", hi}};
+}
+
+/// Copies j's values onto `into` where the keys match; rejects unknown keys.
+void merge(json& into, const json& j, const std::string& path) {
+  if (!j.is_object()) throw BadInput("--config: '" + path + "' must be an object");
+  for (const auto& [key, value] : j.items()) {
+    const std::string at = path.empty() ? key : path + "." + key;
+    if (!into.contains(key)) throw BadInput("--config: unknown key '" + at + "'");
+    json& target = into[key];
+    if (target.is_object()) {
+      merge(target, value, at);
+    } else if (target.is_number() != value.is_number() || target.is_string() != value.is_string() ||
+               target.is_array() != value.is_array()) {
+      throw BadInput("--config: '" + at + "' has the wrong type (expected " +
+                     std::string(target.type_name()) + ")");
+    } else {
+      target = value;
+    }
+  }
+}
+
+void readSchedule(const json& j, ReplayParams& r, const std::string& path) {
+  r.storeCapacity = j.at("store_capacity").get<std::size_t>();
+  r.learningRate = j.at("learning_rate").get<double>();
+  r.epochsPerRetrain = j.at("epochs_per_retrain").get<int>();
+  const json& n = j.at("noise");
+  r.noise.initial = n.at("initial").get<double>();
+  r.noise.annealSteps = n.at("anneal_steps").get<int>();
+  const std::string shape = n.at("shape").get<std::string>();
+  if (shape != "linear" && shape != "exponential")
+    throw BadInput("--config: '" + path + ".noise.shape' must be linear or exponential");
+  r.noise.shape = shape == "linear" ? AnnealShape::Linear : AnnealShape::Exponential;
+  r.noise.sharpness = n.at("sharpness").get<double>();
+  const std::string clock = n.at("clock").get<std::string>();
+  if (clock != "trial" && clock != "logged_item")
+    throw BadInput("--config: '" + path + ".noise.clock' must be trial or logged_item");
+  r.noise.clock = clock == "trial" ? AnnealClock::Trial : AnnealClock::LoggedItem;
+  const json& t = j.at("threshold");
+  r.threshold.initial = t.at("initial").get<double>();
+  r.threshold.final = t.at("final").get<double>();
+  r.threshold.riseTrials = t.at("rise_trials").get<int>();
+}
+
+}  // namespace
+
+json learnerConfigJson(const LearnerConfig& c) {
+  return {
+      {"reach",
+       {{"trials", c.reach.trials},
+        {"hidden", c.reach.hidden},
+        {"init_range", c.reach.initRange},
+        {"replay", scheduleJson(c.reach.replay)}}},
+      {"simple",
+       {{"trials", c.simple.trials},
+        {"hidden", c.simple.hidden},
+        {"init_range", c.simple.initRange},
+        {"code", {{"buckets", c.simple.code.buckets}, {"peak", c.simple.code.peak}, {"flank", c.simple.code.flank}}},
+        {"perturbation_rad", rangesJson(c.simple.perturbation.lo, c.simple.perturbation.hi)},
+        {"replay", scheduleJson(c.simple.replay)}}},
+      {"causative",
+       {{"trials", c.causative.trials},
+        {"hidden", c.causative.hidden},
+        {"init_range", c.causative.initRange},
+        {"code", {{"buckets", c.causative.code.buckets}, {"peak", c.causative.code.peak}, {"flank", c.causative.code.flank}}},
+        {"delta1_rad", rangesJson(c.causative.delta1.lo, c.causative.delta1.hi)},
+        {"delta2_rad", rangesJson(c.causative.delta2.lo, c.causative.delta2.hi)},
+        {"plan_hidden", c.causative.planHidden},
+        {"plan_learning_rate", c.causative.planLearningRate},
+        {"plan_steps_per_event", c.causative.planStepsPerEvent},
+        {"replay", scheduleJson(c.causative.replay)}}},
+  };
+}
+
+LearnerConfig applyLearnerConfigJson(LearnerConfig c, const json& overrides) {
+  json merged = learnerConfigJson(c);
+  merge(merged, overrides, "");
+  try {
+    const json& r = merged["reach"];
+    c.reach.trials = r.at("trials").get<int>();
+    c.reach.hidden = r.at("hidden").get<int>();
+    c.reach.initRange = r.at("init_range").get<double>();
+    readSchedule(r.at("replay"), c.reach.replay, "reach.replay");
+    const json& s = merged["simple"];
+    c.simple.trials = s.at("trials").get<int>();
+    c.simple.hidden = s.at("hidden").get<int>();
+    c.simple.initRange = s.at("init_range").get<double>();
+    c.simple.code = {s["code"]["buckets"].get<int>(), s["code"]["peak"].get<double>(),
+                     s["code"]["flank"].get<double>()};
+    c.simple.perturbation.lo = s["perturbation_rad"]["lo"].get<std::array<double, 3>>();
+    c.simple.perturbation.hi = s["perturbation_rad"]["hi"].get<std::array<double, 3>>();
+    readSchedule(s.at("replay"), c.simple.replay, "simple.replay");
+    const json& k = merged["causative"];
+    c.causative.trials = k.at("trials").get<int>();
+    c.causative.hidden = k.at("hidden").get<int>();
+    c.causative.initRange = k.at("init_range").get<double>();
+    c.causative.code = {k["code"]["buckets"].get<int>(), k["code"]["peak"].get<double>(),
+                        k["code"]["flank"].get<double>()};
+    c.causative.delta1.lo = k["delta1_rad"]["lo"].get<std::array<double, 3>>();
+    c.causative.delta1.hi = k["delta1_rad"]["hi"].get<std::array<double, 3>>();
+    c.causative.delta2.lo = k["delta2_rad"]["lo"].get<std::array<double, 3>>();
+    c.causative.delta2.hi = k["delta2_rad"]["hi"].get<std::array<double, 3>>();
+    c.causative.planHidden = k.at("plan_hidden").get<int>();
+    c.causative.planLearningRate = k.at("plan_learning_rate").get<double>();
+    c.causative.planStepsPerEvent = k.at("plan_steps_per_event").get<int>();
+    readSchedule(k.at("replay"), c.causative.replay, "causative.replay");
+  } catch (const json::exception& e) {
+    throw BadInput(std::string("--config: ") + e.what());
+  }
+  for (const auto* stage : {&c.reach.trials, &c.simple.trials, &c.causative.trials})
+    if (*stage < 1) throw BadInput("--config: every stage needs at least one trial");
+  if (c.reach.hidden < 1 || c.simple.hidden < 1 || c.causative.hidden < 1)
+    throw BadInput("--config: hidden layers need at least one unit");
+  return c;
+}
+
+LearnerConfig resolveLearnerConfig(const std::string& nameOrFile) {
+  if (nameOrFile == "default") return makeDefaultLearnerConfig();
+  if (nameOrFile == "smoke") return makeSmokeLearnerConfig();
+  if (!std::filesystem::exists(nameOrFile))
+    throw BadInput("--config: '" + nameOrFile + "' is neither a preset (default, smoke) nor a file");
+  std::ifstream in(nameOrFile);
+  json j;
+  try {
+    j = json::parse(in);
+  } catch (const json::exception& e) {
+    throw BadInput("--config: " + nameOrFile + ": " + e.what());
+  }
+  if (!j.is_object()) throw BadInput("--config: " + nameOrFile + ": expected a JSON object");
+  std::string preset = "default";
+  if (j.contains("preset")) {
+    if (!j["preset"].is_string()) throw BadInput("--config: 'preset' must be a string");
+    preset = j["preset"].get<std::string>();
+    j.erase("preset");
+  }
+  if (preset != "default" && preset != "smoke")
+    throw BadInput("--config: preset '" + preset + "' is unknown (default, smoke)");
+  return applyLearnerConfigJson(preset == "smoke" ? makeSmokeLearnerConfig() : makeDefaultLearnerConfig(), j);
+}
+
+}  // namespace causact
