@@ -50,7 +50,9 @@ struct ReachConfig {
   double initRange = 0.5;             ///< initial weights uniform in ±initRange
   PerceptRanges percept;
   JointRanges joints;
-  ReplayParams replay{200, 0.5, 5, {1.0, 700, AnnealShape::Linear, 3.0, AnnealClock::Trial},
+  /// 50 passes over the store per retrain: with 5 the network stays under-fitted (touch
+  /// rate of the noise-free training trials 700–1000: 64 % with 5, 81 % with 20, 86 % with 50).
+  ReplayParams replay{200, 0.5, 50, {1.0, 700, AnnealShape::Linear, 3.0, AnnealClock::Trial},
                       {0.0, 0.3, 700}};
 };
 

@@ -1,9 +1,8 @@
 #include "objects/squash_plates.h"
 
-#include "objects/primitive_contact.h"
-
 #include <stdexcept>
 
+#include "objects/primitive_contact.h"
 #include "objects/solid_mass_properties.h"
 
 namespace causact {
