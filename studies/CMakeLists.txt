@@ -18,6 +18,8 @@ target_link_libraries(causact_studies
   PUBLIC causact_control causact_objects causact_retina causact_learning nlohmann_json::nlohmann_json
   PRIVATE causact_warnings)
 
+find_package(Threads REQUIRED)
+target_link_libraries(causact_studies PUBLIC Threads::Threads)
 find_package(Boost 1.74 REQUIRED)
 target_link_libraries(causact_studies PRIVATE Boost::headers)
 

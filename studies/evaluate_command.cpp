@@ -1,11 +1,15 @@
 #include "studies/evaluate_command.h"
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <mutex>
+#include <optional>
 #include <random>
 #include <sstream>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -89,6 +93,7 @@ void writeText(const fs::path& path, const std::string& text) {
 
 void runEvaluate(const EvaluateRequest& req) {
   if (req.trials < 1 || req.trials > 1000) throw BadInput("--trials: must lie in [1, 1000]");
+  if (req.threads < 1 || req.threads > 64) throw BadInput("--threads: must lie in [1, 64]");
   const fs::path modelPath = fs::path(req.models) / "model.causact";
   if (req.models.empty() || !fs::exists(modelPath))
     throw BadInput("--models: '" + modelPath.string() + "' does not exist");
@@ -119,7 +124,9 @@ void runEvaluate(const EvaluateRequest& req) {
   if (fs::exists(req.out) && !(fs::is_directory(req.out) && fs::is_empty(req.out)))
     throw BadInput("--out: '" + req.out + "' exists and is not an empty directory");
 
-  SimulatedStageWorld world{TrialSpec{}};
+  // Every trial is planned first (locations jittered in a fixed order), then
+  // run on `threads` workers, each with its own world; results land in plan
+  // order, so they do not depend on the thread count.
   const TableWorkspace workspace;
   std::mt19937_64 rng(req.seed);
   std::uniform_real_distribution<double> jitter(-kJitter, kJitter);
@@ -133,27 +140,54 @@ void runEvaluate(const EvaluateRequest& req) {
     }
     return at;
   };
-
-  std::vector<Row> rows;
+  struct Task {
+    std::string stage, request;
+    NamedLocation where;
+    std::optional<learning::SimpleProgram> program;
+  };
+  std::vector<Task> tasks;
   for (const std::string& stage : stages)
     for (const NamedLocation& l : locations)
       for (int k = 0; k < req.trials; ++k) {
         if (stage == "reach") {
-          const learning::Location at = placeFor(l, k);
-          rows.push_back({stage, "reach", {at, l.set},
-                          learning::runReachEvaluationTrial(model.reach->network, "cylinder", world, at)});
+          tasks.push_back({stage, "reach", {placeFor(l, k), l.set}, std::nullopt});
         } else {
           for (learning::SimpleProgram p : {learning::SimpleProgram::Grasp,
                                            learning::SimpleProgram::Slap,
-                                           learning::SimpleProgram::Punch}) {
-            const learning::Location at = placeFor(l, k);
-            rows.push_back({stage, programName(p), {at, l.set},
-                            learning::runSimpleEvaluationTrial(model.reach->network,
-                                                               model.simple->network, "cylinder",
-                                                               world, at, p)});
-          }
+                                           learning::SimpleProgram::Punch})
+            tasks.push_back({stage, programName(p), {placeFor(l, k), l.set}, p});
         }
       }
+
+  std::vector<Row> rows(tasks.size());
+  std::atomic<std::size_t> next{0};
+  std::atomic<int> simulated{0}, failed{0};
+  std::mutex errorMutex;
+  std::string error;
+  auto worker = [&] {
+    SimulatedStageWorld world{TrialSpec{}};
+    try {
+      for (std::size_t i = next++; i < tasks.size(); i = next++) {
+        const Task& t = tasks[i];
+        const learning::TrialRecord rec =
+            t.program ? learning::runSimpleEvaluationTrial(model.reach->network, model.simple->network,
+                                                           "cylinder", world, t.where.at, *t.program)
+                      : learning::runReachEvaluationTrial(model.reach->network, "cylinder", world,
+                                                          t.where.at);
+        rows[i] = {t.stage, t.request, t.where, rec};
+      }
+    } catch (const std::exception& e) {
+      std::lock_guard<std::mutex> lock(errorMutex);
+      error = e.what();
+      next = tasks.size();
+    }
+    simulated += world.trialCount();
+    failed += world.failureCount();
+  };
+  std::vector<std::thread> pool;
+  for (int k = 0; k < req.threads; ++k) pool.emplace_back(worker);
+  for (std::thread& th : pool) th.join();
+  if (!error.empty()) throw std::runtime_error("evaluation: " + error);
 
   std::ostringstream csv;
   csv.precision(9);
@@ -169,8 +203,8 @@ void runEvaluate(const EvaluateRequest& req) {
                   {"models", req.models},
                   {"trials_per_cell", req.trials},
                   {"location_jitter_m", kJitter},
-                  {"simulated_trials", world.trialCount()},
-                  {"failed_trials", world.failureCount()}};
+                  {"simulated_trials", simulated.load()},
+                  {"failed_trials", failed.load()}};
   json pValues = {{"reach_seen_gt_unseen", nullptr},
                   {"simple_seen_gt_unseen", nullptr},
                   {"causative_seen_gt_unseen", nullptr},

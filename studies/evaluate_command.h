@@ -14,6 +14,7 @@ struct EvaluateRequest {
   std::string locations;            ///< CSV; default: the model's locations.csv, else built-in
   int trials = 1;                   ///< trials per (stage, request, location) cell
   std::uint64_t seed = 1;           ///< for the location jitter of repeated trials
+  int threads = 1;                  ///< parallel workers; results do not depend on it
   std::vector<std::string> stages;  ///< "reach", "simple"; default: every trained stage
 };
 

@@ -97,6 +97,8 @@ int run(int argc, char** argv) {
   evalCmd->add_option("--locations", evaluate.locations, "Locations CSV name,x,y,set");
   evalCmd->add_option("--trials", evaluate.trials, "Trials per cell")->capture_default_str();
   evalCmd->add_option("--seed", evaluate.seed, "Seed of the location jitter")->capture_default_str();
+  evalCmd->add_option("--threads", evaluate.threads, "Parallel workers (results do not depend on it)")
+      ->capture_default_str();
   evalCmd->add_option("--stages", evalStages, "Comma-separated: reach,simple (default: all trained)");
 
   try {

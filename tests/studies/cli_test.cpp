@@ -150,6 +150,15 @@ TEST(Cli, SmokeTrainingOfReachThenSimpleWritesSelfContainedModels) {
   const std::size_t nLocations = countLines(simple / "locations.csv") - 1;
   EXPECT_EQ(countLines(eval / "evaluation.csv"), 1 + nLocations * (1 + 3));
   EXPECT_EQ(causact("evaluate --models " + simple.string() + " --out " + eval.string()).code, 2);
+  // results do not depend on the thread count
+  const fs::path eval2 = dir / "eval2";
+  ASSERT_EQ(causact("evaluate --threads 2 --models " + simple.string() + " --out " + eval2.string()).code, 0);
+  auto slurp = [](const fs::path& p) {
+    std::ifstream f(p);
+    return std::string(std::istreambuf_iterator<char>(f), {});
+  };
+  EXPECT_EQ(slurp(eval / "evaluation.csv"), slurp(eval2 / "evaluation.csv"));
+  EXPECT_EQ(slurp(eval / "summary.json"), slurp(eval2 / "summary.json"));
 
   // the same seed and config reproduce the model exactly
   const fs::path again = dir / "again";
