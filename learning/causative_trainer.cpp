@@ -92,6 +92,8 @@ TrialRecord runCausativeTrial(const CausativeConfig& c, CausativeTrainerState& s
   const Location& at = seen[drawIndex(s.rng, seen.size())];
   const CausativeObject& object = c.objects[drawIndex(s.rng, c.objects.size())];
   r.location = at.name;
+  r.x = at.x;
+  r.y = at.y;
   r.request = object.name;
 
   r.goal = reach.calcGoal(world.perceive(at, object.name));
@@ -147,6 +149,8 @@ TrialRecord runCausativeEvaluationTrial(const ReachNetwork& reach,
                                         const Location& at) {
   TrialRecord r;
   r.location = at.name;
+  r.x = at.x;
+  r.y = at.y;
   r.request = object.name;
   r.goal = reach.calcGoal(world.perceive(at, object.name));
   const ActionPlan plan = planNet.calcPlan(object.name);

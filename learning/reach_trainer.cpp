@@ -68,6 +68,8 @@ TrialRecord runReachTrial(const ReachConfig& c, ReachTrainerState& s, StageWorld
 
   const Location at = world.randomReachableLocation(s.rng);
   r.location = at.name;
+  r.x = at.x;
+  r.y = at.y;
   const Percept p = world.perceive(at, c.object);
   std::array<double, 3> goal = s.network.calcGoal(p);
   const JointRanges& jr = s.network.getJointRanges();
@@ -109,6 +111,8 @@ TrialRecord runReachEvaluationTrial(const ReachNetwork& net, const std::string& 
                                     StageWorld& world, const Location& at) {
   TrialRecord r;
   r.location = at.name;
+  r.x = at.x;
+  r.y = at.y;
   r.request = "reach";
   r.goal = net.calcGoal(world.perceive(at, object));
   const ReachResult res = world.reach(at, r.goal);

@@ -82,6 +82,8 @@ TrialRecord runSimpleTrial(const SimpleConfig& c, SimpleTrainerState& s, const R
   const Location& at = seen[drawIndex(s.rng, seen.size())];
   const auto program = static_cast<SimpleProgram>(drawIndex(s.rng, 3));
   r.location = at.name;
+  r.x = at.x;
+  r.y = at.y;
   r.request = getName(program);
   // the requested program wins the competition; its enable signal picks the network
   const MotorProgramSelection sel = selectMotorProgram(makeMotorProgramInput(toMotorProgram(program)));
@@ -124,6 +126,8 @@ TrialRecord runSimpleEvaluationTrial(const ReachNetwork& reach, const SimpleActi
                                      const Location& at, SimpleProgram program) {
   TrialRecord r;
   r.location = at.name;
+  r.x = at.x;
+  r.y = at.y;
   r.request = getName(program);
   r.enabled = enabledName(
       selectMotorProgram(makeMotorProgramInput(toMotorProgram(program))).enabled);

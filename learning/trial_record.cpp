@@ -21,10 +21,11 @@ std::string number(double v) {
 }  // namespace
 
 void writeLearningCurveCsv(std::ostream& out, const std::vector<TrialRecord>& records) {
-  out << "trial,location,request,outcome,success,score,noise,threshold,logged,store_size,failed,"
-         "enabled\n";
+  out << "trial,location,x,y,request,outcome,success,score,noise,threshold,logged,store_size,"
+         "failed,enabled\n";
   for (const auto& r : records)
-    out << r.trial << ',' << csvField(r.location) << ',' << csvField(r.request) << ','
+    out << r.trial << ',' << csvField(r.location) << ',' << number(r.x) << ',' << number(r.y) << ','
+        << csvField(r.request) << ','
         << csvField(r.outcome) << ',' << (r.success ? 1 : 0) << ',' << number(r.score) << ','
         << number(r.noise) << ',' << number(r.threshold) << ',' << (r.logged ? 1 : 0) << ','
         << r.storeSize << ',' << (r.failed ? 1 : 0) << ',' << csvField(r.enabled) << '\n';

@@ -13,6 +13,8 @@ namespace causact::learning {
 struct TrialRecord {
   int trial = 0;                       ///< trial index within the stage, from 0
   std::string location;                ///< location name
+  double x = 0;                        ///< location, W x [m]
+  double y = 0;                        ///< location, W y [m]
   std::string request;                 ///< "reach", the program, or the object
   std::string outcome;                 ///< "touch"/"none", the rich class, or the event
   bool success = false;                ///< touched / class == program / event == afforded
@@ -28,7 +30,8 @@ struct TrialRecord {
   std::array<double, 3> planningInput{};///< action-planning units fed to the causative network
 
   bool operator==(const TrialRecord& o) const {
-    return trial == o.trial && location == o.location && request == o.request &&
+    return trial == o.trial && location == o.location && x == o.x && y == o.y &&
+           request == o.request &&
            outcome == o.outcome && success == o.success && score == o.score &&
            noise == o.noise && threshold == o.threshold && logged == o.logged &&
            storeSize == o.storeSize && failed == o.failed && enabled == o.enabled &&
@@ -37,7 +40,7 @@ struct TrialRecord {
 };
 
 /// Writes a header line and one row per record:
-/// trial,location,request,outcome,success,score,noise,threshold,logged,store_size,failed,enabled.
+/// trial,location,x,y,request,outcome,success,score,noise,threshold,logged,store_size,failed,enabled.
 void writeLearningCurveCsv(std::ostream& out, const std::vector<TrialRecord>& records);
 
 /// Fraction of successful records in [begin, end) (0 for an empty range).
