@@ -19,8 +19,7 @@ TaxelSensor::TaxelSensor(const ArmHand& body, const ContactTrackerSubsystem& tra
   }
 }
 
-std::vector<TaxelSensor::Hit> TaxelSensor::collect(
-    const State& state, const std::vector<MobilizedBodyIndex>* touching) const {
+std::vector<TaxelSensor::Hit> TaxelSensor::collect(const State& state) const {
   std::vector<Hit> hits;
   const ContactSnapshot& active = tracker_.getActiveContacts(state);
   const int n = contact_.getNumContactForces(state);
@@ -38,8 +37,6 @@ std::vector<TaxelSensor::Hit> TaxelSensor::collect(
                                                                           {s2, F2, b1}};
     for (const auto& [s, F, other] : sides) {
       if (s < 0) continue;
-      if (touching && std::find(touching->begin(), touching->end(), other) == touching->end())
-        continue;
       const ContactSurfaceIndex cx = surfaceIndex_[s];
       const Vec3 centre_W = tracker_.getMobilizedBody(cx).getBodyTransform(state) *
                             tracker_.getContactSurfaceTransform(cx).p();
@@ -54,17 +51,19 @@ std::vector<TaxelSensor::Hit> TaxelSensor::collect(
   return hits;
 }
 
-TactileFrame TaxelSensor::read(const State& state,
-                               const std::vector<MobilizedBodyIndex>* touching) const {
+TactileFrame TaxelSensor::frameFrom(double t, const std::vector<Hit>& hits,
+                                    const std::vector<MobilizedBodyIndex>* touching) const {
   const TaxelLayout& layout = body_.taxels();
   TactileFrame frame;
-  frame.t = state.getTime();
+  frame.t = t;
   frame.taxelForce.assign(layout.taxels.size(), 0.0);
   frame.regionForce.assign(layout.regions.size(), 0.0);
   frame.regionPush.assign(layout.regions.size(), {0.0, 0.0, 0.0});
-  for (const Hit& h : collect(state, touching)) {
+  for (const Hit& h : hits) {
     const int taxel = body_.surfaces()[h.surface].taxel;
     if (taxel < 0) continue;
+    if (touching && std::find(touching->begin(), touching->end(), h.other) == touching->end())
+      continue;
     frame.taxelForce[taxel] += h.normal;
     const int region = layout.taxels[taxel].region;
     for (int i = 0; i < 3; ++i) frame.regionPush[region][i] += h.force_W[i];
@@ -76,11 +75,15 @@ TactileFrame TaxelSensor::read(const State& state,
   return frame;
 }
 
-double TaxelSensor::sleeveForce(const State& state) const {
-  double total = 0.0;
-  for (const Hit& h : collect(state, nullptr))
-    if (body_.surfaces()[h.surface].taxel < 0) total += h.normal;
-  return total;
+TactileFrame TaxelSensor::read(const State& state,
+                               const std::vector<MobilizedBodyIndex>* touching) const {
+  return frameFrom(state.getTime(), collect(state), touching);
+}
+
+std::pair<TactileFrame, TactileFrame> TaxelSensor::readAllAndTouching(
+    const State& state, const std::vector<MobilizedBodyIndex>& touching) const {
+  const std::vector<Hit> hits = collect(state);
+  return {frameFrom(state.getTime(), hits, nullptr), frameFrom(state.getTime(), hits, &touching)};
 }
 
 }  // namespace causact

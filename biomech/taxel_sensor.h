@@ -1,6 +1,7 @@
 // Reads every taxel's normal contact force from Simbody's compliant contact.
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include <Simbody.h>
@@ -29,8 +30,9 @@ class TaxelSensor {
   TactileFrame read(const SimTK::State& state,
                     const std::vector<SimTK::MobilizedBodyIndex>* touching = nullptr) const;
 
-  /// Total normal force on the non-sensing arm sleeve [N].
-  double sleeveForce(const SimTK::State& state) const;
+  /// read(state) and read(state, &touching) from one pass over the contacts.
+  std::pair<TactileFrame, TactileFrame> readAllAndTouching(
+      const SimTK::State& state, const std::vector<SimTK::MobilizedBodyIndex>& touching) const;
 
   int taxelCount() const { return static_cast<int>(body_.taxels().taxels.size()); }
   int regionCount() const { return static_cast<int>(body_.taxels().regions.size()); }
@@ -42,8 +44,10 @@ class TaxelSensor {
     SimTK::Vec3 force_W;  ///< contact force on the body's surface [N]
     double normal;        ///< its normal component [N] (compressive positive)
   };
-  std::vector<Hit> collect(const SimTK::State& state,
-                           const std::vector<SimTK::MobilizedBodyIndex>* touching) const;
+  std::vector<Hit> collect(const SimTK::State& state) const;
+  /// The frame of the hits on bodies in `touching` (all hits if null).
+  TactileFrame frameFrom(double t, const std::vector<Hit>& hits,
+                         const std::vector<SimTK::MobilizedBodyIndex>* touching) const;
 
   const ArmHand& body_;
   const SimTK::ContactTrackerSubsystem& tracker_;

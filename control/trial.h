@@ -46,7 +46,6 @@ struct TrialSample {
 
 /// Failure labels of a trial; "" when it ran to its end.
 struct TrialFailure {
-  static constexpr const char* kNone = "";
   static constexpr const char* kIntegrator = "integrator";
 };
 
@@ -71,6 +70,13 @@ struct TrialRecord {
   std::vector<TrialSample> samples;
   std::vector<std::string> regionNames;  ///< names of TrialSample::regionForce
 };
+
+/// Checks an object name: a catalog name or "none".
+/// @throws std::invalid_argument "object: ..." naming it and the valid names.
+void validateObjectName(const std::string& object);
+/// Checks that a placement lies in the reachable table region.
+/// @throws std::invalid_argument "at: ..." with the region's bounds.
+void validatePlacement(const TablePlacement& at);
 
 /// Checks a spec before anything runs.
 /// @throws std::invalid_argument naming the bad field (unknown object,

@@ -26,20 +26,25 @@ std::string fmt(double v) {
 
 }  // namespace
 
+void validateObjectName(const std::string& object) {
+  if (object == "none") return;
+  const auto names = objectNames();
+  if (std::find(names.begin(), names.end(), object) != names.end()) return;
+  std::string valid;
+  for (const auto& n : names) valid += n + ", ";
+  throw std::invalid_argument("object: unknown object '" + object + "' (valid: " + valid + "none)");
+}
+
+void validatePlacement(const TablePlacement& at) {
+  const TableWorkspace ws;
+  if (!std::isfinite(at.x) || !std::isfinite(at.y) || !ws.contains(at.x, at.y))
+    throw std::invalid_argument("at: location (" + fmt(at.x) + ", " + fmt(at.y) +
+                                ") is out of reach; the reachable region is " + ws.describe());
+}
+
 void validateTrialSpec(const TrialSpec& spec) {
-  if (spec.object != "none") {
-    const auto names = objectNames();
-    if (std::find(names.begin(), names.end(), spec.object) == names.end()) {
-      std::string valid;
-      for (const auto& n : names) valid += n + ", ";
-      throw std::invalid_argument("object: unknown object '" + spec.object + "' (valid: " + valid +
-                                  "none)");
-    }
-    const TableWorkspace ws;
-    if (!std::isfinite(spec.at.x) || !std::isfinite(spec.at.y) || !ws.contains(spec.at.x, spec.at.y))
-      throw std::invalid_argument("at: location (" + fmt(spec.at.x) + ", " + fmt(spec.at.y) +
-                                  ") is out of reach; the reachable region is " + ws.describe());
-  }
+  validateObjectName(spec.object);
+  if (spec.object != "none") validatePlacement(spec.at);
   const ArmParameters& arm = spec.world.arm;
   const ArmAngles& g = spec.schedule.goal;
   if (!finite3(g)) throw std::invalid_argument("goal: not a finite number");
@@ -132,10 +137,11 @@ TrialRecord runTrial(const TrialSpec& spec) {
     x.torques.coriolis = calcCoriolisTorque(world.matter(), body, s);
     const Vec3 hand = body.palmCentre(s);
     x.hand = {hand[0], hand[1], hand[2]};
-    x.regionForce = world.taxels().read(s).regionForce;
+    auto [skin, touch] = world.taxels().readAllAndTouching(s, targetBodies);
+    x.regionForce = std::move(skin.regionForce);
     x.objectDisplacement = object ? object->displacement(s) : 0.0;
     record.samples.push_back(std::move(x));
-    touchFrames.push_back(world.taxels().read(s, &targetBodies));
+    touchFrames.push_back(std::move(touch));
     displacement.push_back({s.getTime(), record.samples.back().objectDisplacement});
   };
 

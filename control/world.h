@@ -58,7 +58,6 @@ class World {
   const SimTK::MultibodySystem& system() const { return system_; }
   SimTK::MultibodySystem& updSystem() { return system_; }
   const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
-  SimTK::GeneralForceSubsystem& updForces() { return forces_; }
   const SimTK::ContactTrackerSubsystem& tracker() const { return tracker_; }
   const SimTK::CompliantContactSubsystem& contact() const { return contact_; }
   const ArmHand& body() const { return body_; }

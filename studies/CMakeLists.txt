@@ -7,6 +7,7 @@ add_library(causact_studies
   learner_config_json.cpp
   locations.cpp
   model_description.cpp
+  output_files.cpp
   scene_command.cpp
   simulated_stage_world.cpp
   statistics.cpp

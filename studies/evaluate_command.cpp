@@ -2,7 +2,6 @@
 
 #include <atomic>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <mutex>
@@ -19,6 +18,7 @@
 #include "learning/simple_trainer.h"
 #include "studies/cli_errors.h"
 #include "studies/locations.h"
+#include "studies/output_files.h"
 #include "studies/simulated_stage_world.h"
 #include "studies/statistics.h"
 
@@ -79,15 +79,6 @@ json pSeenOverUnseen(const SetRates& r) {
   return calcUnpairedTTest(s->second, u->second).pOneSided;
 }
 
-void writeText(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".partial";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << text;
-    if (!f) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, path);
-}
 
 }  // namespace
 
@@ -121,8 +112,7 @@ void runEvaluate(const EvaluateRequest& req) {
   const std::vector<NamedLocation> locations =
       locPath.empty() ? defaultLocations() : readLocationsCsv(locPath);
   if (req.out.empty()) throw BadInput("--out: a directory is required");
-  if (fs::exists(req.out) && !(fs::is_directory(req.out) && fs::is_empty(req.out)))
-    throw BadInput("--out: '" + req.out + "' exists and is not an empty directory");
+  requireFreshDirectory(req.out);
 
   // Every trial is planned first (locations jittered in a fixed order), then
   // run on `threads` workers, each with its own world; results land in plan
@@ -228,9 +218,12 @@ void runEvaluate(const EvaluateRequest& req) {
   summary["p_values"] = pValues;
 
   fs::create_directories(req.out);
-  writeText(fs::path(req.out) / "evaluation.csv", csv.str());
-  writeText(fs::path(req.out) / "summary.json", summary.dump(2) + "\n");
-  writeText(fs::path(req.out) / "locations.csv", locationsCsv(locations));
+  auto put = [&](const std::string& name, const std::string& text) {
+    writeFileAtomically((fs::path(req.out) / name).string(), text);
+  };
+  put("evaluation.csv", csv.str());
+  put("summary.json", summary.dump(2) + "\n");
+  put("locations.csv", locationsCsv(locations));
   std::cout << summary.dump(2) << "\n";
 }
 

@@ -12,6 +12,7 @@
 #include "studies/cli_errors.h"
 #include "studies/evaluate_command.h"
 #include "studies/model_description.h"
+#include "studies/output_files.h"
 #include "studies/scene_command.h"
 #include "studies/train_command.h"
 #include "studies/trial_files.h"
@@ -181,9 +182,7 @@ int run(int argc, char** argv) {
       } catch (const std::invalid_argument& e) {
         throw BadInput(std::string("trial: ") + e.what());
       }
-      if (std::filesystem::exists(trialOut) &&
-          !(std::filesystem::is_directory(trialOut) && std::filesystem::is_empty(trialOut)))
-        throw BadInput("--out: '" + trialOut + "' exists and is not an empty directory");
+      requireFreshDirectory(trialOut);  // before the trial runs, not after
       const TrialRecord record = runTrial(trial);
       writeTrialDirectory(trialOut, trial, record);
       const TrialOutcome& o = record.outcome;

@@ -1,18 +1,17 @@
 #include "studies/scene_command.h"
 
-#include <algorithm>
 #include <filesystem>
-#include <fstream>
 
 #include <nlohmann/json.hpp>
 
 #include "biomech/retina/offscreen_renderer.h"
 #include "biomech/retina/png_writer.h"
-#include "biomech/workspace.h"
 #include "causact/version.h"
+#include "control/trial.h"
 #include "control/world.h"
 #include "objects/object_catalog.h"
 #include "studies/cli_errors.h"
+#include "studies/output_files.h"
 
 namespace causact {
 
@@ -30,16 +29,12 @@ Camera sideCamera() {
 }
 
 void validate(const SceneRequest& r) {
-  const auto names = objectNames();
-  if (r.object != "none" && std::find(names.begin(), names.end(), r.object) == names.end()) {
-    std::string valid;
-    for (const auto& n : names) valid += n + ", ";
-    throw BadInput("--object: unknown object '" + r.object + "' (valid: " + valid + "none)");
+  try {
+    validateObjectName(r.object);
+    validatePlacement({r.x, r.y});
+  } catch (const std::invalid_argument& e) {
+    throw BadInput(std::string("--") + e.what());
   }
-  const TableWorkspace ws;
-  if (!ws.contains(r.x, r.y))
-    throw BadInput("--at: location (" + std::to_string(r.x) + ", " + std::to_string(r.y) +
-                   ") is out of reach; the reachable table region is " + ws.describe());
   if (r.view != "eye" && r.view != "side")
     throw BadInput("--view: expected 'eye' or 'side', got '" + r.view + "'");
   if (r.width < 16 || r.width > 4096 || r.height < 16 || r.height > 4096)
@@ -94,10 +89,8 @@ void runScene(const SceneRequest& r) {
                   {"target", {camera.target[0], camera.target[1], camera.target[2]}},
                   {"fov_y_deg", camera.fovYDeg}}},
   };
-  const std::string tmpJson = r.out + ".json.partial";
-  std::ofstream(tmpJson) << sidecar.dump(2) << "\n";
+  writeFileAtomically(r.out + ".json", sidecar.dump(2) + "\n");
   fs::rename(tmpPng, r.out);
-  fs::rename(tmpJson, r.out + ".json");
 }
 
 }  // namespace causact

@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 
@@ -17,6 +16,7 @@
 #include "studies/cli_errors.h"
 #include "studies/learner_config_json.h"
 #include "studies/locations.h"
+#include "studies/output_files.h"
 #include "studies/simulated_stage_world.h"
 
 namespace causact {
@@ -26,15 +26,6 @@ using nlohmann::json;
 
 namespace {
 
-void writeText(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".partial";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << text;
-    if (!f) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, path);
-}
 
 }  // namespace
 
@@ -60,8 +51,7 @@ void runTrain(const TrainRequest& r) {
     if (!model.reach) throw BadInput("--models: '" + in.string() + "' holds no reach network");
   }
   if (r.out.empty()) throw BadInput("--out: a directory is required");
-  if (fs::exists(r.out) && !(fs::is_directory(r.out) && fs::is_empty(r.out)))
-    throw BadInput("--out: '" + r.out + "' exists and is not an empty directory");
+  requireFreshDirectory(r.out);
 
   SimulatedStageWorld world{TrialSpec{}};
   const auto t0 = std::chrono::steady_clock::now();
@@ -84,10 +74,13 @@ void runTrain(const TrainRequest& r) {
   std::ostringstream modelText, curveText;
   learning::writeModelFile(modelText, model);
   learning::writeLearningCurveCsv(curveText, curve);
-  writeText(fs::path(r.out) / "model.causact", modelText.str());
-  writeText(fs::path(r.out) / ("learning_" + r.stage + ".csv"), curveText.str());
-  writeText(fs::path(r.out) / "locations.csv", locationsCsv(locations));
-  writeText(fs::path(r.out) / "config.json", learnerConfigJson(config).dump(2) + "\n");
+  auto put = [&](const std::string& name, const std::string& text) {
+    writeFileAtomically((fs::path(r.out) / name).string(), text);
+  };
+  put("model.causact", modelText.str());
+  put("learning_" + r.stage + ".csv", curveText.str());
+  put("locations.csv", locationsCsv(locations));
+  put("config.json", learnerConfigJson(config).dump(2) + "\n");
   const json run = {{"version", kVersion},
                     {"command", "train"},
                     {"stage", r.stage},
@@ -101,7 +94,7 @@ void runTrain(const TrainRequest& r) {
                     {"wall_s", wall},
                     {"trials_per_s", world.trialCount() / wall},
                     {"models_from", r.models.empty() ? json(nullptr) : json(r.models)}};
-  writeText(fs::path(r.out) / "run.json", run.dump(2) + "\n");
+  put("run.json", run.dump(2) + "\n");
   std::cout << "trained " << r.stage << ": " << trials << " trials in " << wall << " s, success "
             << run["success_rate_last_quarter"].get<double>() << " over the last quarter\n"
             << "wrote " << r.out << "\n";

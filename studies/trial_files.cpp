@@ -1,13 +1,13 @@
 #include "studies/trial_files.h"
 
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <sstream>
 
 #include "biomech/retina/camera.h"
 #include "causact/version.h"
 #include "studies/model_description.h"
+#include "studies/output_files.h"
 #include "studies/cli_errors.h"
 
 namespace causact {
@@ -18,17 +18,6 @@ using nlohmann::json;
 namespace {
 
 json angles(const ArmAngles& a) { return json::array({a[0], a[1], a[2]}); }
-
-/// Writes text to path via a temporary file and a rename.
-void writeAtomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".partial";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << text;
-    if (!f) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, path);
-}
 
 }  // namespace
 
@@ -105,17 +94,16 @@ void writeTrialCsv(std::ostream& out, const TrialRecord& r) {
 
 void writeTrialDirectory(const std::string& dir, const TrialSpec& spec, const TrialRecord& r) {
   const fs::path d(dir);
-  if (fs::exists(d) && !(fs::is_directory(d) && fs::is_empty(d)))
-    throw BadInput("--out: '" + dir + "' exists and is not an empty directory");
+  requireFreshDirectory(dir);
   fs::create_directories(d);
   std::ostringstream csv;
   writeTrialCsv(csv, r);
-  writeAtomically(d / "timeseries.csv", csv.str());
+  writeFileAtomically((d / "timeseries.csv").string(), csv.str());
   const json record = {{"version", kVersion},
                        {"spec", trialSpecJson(spec)},
                        {"outcome", trialOutcomeJson(r.outcome)},
                        {"model", describeModel(spec.world, Camera{}, TableWorkspace{})}};
-  writeAtomically(d / "trial.json", record.dump(2) + "\n");
+  writeFileAtomically((d / "trial.json").string(), record.dump(2) + "\n");
 }
 
 }  // namespace causact

@@ -1,0 +1,28 @@
+#include "studies/output_files.h"
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "studies/cli_errors.h"
+
+namespace causact {
+
+namespace fs = std::filesystem;
+
+void requireFreshDirectory(const std::string& dir, const std::string& option) {
+  if (fs::exists(dir) && !(fs::is_directory(dir) && fs::is_empty(dir)))
+    throw BadInput(option + ": '" + dir + "' exists and is not an empty directory");
+}
+
+void writeFileAtomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".partial";
+  {
+    std::ofstream f(tmp, std::ios::binary);
+    f << text;
+    if (!f) throw std::runtime_error("cannot write " + tmp);
+  }
+  fs::rename(tmp, path);
+}
+
+}  // namespace causact
