@@ -25,6 +25,11 @@ struct TrialSpec {
   /// Recording interval [s]: 200 Hz resolves the briefest tactile episodes
   /// (slaps last ≥ 20 ms) while keeping recording well below integration cost.
   double sampleInterval = 0.005;
+  /// Ends the trial at the first sample whose touch score is 1, the most it can be: the best
+  /// touch (score, sample, posture) and first contact are then those of the full-length trial,
+  /// but rich classes and events are not watched to the end. For reach trials (Algorithm 1
+  /// uses the touch alone); off by default.
+  bool stopAtFullTouch = false;
   IntegratorSettings integrator;
   PidGains pid;
   WorldParameters world;

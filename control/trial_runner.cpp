@@ -167,6 +167,9 @@ TrialRecord runTrial(const TrialSpec& spec) {
       recordSample(integ->state());
       break;
     }
+    if (spec.stopAtFullTouch && out.failure.empty() &&
+        touchScore(body.taxels().regions, touchFrames.back(), spec.tactile) >= 1.0)
+      break;
   }
 
   out.endTime = record.samples.back().t;

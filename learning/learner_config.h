@@ -20,10 +20,13 @@ struct JointRanges {
   std::array<double, 3> hi{1.40, 1.50, 2.50};   ///< [rad]
 };
 
-/// Ranges over which the reach network's inputs are scaled to [−1, 1].
+/// Ranges over which the reach network's inputs are scaled to [−1, 1]. Defaults: what the
+/// default eye reports over the reachable region (centroid x −0.78…0.46, y −0.58…0.41,
+/// depth 0.58…0.82 m) plus a margin, so the inputs use the whole of [−1, 1]; with the whole
+/// retina and 0.2–1.5 m the depth, which carries the radius, spanned a fifth of it.
 struct PerceptRanges {
-  std::array<double, 3> lo{-1.0, -1.0, 0.2};  ///< centroid x, y [1]; depth [m]
-  std::array<double, 3> hi{1.0, 1.0, 1.5};    ///< centroid x, y [1]; depth [m]
+  std::array<double, 3> lo{-0.85, -0.65, 0.55};  ///< centroid x, y [1]; depth [m]
+  std::array<double, 3> hi{0.55, 0.50, 0.85};    ///< centroid x, y [1]; depth [m]
 };
 
 /// Range of each perturbation component (coarse-coded over it) [rad].
@@ -49,7 +52,11 @@ struct ReachConfig {
   int hidden = 3;                     ///< hidden units (paper: 3)
   double initRange = 0.5;             ///< initial weights uniform in ±initRange
   PerceptRanges percept;
-  JointRanges joints;
+  /// Goal coding range: the logistic outputs 0…1 map onto it, and exploration noise is a
+  /// fraction of it, reflected into it; the world clamps goals to the arm's ranges. The arm's
+  /// ranges widened by 0.3 rad each side, so that touch postures near a joint limit (pitch up
+  /// to 1.47 rad of 1.50 at the near edge) are not targets deep in the logistic's saturation.
+  JointRanges joints{{-1.35, -0.80, -0.30}, {1.70, 1.80, 2.80}};
   /// 50 passes over the store per retrain: with 5 the network stays under-fitted (touch
   /// rate of the noise-free training trials 700–1000: 64 % with 5, 81 % with 20, 86 % with 50).
   ReplayParams replay{200, 0.5, 50, {1.0, 700, AnnealShape::Linear, 3.0, AnnealClock::Trial},

@@ -81,7 +81,7 @@ TrialRecord runReachTrial(const ReachConfig& c, ReachTrainerState& s, StageWorld
   }
   r.goal = goal;
 
-  const ReachResult res = world.reach(at, goal);
+  const ReachResult res = world.reach(at, c.object, goal);
   r.failed = res.failed;
   r.success = res.touched && !res.failed;
   r.outcome = res.failed ? "failed" : res.touched ? "touch" : "none";
@@ -115,7 +115,7 @@ TrialRecord runReachEvaluationTrial(const ReachNetwork& net, const std::string& 
   r.y = at.y;
   r.request = "reach";
   r.goal = net.calcGoal(world.perceive(at, object));
-  const ReachResult res = world.reach(at, r.goal);
+  const ReachResult res = world.reach(at, object, r.goal);
   r.failed = res.failed;
   r.success = res.touched && !res.failed;
   r.outcome = res.failed ? "failed" : res.touched ? "touch" : "none";

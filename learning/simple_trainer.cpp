@@ -95,7 +95,7 @@ TrialRecord runSimpleTrial(const SimpleConfig& c, SimpleTrainerState& s, const R
   const std::array<double, 3> delta{pick.values[0], pick.values[1], pick.values[2]};
   r.perturbation.assign(delta.begin(), delta.end());
 
-  const SimpleResult res = world.simpleAction(at, r.goal, delta);
+  const SimpleResult res = world.simpleAction(at, c.object, r.goal, delta);
   fillSimpleOutcome(r, res, program);
   if (!res.failed && res.richClass && res.score >= r.threshold) {
     // the item maps the goal plus the class that *occurred* onto the perturbation applied
@@ -134,7 +134,7 @@ TrialRecord runSimpleEvaluationTrial(const ReachNetwork& reach, const SimpleActi
   r.goal = reach.calcGoal(world.perceive(at, object));
   const std::array<double, 3> delta = simple.calcPerturbation(r.goal, program);
   r.perturbation.assign(delta.begin(), delta.end());
-  fillSimpleOutcome(r, world.simpleAction(at, r.goal, delta), program);
+  fillSimpleOutcome(r, world.simpleAction(at, object, r.goal, delta), program);
   return r;
 }
 

@@ -59,10 +59,12 @@ class StageWorld {
   virtual Location randomReachableLocation(std::mt19937_64& rng) = 0;
   /// What the retina reports for `object` standing at `at`.
   virtual Percept perceive(const Location& at, const std::string& object) = 0;
-  /// PID reach toward `goal` with the cylinder at `at`.
-  virtual ReachResult reach(const Location& at, const std::array<double, 3>& goal) = 0;
+  /// PID reach toward `goal` with `object` standing at `at`.
+  virtual ReachResult reach(const Location& at, const std::string& object,
+                            const std::array<double, 3>& goal) = 0;
   /// Reach toward goal + perturbation, the perturbation removed at distance d (paper §2.3.2).
-  virtual SimpleResult simpleAction(const Location& at, const std::array<double, 3>& goal,
+  virtual SimpleResult simpleAction(const Location& at, const std::string& object,
+                                    const std::array<double, 3>& goal,
                                     const std::array<double, 3>& perturbation) = 0;
   /// goal + Δ1 until reached, then goal + Δ2 until distance d, then goal (Algorithm 3).
   virtual CausativeResult causativeAction(const Location& at, const std::string& object,

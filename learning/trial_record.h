@@ -40,7 +40,9 @@ struct TrialRecord {
 };
 
 /// Writes a header line and one row per record:
-/// trial,location,x,y,request,outcome,success,score,noise,threshold,logged,store_size,failed,enabled.
+/// trial,location,x,y,request,outcome,success,score,noise,threshold,logged,store_size,failed,enabled,
+/// goal_az,goal_pitch,goal_elbow [rad], delta1_az..delta2_elbow [rad] (empty where the stage has
+/// no such perturbation): enough to re-run any trial from its row.
 void writeLearningCurveCsv(std::ostream& out, const std::vector<TrialRecord>& records);
 
 /// Fraction of successful records in [begin, end) (0 for an empty range).

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "control/trial.h"
 #include "studies/cli_errors.h"
 
 namespace causact {
@@ -73,18 +74,34 @@ void readSchedule(const json& j, ReplayParams& r, const std::string& path) {
   r.threshold.riseTrials = t.at("rise_trials").get<int>();
 }
 
+/// Reads {"lo": [3], "hi": [3]}; every lo must be below its hi.
+void readRanges(const json& j, std::array<double, 3>& lo, std::array<double, 3>& hi,
+                const std::string& path) {
+  lo = j.at("lo").get<std::array<double, 3>>();
+  hi = j.at("hi").get<std::array<double, 3>>();
+  for (int k = 0; k < 3; ++k)
+    if (!(lo[k] < hi[k]))
+      throw BadInput("--config: '" + path + "': lo[" + std::to_string(k) + "] must be below hi[" +
+                     std::to_string(k) + "]");
+}
+
 }  // namespace
 
 json learnerConfigJson(const LearnerConfig& c) {
   return {
       {"reach",
        {{"trials", c.reach.trials},
+        {"object", c.reach.object},
         {"hidden", c.reach.hidden},
+        {"percept", rangesJson(c.reach.percept.lo, c.reach.percept.hi)},
+        {"goal_range_rad", rangesJson(c.reach.joints.lo, c.reach.joints.hi)},
         {"init_range", c.reach.initRange},
         {"replay", scheduleJson(c.reach.replay)}}},
       {"simple",
        {{"trials", c.simple.trials},
+        {"object", c.simple.object},
         {"hidden", c.simple.hidden},
+        {"goal_input_range_rad", rangesJson(c.simple.goalRanges.lo, c.simple.goalRanges.hi)},
         {"init_range", c.simple.initRange},
         {"code", {{"buckets", c.simple.code.buckets}, {"peak", c.simple.code.peak}, {"flank", c.simple.code.flank}}},
         {"perturbation_rad", rangesJson(c.simple.perturbation.lo, c.simple.perturbation.hi)},
@@ -92,6 +109,7 @@ json learnerConfigJson(const LearnerConfig& c) {
       {"causative",
        {{"trials", c.causative.trials},
         {"hidden", c.causative.hidden},
+        {"goal_input_range_rad", rangesJson(c.causative.goalRanges.lo, c.causative.goalRanges.hi)},
         {"init_range", c.causative.initRange},
         {"code", {{"buckets", c.causative.code.buckets}, {"peak", c.causative.code.peak}, {"flank", c.causative.code.flank}}},
         {"delta1_rad", rangesJson(c.causative.delta1.lo, c.causative.delta1.hi)},
@@ -109,34 +127,51 @@ LearnerConfig applyLearnerConfigJson(LearnerConfig c, const json& overrides) {
   try {
     const json& r = merged["reach"];
     c.reach.trials = r.at("trials").get<int>();
+    c.reach.object = r.at("object").get<std::string>();
     c.reach.hidden = r.at("hidden").get<int>();
+    readRanges(r.at("percept"), c.reach.percept.lo, c.reach.percept.hi, "reach.percept");
+    readRanges(r.at("goal_range_rad"), c.reach.joints.lo, c.reach.joints.hi, "reach.goal_range_rad");
     c.reach.initRange = r.at("init_range").get<double>();
     readSchedule(r.at("replay"), c.reach.replay, "reach.replay");
     const json& s = merged["simple"];
     c.simple.trials = s.at("trials").get<int>();
+    c.simple.object = s.at("object").get<std::string>();
     c.simple.hidden = s.at("hidden").get<int>();
+    readRanges(s.at("goal_input_range_rad"), c.simple.goalRanges.lo, c.simple.goalRanges.hi,
+               "simple.goal_input_range_rad");
     c.simple.initRange = s.at("init_range").get<double>();
     c.simple.code = {s["code"]["buckets"].get<int>(), s["code"]["peak"].get<double>(),
                      s["code"]["flank"].get<double>()};
-    c.simple.perturbation.lo = s["perturbation_rad"]["lo"].get<std::array<double, 3>>();
-    c.simple.perturbation.hi = s["perturbation_rad"]["hi"].get<std::array<double, 3>>();
+    readRanges(s.at("perturbation_rad"), c.simple.perturbation.lo, c.simple.perturbation.hi,
+               "simple.perturbation_rad");
     readSchedule(s.at("replay"), c.simple.replay, "simple.replay");
     const json& k = merged["causative"];
     c.causative.trials = k.at("trials").get<int>();
     c.causative.hidden = k.at("hidden").get<int>();
+    readRanges(k.at("goal_input_range_rad"), c.causative.goalRanges.lo, c.causative.goalRanges.hi,
+               "causative.goal_input_range_rad");
     c.causative.initRange = k.at("init_range").get<double>();
     c.causative.code = {k["code"]["buckets"].get<int>(), k["code"]["peak"].get<double>(),
                         k["code"]["flank"].get<double>()};
-    c.causative.delta1.lo = k["delta1_rad"]["lo"].get<std::array<double, 3>>();
-    c.causative.delta1.hi = k["delta1_rad"]["hi"].get<std::array<double, 3>>();
-    c.causative.delta2.lo = k["delta2_rad"]["lo"].get<std::array<double, 3>>();
-    c.causative.delta2.hi = k["delta2_rad"]["hi"].get<std::array<double, 3>>();
+    readRanges(k.at("delta1_rad"), c.causative.delta1.lo, c.causative.delta1.hi,
+               "causative.delta1_rad");
+    readRanges(k.at("delta2_rad"), c.causative.delta2.lo, c.causative.delta2.hi,
+               "causative.delta2_rad");
     c.causative.planHidden = k.at("plan_hidden").get<int>();
     c.causative.planLearningRate = k.at("plan_learning_rate").get<double>();
     c.causative.planStepsPerEvent = k.at("plan_steps_per_event").get<int>();
     readSchedule(k.at("replay"), c.causative.replay, "causative.replay");
   } catch (const json::exception& e) {
     throw BadInput(std::string("--config: ") + e.what());
+  }
+  for (const auto& [key, object] : {std::pair{"reach.object", c.reach.object},
+                                    std::pair{"simple.object", c.simple.object}}) {
+    try {
+      if (object == "none") throw std::invalid_argument("a stage needs a target object");
+      validateObjectName(object);
+    } catch (const std::invalid_argument& e) {
+      throw BadInput(std::string("--config: '") + key + "': " + e.what());
+    }
   }
   for (const auto* stage : {&c.reach.trials, &c.simple.trials, &c.causative.trials})
     if (*stage < 1) throw BadInput("--config: every stage needs at least one trial");

@@ -40,8 +40,10 @@ ArmAngles SimulatedStageWorld::clampGoal(const std::array<double, 3>& goal) cons
 
 TrialRecord SimulatedStageWorld::run(const std::string& object, const learning::Location& at,
                                      const std::array<double, 3>& goal,
-                                     std::vector<ArmAngles> perturbations) {
+                                     std::vector<ArmAngles> perturbations,
+                                     bool stopAtFullTouch) {
   TrialSpec spec = trial_;
+  spec.stopAtFullTouch = stopAtFullTouch;
   spec.object = object;
   spec.at = {at.x, at.y};
   spec.schedule.goal = clampGoal(goal);
@@ -53,8 +55,9 @@ TrialRecord SimulatedStageWorld::run(const std::string& object, const learning::
 }
 
 learning::ReachResult SimulatedStageWorld::reach(const learning::Location& at,
+                                                 const std::string& object,
                                                  const std::array<double, 3>& goal) {
-  const TrialRecord r = run("cylinder", at, goal, {});
+  const TrialRecord r = run(object, at, goal, {}, /*stopAtFullTouch=*/true);
   learning::ReachResult out;
   out.failed = !r.outcome.failure.empty();
   out.touched = r.outcome.firstContactTime >= 0;
@@ -65,9 +68,10 @@ learning::ReachResult SimulatedStageWorld::reach(const learning::Location& at,
 }
 
 learning::SimpleResult SimulatedStageWorld::simpleAction(const learning::Location& at,
+                                                         const std::string& object,
                                                          const std::array<double, 3>& goal,
                                                          const std::array<double, 3>& delta) {
-  const TrialRecord r = run("cylinder", at, goal, {delta});
+  const TrialRecord r = run(object, at, goal, {delta});
   learning::SimpleResult out;
   out.failed = !r.outcome.failure.empty();
   out.touched = r.outcome.firstContactTime >= 0;

@@ -18,9 +18,9 @@ class SimulatedStageWorld : public learning::StageWorld {
 
   learning::Location randomReachableLocation(std::mt19937_64& rng) override;
   learning::Percept perceive(const learning::Location& at, const std::string& object) override;
-  learning::ReachResult reach(const learning::Location& at,
+  learning::ReachResult reach(const learning::Location& at, const std::string& object,
                               const std::array<double, 3>& goal) override;
-  learning::SimpleResult simpleAction(const learning::Location& at,
+  learning::SimpleResult simpleAction(const learning::Location& at, const std::string& object,
                                       const std::array<double, 3>& goal,
                                       const std::array<double, 3>& perturbation) override;
   learning::CausativeResult causativeAction(const learning::Location& at,
@@ -37,7 +37,8 @@ class SimulatedStageWorld : public learning::StageWorld {
   /// The goal clamped into the joint ranges (network outputs may stray).
   ArmAngles clampGoal(const std::array<double, 3>& goal) const;
   TrialRecord run(const std::string& object, const learning::Location& at,
-                  const std::array<double, 3>& goal, std::vector<ArmAngles> perturbations);
+                  const std::array<double, 3>& goal, std::vector<ArmAngles> perturbations,
+                  bool stopAtFullTouch = false);
 
   TrialSpec trial_;
   Retina retina_;

@@ -1,5 +1,6 @@
 #include "studies/train_command.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -26,6 +27,27 @@ using nlohmann::json;
 
 namespace {
 
+/// Runs `trials` trials of a stage in blocks of 100, printing progress to stderr after each.
+/// `runBlock(n)` runs n trials and returns their records.
+template <class RunBlock>
+std::vector<learning::TrialRecord> trainWithProgress(const std::string& stage, int trials,
+                                                     RunBlock runBlock) {
+  constexpr int kBlock = 100;
+  std::vector<learning::TrialRecord> curve;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int done = 0; done < trials;) {
+    const int n = std::min(kBlock, trials - done);
+    std::vector<learning::TrialRecord> block = runBlock(n);
+    const double rate = learning::calcSuccessRate(block, 0, block.size());
+    curve.insert(curve.end(), block.begin(), block.end());
+    done += n;
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::cerr << stage << ": trial " << done << "/" << trials << ", success " << rate
+              << " over the last " << n << ", noise " << curve.back().noise << ", store "
+              << curve.back().storeSize << ", " << s << " s\n";
+  }
+  return curve;
+}
 
 }  // namespace
 
@@ -60,12 +82,16 @@ void runTrain(const TrainRequest& r) {
   if (r.stage == "reach") {
     learning::ReachTrainerState state = learning::makeReachTrainerState(config.reach, r.seed);
     trials = config.reach.trials;
-    curve = learning::trainReach(config.reach, state, world, trials);
+    curve = trainWithProgress(r.stage, trials, [&](int n) {
+      return learning::trainReach(config.reach, state, world, n);
+    });
     model.reach = state;
   } else {
     learning::SimpleTrainerState state = learning::makeSimpleTrainerState(config.simple, r.seed);
     trials = config.simple.trials;
-    curve = learning::trainSimple(config.simple, state, model.reach->network, world, seen, trials);
+    curve = trainWithProgress(r.stage, trials, [&](int n) {
+      return learning::trainSimple(config.simple, state, model.reach->network, world, seen, n);
+    });
     model.simple = state;
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -262,5 +262,23 @@ TEST(TrialRunner, GentleSideReachIsATouch) {
   EXPECT_TRUE(r.outcome.switchTimes.empty());
 }
 
+TEST(TrialRunner, StoppingAtFullTouchKeepsTheBestTouch) {
+  TrialSpec spec = reachToCylinder();
+  spec.duration = 1.5;
+  const TrialRecord full = runTrial(spec);
+  ASSERT_EQ(full.outcome.failure, "") << full.outcome.failureMessage;
+  ASSERT_EQ(full.outcome.tactile.touchScore, 1.0) << "the reach must press a pad with ≥ 1 N";
+  spec.stopAtFullTouch = true;
+  const TrialRecord cut = runTrial(spec);
+  ASSERT_EQ(cut.outcome.failure, "");
+  EXPECT_LT(cut.outcome.endTime, full.outcome.endTime - 0.2);
+  EXPECT_EQ(cut.outcome.tactile.touchScore, 1.0);
+  EXPECT_EQ(cut.outcome.tactile.firstContactTime, full.outcome.tactile.firstContactTime);
+  const int best = full.outcome.tactile.bestTouchSample;
+  ASSERT_EQ(cut.outcome.tactile.bestTouchSample, best);
+  ASSERT_EQ(static_cast<int>(cut.samples.size()), best + 1);  // ends at the best sample
+  EXPECT_EQ(cut.samples[best].q, full.samples[best].q);
+}
+
 }  // namespace
 }  // namespace causact

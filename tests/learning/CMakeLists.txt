@@ -15,3 +15,4 @@ causact_add_test(learning_simple_trainer_test SOURCES simple_trainer_test.cpp
 causact_add_test(learning_causative_trainer_test SOURCES causative_trainer_test.cpp
                  LIBS causact_learning)
 causact_add_test(learning_model_file_test SOURCES model_file_test.cpp LIBS causact_learning)
+causact_add_test(learning_trial_record_test SOURCES trial_record_test.cpp LIBS causact_learning)

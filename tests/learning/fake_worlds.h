@@ -33,7 +33,8 @@ class FakeWorld : public StageWorld {
   Percept perceive(const Location& at, const std::string&) override {
     return {at.y / 0.4, (at.x - 0.4) / 0.2, 0.5 + at.x};
   }
-  ReachResult reach(const Location& at, const std::array<double, 3>& goal) override {
+  ReachResult reach(const Location& at, const std::string&,
+                    const std::array<double, 3>& goal) override {
     ++reachCalls;
     const auto g = touchGoal(at);
     const double d = distance(goal, g);
@@ -57,7 +58,7 @@ class FakeWorld : public StageWorld {
                               {SimpleProgram::Punch, {0.1, 0.4, 0.45}}};
   double regionRadius = 0.35;  ///< [rad]
 
-  SimpleResult simpleAction(const Location&, const std::array<double, 3>& goal,
+  SimpleResult simpleAction(const Location&, const std::string&, const std::array<double, 3>& goal,
                             const std::array<double, 3>& delta) override {
     SimpleResult r;
     r.touched = true;

@@ -4,3 +4,4 @@ target_compile_definitions(studies_cli_test PRIVATE CAUSACT_BINARY="$<TARGET_FIL
 add_dependencies(studies_cli_test causact)
 causact_add_test(studies_statistics_test SOURCES statistics_test.cpp LIBS causact_studies)
 causact_add_test(studies_learner_config_json_test SOURCES learner_config_json_test.cpp LIBS causact_studies)
+causact_add_test(studies_simulated_stage_world_test SOURCES simulated_stage_world_test.cpp LIBS causact_studies)

@@ -34,6 +34,22 @@ TEST(LearnerConfigJson, UnknownKeysAndBadValuesAreRejected) {
       applyLearnerConfigJson(base, {{"simple", {{"replay", {{"noise", {{"shape", "wobbly"}}}}}}}}),
       BadInput);
   EXPECT_THROW(resolveLearnerConfig("no-such-preset-or-file"), BadInput);
+  // empty or inverted ranges, and objects the catalog does not have
+  const nlohmann::json inverted = {{"lo", {0.0, 0.0, 0.9}}, {"hi", {1.0, 1.0, 0.5}}};
+  EXPECT_THROW(applyLearnerConfigJson(base, {{"reach", {{"percept", inverted}}}}), BadInput);
+  EXPECT_THROW(applyLearnerConfigJson(base, {{"simple", {{"goal_input_range_rad", inverted}}}}),
+               BadInput);
+  EXPECT_THROW(applyLearnerConfigJson(base, {{"reach", {{"object", "teapot"}}}}), BadInput);
+  EXPECT_THROW(applyLearnerConfigJson(base, {{"simple", {{"object", "none"}}}}), BadInput);
+}
+
+TEST(LearnerConfigJson, RangesAndObjectsAreConfigurable) {
+  const auto c = applyLearnerConfigJson(
+      learning::makeDefaultLearnerConfig(),
+      {{"reach", {{"object", "lever"}, {"percept", {{"lo", {-1, -1, 0.2}}, {"hi", {1, 1, 1.5}}}}}}});
+  EXPECT_EQ(c.reach.object, "lever");
+  EXPECT_EQ(c.reach.percept.lo[2], 0.2);
+  EXPECT_EQ(c.reach.percept.hi[0], 1.0);
 }
 
 }  // namespace
