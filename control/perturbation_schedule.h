@@ -1,6 +1,7 @@
 // The schedule of goal perturbations in a trial (paper §2.2, §2.3.2; Appendix Algorithm 3).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <vector>
@@ -17,6 +18,12 @@ namespace causact {
 /// (causative actions, Algorithm 3), Δ1 holds until the arm has reached
 /// goal + Δ1 (joint-angle error norm ≤ `reachTolerance`), then Δ2 holds until
 /// the hand is within `removalDistance`.
+///
+/// The last perturbation is also removed once its posture is reached, so a
+/// perturbation whose posture keeps the hand farther than d from the target
+/// acts as a via point instead of holding the hand away for the whole trial
+/// (the paper is silent on this case; without the rule most perturbations of
+/// ±0.8 rad never reach the object).
 struct PerturbationSchedule {
   ArmAngles goal{};                       ///< θg [rad]
   std::vector<ArmAngles> perturbations;   ///< Δ1 [, Δ2] [rad]
@@ -42,13 +49,12 @@ struct PerturbationSchedule {
   /// `q` are the arm angles, `handToTarget` the palm–target distance [m].
   double witness(int phase, const ArmAngles& q, double handToTarget) const {
     if (isFinal(phase)) return 1.0;
-    if (endsOnReach(phase)) {
-      const ArmAngles g = activeGoal(phase);
-      double e2 = 0;
-      for (int j = 0; j < 3; ++j) e2 += (q[j] - g[j]) * (q[j] - g[j]);
-      return std::sqrt(e2) - reachTolerance;
-    }
-    return handToTarget - removalDistance;
+    const ArmAngles g = activeGoal(phase);
+    double e2 = 0;
+    for (int j = 0; j < 3; ++j) e2 += (q[j] - g[j]) * (q[j] - g[j]);
+    const double reached = std::sqrt(e2) - reachTolerance;
+    if (endsOnReach(phase)) return reached;
+    return std::min(handToTarget - removalDistance, reached);
   }
 };
 

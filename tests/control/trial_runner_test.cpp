@@ -96,6 +96,25 @@ TEST(TrialRunner, PerturbationIsRemovedAtDistanceD) {
   EXPECT_GT(after, 10);
 }
 
+TEST(TrialRunner, PerturbationThatKeepsTheHandAwayIsRemovedOnceReached) {
+  // the arm raised 0.8 rad: its posture keeps the palm far outside d, so the
+  // perturbation ends when that posture is reached (a via point)
+  TrialSpec spec = reachToCylinder();
+  const ArmAngles delta{0.0, -0.8, 0.0};
+  spec.schedule.perturbations = {delta};
+  spec.duration = 2.0;
+  const double d = spec.schedule.removalDistance, tol = spec.schedule.reachTolerance;
+  const ArmAngles perturbed = plus(spec.schedule.goal, delta);
+  ASSERT_GT(distance(palmCentreAt(spec.world.arm, spec.world.hand, perturbed), cylinderCentre()),
+            2 * d);
+  const TrialRecord r = runTrial(spec);
+  ASSERT_EQ(r.outcome.failure, "") << r.outcome.failureMessage;
+  ASSERT_EQ(r.outcome.switchTimes.size(), 1u);
+  EXPECT_NEAR(angleNorm(r.outcome.switchAngles[0], perturbed), tol, 1e-4);
+  EXPECT_GT(r.outcome.switchDistances[0], d);
+  EXPECT_GE(r.outcome.firstContactTime, r.outcome.switchTimes[0]);  // then it goes to the goal
+}
+
 TEST(TrialRunner, TwoPerturbationsSwitchOnReachThenOnDistance) {
   // Algorithm 3: Δ1 holds until ‖q − (θg + Δ1)‖ = reachTolerance, then Δ2
   // until the palm is within d of the target.
