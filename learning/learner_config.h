@@ -59,8 +59,12 @@ struct ReachConfig {
   JointRanges joints{{-1.35, -0.80, -0.30}, {1.70, 1.80, 2.80}};
   /// 50 passes over the store per retrain: with 5 the network stays under-fitted (touch
   /// rate of the noise-free training trials 700–1000: 64 % with 5, 81 % with 20, 86 % with 50).
-  ReplayParams replay{200, 0.5, 50, {1.0, 700, AnnealShape::Linear, 3.0, AnnealClock::Trial},
-                      {0.0, 0.3, 700}};
+  /// The noise reaches zero, and the threshold its final value, at the last trial: when they
+  /// did so at trial 700, the 300 noise-free trials after it trained the network on its own
+  /// touches only and its touch rate at 80 random validation locations fell to 74 %; annealed
+  /// to the end it is 96 % (seed 1).
+  ReplayParams replay{200, 0.5, 50, {1.0, 1000, AnnealShape::Linear, 3.0, AnnealClock::Trial},
+                      {0.0, 0.3, 1000}};
 };
 
 /// Coarse-code settings shared by the cascades (paper §2.3.2).

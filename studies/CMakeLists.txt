@@ -3,15 +3,19 @@
 add_library(causact_studies
   bench_command.cpp
   cli_errors.cpp
+  curriculum_command.cpp
   evaluate_command.cpp
   learner_config_json.cpp
   locations.cpp
   model_description.cpp
+  model_evaluation.cpp
   output_files.cpp
   scene_command.cpp
   simulated_stage_world.cpp
+  stage_training.cpp
   statistics.cpp
   train_command.cpp
+  training_bench.cpp
   trial_files.cpp
 )
 target_include_directories(causact_studies PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)

@@ -8,6 +8,7 @@
 #include "biomech/arm_kinematics.h"
 #include "causact/version.h"
 #include "control/trial.h"
+#include "studies/training_bench.h"
 
 namespace causact {
 
@@ -95,6 +96,8 @@ json runBench(const BenchRequest& request) {
         times["cvode_s"].get<double>() / times["cpodes_s"].get<double>();
     result["realtime_factor"][trial.name] = trial.spec.duration / times["cvode_s"].get<double>();
   }
+  if (request.trainingTrials > 0)
+    result["training"] = runTrainingBench(request.trainingTrials, request.models);
   return result;
 }
 
@@ -108,6 +111,11 @@ std::string formatBench(const json& r) {
       << std::setw(14) << r["ratio_cvode_over_cpodes"][name].get<double>() << std::setw(16)
       << std::setprecision(1) << r["realtime_factor"][name].get<double>() << "x\n"
       << std::setprecision(3);
+  if (r.contains("training"))
+    for (const auto& [stage, t] : r["training"].items())
+      s << "training " << stage << ": " << t["trials"].get<int>() << " trials in "
+        << t["wall_s"].get<double>() << " s, " << t["trials_per_s"].get<double>()
+        << " trials/s (first trials of the default schedule)\n";
   return s.str();
 }
 

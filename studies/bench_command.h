@@ -12,12 +12,15 @@ struct BenchRequest {
   int repeats = 3;           ///< runs per (trial, integrator); the median is reported
   double accuracy = 1e-4;    ///< the same relative tolerance for every integrator
   std::string jsonPath;      ///< optional: write the results here
+  int trainingTrials = 0;    ///< > 0: also time this many trials of each stage trainer
+  std::string models;        ///< reach model directory for the simple trainer's timing
 };
 
 /// Runs the standard trials (a free reach, a reach ending in contact with the
 /// cylinder, a perturbed strike) with CVODE, CPodes and RK-Merson; returns
 /// integrators.<trial>.{cvode_s,cpodes_s,rkmerson_s}, ratio.<trial>
-/// (cvode/cpodes), realtime_factor.<trial> (CVODE), and step counts.
+/// (cvode/cpodes), realtime_factor.<trial> (CVODE), and step counts; with
+/// trainingTrials, also training.<stage> (runTrainingBench).
 nlohmann::json runBench(const BenchRequest& request);
 
 /// A short table of runBench()'s result.

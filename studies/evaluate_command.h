@@ -15,15 +15,14 @@ struct EvaluateRequest {
   int trials = 1;                   ///< trials per (stage, request, location) cell
   std::uint64_t seed = 1;           ///< for the location jitter of repeated trials
   int threads = 1;                  ///< parallel workers; results do not depend on it
-  std::vector<std::string> stages;  ///< "reach", "simple"; default: every trained stage
+  std::vector<std::string> stages;  ///< reach, simple, causative; default: every trained stage
 };
 
-/// Noise-free trials at every location of every set; writes `out`/evaluation.csv
-/// (stage, request, location, set, x, y, success, outcome, failure, score per
-/// trial) and `out`/summary.json (rates per stage and set averaged over
-/// locations, per program, seen-vs-unseen one-sided t-test p-values over
-/// locations, trials per cell, seed, version). Repeated trials in a cell move
-/// the object by a seeded uniform offset of up to 1 cm (the first is exact).
+/// Noise-free trials at every location of every set (evaluateModel); writes
+/// `out`/evaluation.csv (stage, request, location, set, x, y, success, outcome,
+/// failure, score per trial), `out`/summary.json (rates per stage and set
+/// averaged over locations, per program and per object, the t-test p-values,
+/// trials per cell, seed, version, models) and `out`/locations.csv.
 /// @throws BadInput for a bad request (nothing is written then).
 void runEvaluate(const EvaluateRequest& request);
 

@@ -10,6 +10,7 @@
 #include "causact/version.h"
 #include "studies/bench_command.h"
 #include "studies/cli_errors.h"
+#include "studies/curriculum_command.h"
 #include "studies/evaluate_command.h"
 #include "studies/model_description.h"
 #include "studies/output_files.h"
@@ -75,14 +76,20 @@ int run(int argc, char** argv) {
   benchCmd->add_option("--accuracy", bench.accuracy, "Relative tolerance for all integrators")
       ->capture_default_str()
       ->check(CLI::Range(1e-10, 1e-1));
+  benchCmd->add_option("--training-trials", bench.trainingTrials,
+                       "Also time this many trials of each stage trainer (0: skip)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000));
+  benchCmd->add_option("--models", bench.models,
+                       "Reach model directory, to time the simple trainer too");
 
   TrainRequest train;
   CLI::App* trainCmd =
-      app.add_subcommand("train", "Train a developmental stage: reach (Algorithm 1) or simple (Algorithm 2)");
-  trainCmd->add_option("stage", train.stage, "reach or simple")->required();
+      app.add_subcommand("train", "Train a developmental stage: reach, simple or causative (Algorithms 1-3)");
+  trainCmd->add_option("stage", train.stage, "reach, simple or causative")->required();
   trainCmd->add_option("--out", train.out, "Directory to create for the model and learning curve")
       ->required();
-  trainCmd->add_option("--models", train.models, "Directory with the reach model (for simple)");
+  trainCmd->add_option("--models", train.models, "Directory with the earlier stages' model (for simple and causative)");
   trainCmd->add_option("--config", train.config,
                        "default, smoke, or a JSON file {\"preset\": ..., overrides}")
       ->capture_default_str();
@@ -100,7 +107,29 @@ int run(int argc, char** argv) {
   evalCmd->add_option("--seed", evaluate.seed, "Seed of the location jitter")->capture_default_str();
   evalCmd->add_option("--threads", evaluate.threads, "Parallel workers (results do not depend on it)")
       ->capture_default_str();
-  evalCmd->add_option("--stages", evalStages, "Comma-separated: reach,simple (default: all trained)");
+  evalCmd->add_option("--stages", evalStages, "Comma-separated: reach,simple,causative (default: all trained)");
+
+  CurriculumRequest curriculum;
+  std::string curriculumStages;
+  CLI::App* curriculumCmd = app.add_subcommand(
+      "curriculum",
+      "Train reach, simple and causative in order, evaluate them, draw Figure 7 (the main job)");
+  curriculumCmd->add_option("--out", curriculum.out, "Directory to create")->required();
+  curriculumCmd->add_option("--config", curriculum.config,
+                            "Learner configuration: default, smoke, or a JSON file")
+      ->capture_default_str();
+  curriculumCmd->add_option("--seed", curriculum.seed, "Random seed")->capture_default_str();
+  curriculumCmd->add_option("--threads", curriculum.threads,
+                            "Evaluation workers (results do not depend on it)")
+      ->capture_default_str();
+  curriculumCmd->add_option("--trials", curriculum.trials, "Evaluation trials per cell")
+      ->capture_default_str();
+  curriculumCmd->add_option("--stages", curriculumStages,
+                            "Comma-separated subset of reach,simple,causative (default: all)");
+  curriculumCmd->add_option("--models", curriculum.models,
+                            "Start from the stages in this model directory");
+  curriculumCmd->add_option("--locations", curriculum.locations,
+                            "Locations CSV name,x,y,set (default: built-in)");
 
   try {
     app.parse(argc, argv);
@@ -150,6 +179,14 @@ int run(int argc, char** argv) {
     }
     if (*trainCmd) {
       runTrain(train);
+      return kExitOk;
+    }
+    if (*curriculumCmd) {
+      std::stringstream ss(curriculumStages);
+      std::string s;
+      while (std::getline(ss, s, ','))
+        if (!s.empty()) curriculum.stages.push_back(s);
+      runCurriculum(curriculum);
       return kExitOk;
     }
     if (*benchCmd) {

@@ -1,7 +1,6 @@
 #include "studies/train_command.h"
 
 #include <algorithm>
-#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -11,118 +10,91 @@
 #include "causact/version.h"
 #include "learning/learner_config.h"
 #include "learning/model_file.h"
-#include "learning/reach_trainer.h"
-#include "learning/simple_trainer.h"
 #include "learning/trial_record.h"
 #include "studies/cli_errors.h"
 #include "studies/learner_config_json.h"
 #include "studies/locations.h"
 #include "studies/output_files.h"
-#include "studies/simulated_stage_world.h"
+#include "studies/stage_training.h"
 
 namespace causact {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-namespace {
-
-/// Runs `trials` trials of a stage in blocks of 100, printing progress to stderr after each.
-/// `runBlock(n)` runs n trials and returns their records.
-template <class RunBlock>
-std::vector<learning::TrialRecord> trainWithProgress(const std::string& stage, int trials,
-                                                     RunBlock runBlock) {
-  constexpr int kBlock = 100;
-  std::vector<learning::TrialRecord> curve;
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int done = 0; done < trials;) {
-    const int n = std::min(kBlock, trials - done);
-    std::vector<learning::TrialRecord> block = runBlock(n);
-    const double rate = learning::calcSuccessRate(block, 0, block.size());
-    curve.insert(curve.end(), block.begin(), block.end());
-    done += n;
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::cerr << stage << ": trial " << done << "/" << trials << ", success " << rate
-              << " over the last " << n << ", noise " << curve.back().noise << ", store "
-              << curve.back().storeSize << ", " << s << " s\n";
+learning::ModelFile loadModelDirectory(const std::string& dir) {
+  const fs::path in = fs::path(dir) / "model.causact";
+  if (!fs::exists(in)) throw BadInput("--models: '" + in.string() + "' does not exist");
+  try {
+    return learning::loadModelFile(in.string());
+  } catch (const std::exception& e) {
+    throw BadInput("--models: " + in.string() + ": " + e.what());
   }
-  return curve;
 }
 
-}  // namespace
+json stageRunJson(const StageRun& run) {
+  const std::size_t n = run.curve.size();
+  return {{"trials", n},
+          {"simulated_trials", run.simulatedTrials},
+          {"failed_trials", run.failedTrials},
+          {"success_rate_last_quarter", learning::calcSuccessRate(run.curve, n * 3 / 4, n)},
+          {"wall_s", run.wallSeconds},
+          {"trials_per_s", run.wallSeconds > 0 ? run.simulatedTrials / run.wallSeconds : 0.0}};
+}
+
+std::string learningCurveCsv(const StageRun& run) {
+  std::ostringstream text;
+  learning::writeLearningCurveCsv(text, run.curve);
+  return text.str();
+}
+
+std::string modelFileText(const learning::ModelFile& model) {
+  std::ostringstream text;
+  learning::writeModelFile(text, model);
+  return text.str();
+}
 
 void runTrain(const TrainRequest& r) {
-  if (r.stage != "reach" && r.stage != "simple")
-    throw BadInput("train: unknown stage '" + r.stage + "' (expected reach or simple)");
+  const auto& names = stageNames();
+  if (std::find(names.begin(), names.end(), r.stage) == names.end())
+    throw BadInput("train: unknown stage '" + r.stage + "' (expected reach, simple or causative)");
   const learning::LearnerConfig config = resolveLearnerConfig(r.config);
   const std::vector<NamedLocation> locations =
       r.locations.empty() ? defaultLocations() : readLocationsCsv(r.locations);
   const std::vector<learning::Location> seen = locationsInSet(locations, "seen");
-  if (r.stage == "simple" && seen.empty())
+  if (r.stage != "reach" && seen.empty())
     throw BadInput("--locations: no location in set 'seen' to train on");
   learning::ModelFile model;
-  if (r.stage == "simple") {
-    if (r.models.empty()) throw BadInput("--models: train simple needs the reach model directory");
-    const fs::path in = fs::path(r.models) / "model.causact";
-    if (!fs::exists(in)) throw BadInput("--models: '" + in.string() + "' does not exist");
-    try {
-      model = learning::loadModelFile(in.string());
-    } catch (const std::exception& e) {
-      throw BadInput("--models: " + in.string() + ": " + e.what());
-    }
-    if (!model.reach) throw BadInput("--models: '" + in.string() + "' holds no reach network");
+  if (r.stage != "reach") {
+    if (r.models.empty())
+      throw BadInput("--models: train " + r.stage + " needs the directory of the earlier stages");
+    model = loadModelDirectory(r.models);
+    if (!model.reach) throw BadInput("--models: '" + r.models + "' holds no reach network");
   }
   if (r.out.empty()) throw BadInput("--out: a directory is required");
   requireFreshDirectory(r.out);
 
-  SimulatedStageWorld world{TrialSpec{}};
-  const auto t0 = std::chrono::steady_clock::now();
-  std::vector<learning::TrialRecord> curve;
-  int trials = 0;
-  if (r.stage == "reach") {
-    learning::ReachTrainerState state = learning::makeReachTrainerState(config.reach, r.seed);
-    trials = config.reach.trials;
-    curve = trainWithProgress(r.stage, trials, [&](int n) {
-      return learning::trainReach(config.reach, state, world, n);
-    });
-    model.reach = state;
-  } else {
-    learning::SimpleTrainerState state = learning::makeSimpleTrainerState(config.simple, r.seed);
-    trials = config.simple.trials;
-    curve = trainWithProgress(r.stage, trials, [&](int n) {
-      return learning::trainSimple(config.simple, state, model.reach->network, world, seen, n);
-    });
-    model.simple = state;
-  }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const StageRun run = trainStage(r.stage, config, r.seed, seen, model);
 
   fs::create_directories(r.out);
-  std::ostringstream modelText, curveText;
-  learning::writeModelFile(modelText, model);
-  learning::writeLearningCurveCsv(curveText, curve);
   auto put = [&](const std::string& name, const std::string& text) {
     writeFileAtomically((fs::path(r.out) / name).string(), text);
   };
-  put("model.causact", modelText.str());
-  put("learning_" + r.stage + ".csv", curveText.str());
+  put("model.causact", modelFileText(model));
+  put("learning_" + r.stage + ".csv", learningCurveCsv(run));
   put("locations.csv", locationsCsv(locations));
   put("config.json", learnerConfigJson(config).dump(2) + "\n");
-  const json run = {{"version", kVersion},
-                    {"command", "train"},
-                    {"stage", r.stage},
-                    {"seed", r.seed},
-                    {"config", r.config},
-                    {"trials", trials},
-                    {"simulated_trials", world.trialCount()},
-                    {"failed_trials", world.failureCount()},
-                    {"success_rate_last_quarter",
-                     learning::calcSuccessRate(curve, curve.size() * 3 / 4, curve.size())},
-                    {"wall_s", wall},
-                    {"trials_per_s", world.trialCount() / wall},
-                    {"models_from", r.models.empty() ? json(nullptr) : json(r.models)}};
-  put("run.json", run.dump(2) + "\n");
-  std::cout << "trained " << r.stage << ": " << trials << " trials in " << wall << " s, success "
-            << run["success_rate_last_quarter"].get<double>() << " over the last quarter\n"
+  json info = stageRunJson(run);
+  info.update({{"version", kVersion},
+               {"command", "train"},
+               {"stage", r.stage},
+               {"seed", r.seed},
+               {"config", r.config},
+               {"models_from", r.models.empty() ? json(nullptr) : json(r.models)}});
+  put("run.json", info.dump(2) + "\n");
+  std::cout << "trained " << r.stage << ": " << run.curve.size() << " trials in "
+            << run.wallSeconds << " s, success " << info["success_rate_last_quarter"].get<double>()
+            << " over the last quarter\n"
             << "wrote " << r.out << "\n";
 }
 

@@ -1,16 +1,21 @@
-// `causact train reach|simple`: developmental stages 1 and 2 (Algorithms 1–2).
+// `causact train reach|simple|causative`: one developmental stage (Algorithms 1–3).
 #pragma once
 
 #include <cstdint>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
+#include "learning/model_file.h"
+#include "studies/stage_training.h"
+
 namespace causact {
 
 /// What to train and where to write it.
 struct TrainRequest {
-  std::string stage;          ///< "reach" or "simple"
+  std::string stage;          ///< "reach", "simple" or "causative"
   std::string out;            ///< directory to create (must not hold files)
-  std::string models;         ///< for "simple": directory holding the reach model
+  std::string models;         ///< for simple and causative: directory of the earlier stages
   std::string config = "default";  ///< "default", "smoke", or a JSON file (learner_config_json.h)
   std::string locations;      ///< locations CSV; built-in locations if empty
   std::uint64_t seed = 1;
@@ -22,5 +27,14 @@ struct TrainRequest {
 /// trial and failure counts, wall time).
 /// @throws BadInput for a bad request (nothing is written then).
 void runTrain(const TrainRequest& request);
+
+/// model.causact of a model directory. @throws BadInput naming the file if it is missing or bad.
+learning::ModelFile loadModelDirectory(const std::string& dir);
+/// A stage run's counts and timing for run.json.
+nlohmann::json stageRunJson(const StageRun& run);
+/// The learning-curve CSV text of a stage run.
+std::string learningCurveCsv(const StageRun& run);
+/// The causact-model text of `model`.
+std::string modelFileText(const learning::ModelFile& model);
 
 }  // namespace causact

@@ -166,6 +166,51 @@ TEST(Cli, SmokeTrainingOfReachThenSimpleWritesSelfContainedModels) {
   EXPECT_TRUE(causact::learning::loadModelFile((again / "model.causact").string()) == r);
 }
 
+std::string slurpFile(const fs::path& p) {
+  std::ifstream f(p);
+  return std::string(std::istreambuf_iterator<char>(f), {});
+}
+
+TEST(Cli, SmokeCurriculumWritesEveryFileOfTheContract) {
+  const fs::path dir = freshDir("curriculum");
+  const fs::path out = dir / "run";
+  const auto r = causact("curriculum --config smoke --seed 3 --threads 2 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* f : {"summary.json", "evaluation.csv", "figure7.png", "run.json", "config.json",
+                        "locations.csv", "learning_reach.csv", "learning_simple.csv",
+                        "learning_causative.csv", "models/model.causact", "models/config.json",
+                        "models/locations.csv"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  const auto model = causact::learning::loadModelFile((out / "models/model.causact").string());
+  EXPECT_TRUE(model.reach && model.simple && model.causative);
+  std::ifstream summaryFile(out / "summary.json");
+  const auto summary = nlohmann::json::parse(summaryFile);
+  for (const char* stage : {"reach", "simple", "causative"})
+    for (const char* set : {"seen", "unseen"}) EXPECT_TRUE(summary[stage].contains(set)) << stage;
+  for (const char* o : {"lever", "door", "plates"})
+    EXPECT_TRUE(summary["causative"]["per_object"].contains(o)) << o;
+  for (const char* p : {"reach_seen_gt_unseen", "simple_seen_gt_unseen", "causative_seen_gt_unseen",
+                        "simple_vs_causative"})
+    EXPECT_TRUE(summary["p_values"][p].is_number()) << p;
+  EXPECT_EQ(summary["seed"], 3);
+  std::ifstream runFile(out / "run.json");
+  const auto run = nlohmann::json::parse(runFile);
+  for (const char* t : {"reach", "simple", "causative", "evaluation"})
+    EXPECT_TRUE(run["timings"][t]["wall_s"].is_number()) << t;
+  EXPECT_TRUE(r.out.find("causative") != std::string::npos);  // the results table
+
+  // the models directory is self-contained: evaluating it (one thread this time) gives the
+  // curriculum's evaluation exactly
+  const fs::path eval = dir / "eval";
+  ASSERT_EQ(causact("evaluate --seed 3 --models " + (out / "models").string() + " --out " +
+                    eval.string())
+                .code,
+            0);
+  EXPECT_EQ(slurpFile(eval / "evaluation.csv"), slurpFile(out / "evaluation.csv"));
+  // an existing output directory is refused
+  EXPECT_EQ(causact("curriculum --config smoke --out " + out.string()).code, 2);
+}
+
 TEST(Cli, TrainRejectsBadInputWithoutWriting) {
   const fs::path dir = freshDir("train_bad");
   const std::string out = (dir / "m").string();
@@ -173,7 +218,11 @@ TEST(Cli, TrainRejectsBadInputWithoutWriting) {
            "train fly --out " + out, "train reach --config huge --out " + out,
            "train simple --config smoke --out " + out,
            "train simple --config smoke --models " + (dir / "nowhere").string() + " --out " + out,
-           "train reach --config smoke --locations " + (dir / "none.csv").string() + " --out " + out})
+           "train reach --config smoke --locations " + (dir / "none.csv").string() + " --out " + out,
+           "train causative --config smoke --out " + out,
+           "curriculum --config smoke --stages reach,fly --out " + out,
+           "curriculum --config smoke --stages simple --out " + out,
+           "curriculum --config smoke --threads 0 --out " + out})
     EXPECT_EQ(causact(args).code, 2) << args;
   EXPECT_TRUE(fs::is_empty(dir));
 }

@@ -1,0 +1,165 @@
+#include "studies/curriculum_command.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "causact/version.h"
+#include "studies/cli_errors.h"
+#include "studies/learner_config_json.h"
+#include "studies/locations.h"
+#include "studies/model_evaluation.h"
+#include "studies/output_files.h"
+#include "studies/stage_training.h"
+#include "studies/train_command.h"
+
+namespace causact {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+/// The paper's Figure 7 [fraction].
+json paperFigure7() {
+  return {{"simple", {{"seen", 0.8625}, {"unseen", 0.812}}},
+          {"causative", {{"seen", 0.867}, {"unseen", 0.838}}}};
+}
+
+std::string percent(const json& v) {
+  if (!v.is_number()) return "    -";
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(1) << std::setw(5) << 100 * v.get<double>();
+  return s.str();
+}
+
+std::string resultsTable(const json& summary) {
+  const json paper = paperFigure7();
+  std::ostringstream t;
+  t << "stage        seen %  unseen %   paper seen %  paper unseen %   p(seen>unseen)\n";
+  for (const std::string& stage : stageNames()) {
+    if (!summary.contains(stage)) continue;
+    const json& s = summary[stage];
+    const json none;
+    const json& p = paper.contains(stage) ? paper[stage] : none;
+    const json pv = summary["p_values"][stage + "_seen_gt_unseen"];
+    t << std::left << std::setw(12) << stage << std::right << "  " << percent(s.value("seen", json()))
+      << "     " << percent(s.value("unseen", json())) << "          "
+      << percent(p.is_object() ? p["seen"] : json()) << "           "
+      << percent(p.is_object() ? p["unseen"] : json()) << "   "
+      << (pv.is_number() ? std::to_string(pv.get<double>()) : std::string("-")) << "\n";
+    for (const char* key : {"per_program", "per_object"})
+      if (s.contains(key))
+        for (const auto& [name, r] : s[key].items())
+          t << "  " << std::left << std::setw(10) << name << std::right << "  "
+            << percent(r.value("seen", json())) << "     " << percent(r.value("unseen", json()))
+            << "\n";
+  }
+  const json pv = summary["p_values"]["simple_vs_causative"];
+  if (pv.is_number()) t << "simple vs causative (two-sided): p = " << pv.get<double>() << "\n";
+  return t.str();
+}
+
+/// Draws figure7.png from summary.json with the plotting script; "" on success, else why not.
+std::string drawFigure(const fs::path& summary, const fs::path& png) {
+  const fs::path script = fs::path(kPlotScriptDir) / "figure7.py";
+  if (!fs::exists(script)) return "plot script " + script.string() + " not found";
+  const std::string cmd = "/usr/bin/python3 '" + script.string() + "' '" + summary.string() +
+                          "' '" + png.string() + "' 2>&1";
+  const int rc = std::system(cmd.c_str());
+  if (rc != 0) return "the plot script exited with status " + std::to_string(rc);
+  return "";
+}
+
+}  // namespace
+
+void runCurriculum(const CurriculumRequest& r) {
+  const learning::LearnerConfig config = resolveLearnerConfig(r.config);
+  const std::vector<NamedLocation> locations =
+      r.locations.empty() ? defaultLocations() : readLocationsCsv(r.locations);
+  const std::vector<learning::Location> seen = locationsInSet(locations, "seen");
+  std::vector<std::string> stages = r.stages.empty() ? stageNames() : r.stages;
+  for (const std::string& s : stages)
+    if (std::find(stageNames().begin(), stageNames().end(), s) == stageNames().end())
+      throw BadInput("--stages: unknown stage '" + s + "' (reach, simple, causative)");
+  std::sort(stages.begin(), stages.end(), [](const std::string& a, const std::string& b) {
+    auto at = [](const std::string& s) {
+      return std::find(stageNames().begin(), stageNames().end(), s) - stageNames().begin();
+    };
+    return at(a) < at(b);
+  });
+  stages.erase(std::unique(stages.begin(), stages.end()), stages.end());
+  learning::ModelFile model;
+  if (!r.models.empty()) model = loadModelDirectory(r.models);
+  if (stages.front() != "reach" && !model.reach)
+    throw BadInput("--stages: without reach, --models must hold a trained reach network");
+  if ((stages.size() > 1 || stages.front() != "reach") && seen.empty())
+    throw BadInput("--locations: no location in set 'seen' to train on");
+  if (r.threads < 1 || r.threads > 64) throw BadInput("--threads: must lie in [1, 64]");
+  if (r.trials < 1 || r.trials > 1000) throw BadInput("--trials: must lie in [1, 1000]");
+  if (r.out.empty()) throw BadInput("--out: a directory is required");
+  requireFreshDirectory(r.out);
+
+  const fs::path out(r.out), models = out / "models";
+  fs::create_directories(models);
+  auto put = [&](const fs::path& file, const std::string& text) {
+    writeFileAtomically(file.string(), text);
+  };
+  const std::string configText = learnerConfigJson(config).dump(2) + "\n";
+  put(out / "config.json", configText);
+  put(out / "locations.csv", locationsCsv(locations));
+  put(models / "config.json", configText);
+  put(models / "locations.csv", locationsCsv(locations));
+
+  const auto t0 = std::chrono::steady_clock::now();
+  json timings = json::object();
+  for (const std::string& stage : stages) {
+    const StageRun run = trainStage(stage, config, r.seed, seen, model);
+    put(out / ("learning_" + stage + ".csv"), learningCurveCsv(run));
+    put(models / "model.causact", modelFileText(model));  // checkpoint after every stage
+    timings[stage] = stageRunJson(run);
+  }
+
+  EvaluationOptions options;
+  options.trials = r.trials;
+  options.seed = r.seed;
+  options.threads = r.threads;
+  options.causativeObjects = config.causative.objects;
+  std::cerr << "evaluating " << trainedStages(model).size() << " stages at " << locations.size()
+            << " locations on " << r.threads << " thread(s)\n";
+  Evaluation e = evaluateModel(model, locations, options);
+  e.summary["paper_figure7"] = paperFigure7();
+  put(out / "evaluation.csv", e.csv);
+  put(out / "summary.json", e.summary.dump(2) + "\n");
+  const std::string figureProblem = drawFigure(out / "summary.json", out / "figure7.png");
+  if (!figureProblem.empty()) std::cerr << "warning: figure7.png not drawn: " << figureProblem << "\n";
+
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  timings["evaluation"] = {{"wall_s", e.wallSeconds},
+                           {"threads", r.threads},
+                           {"simulated_trials", e.summary["simulated_trials"]}};
+  const json run = {{"version", kVersion},
+                    {"command", "curriculum"},
+                    {"seed", r.seed},
+                    {"config", r.config},
+                    {"stages", stages},
+                    {"models_from", r.models.empty() ? json(nullptr) : json(r.models)},
+                    {"timings", timings},
+                    {"figure", figureProblem.empty() ? json("figure7.png") : json(nullptr)},
+                    {"wall_s", total}};
+  put(out / "run.json", run.dump(2) + "\n");
+  std::cout << resultsTable(e.summary) << "curriculum: " << std::fixed << std::setprecision(1)
+            << total << " s in all";
+  for (const std::string& stage : stages)
+    std::cout << ", " << stage << " " << timings[stage]["wall_s"].get<double>() << " s";
+  std::cout << ", evaluation " << e.wallSeconds << " s\nwrote " << r.out << "\n";
+}
+
+}  // namespace causact

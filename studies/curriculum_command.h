@@ -1,0 +1,32 @@
+// `causact curriculum`: the whole developmental curriculum (reach → simple → causative),
+// evaluated at seen and unseen locations, with the paper's Figure 7 beside ours.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace causact {
+
+struct CurriculumRequest {
+  std::string out;                  ///< directory to create (must not hold files)
+  std::string config = "default";   ///< "default", "smoke", or a JSON file
+  std::string locations;            ///< locations CSV; built-in locations if empty
+  std::string models;               ///< optional: start from the stages in this directory
+  std::vector<std::string> stages;  ///< stages to train, in order; empty: all three
+  std::uint64_t seed = 1;           ///< every stage's trainer and the evaluation jitter
+  int threads = 1;                  ///< evaluation workers; results do not depend on it
+  int trials = 1;                   ///< evaluation trials per cell
+};
+
+/// Trains the requested stages in curriculum order (each with `seed`), checkpointing
+/// `out`/models/ (model.causact, config.json, locations.csv: usable by `evaluate --models`)
+/// and writing `out`/learning_<stage>.csv after each stage; then evaluates every trained
+/// stage and writes `out`/summary.json, `out`/evaluation.csv, `out`/figure7.png (via
+/// notebooks_data/figure7.py and /usr/bin/python3; skipped with a warning if that fails),
+/// `out`/config.json, `out`/locations.csv and `out`/run.json (version, seed, stage and
+/// evaluation timings); prints a results table.
+/// @throws BadInput for a bad request (nothing is written then).
+void runCurriculum(const CurriculumRequest& request);
+
+}  // namespace causact

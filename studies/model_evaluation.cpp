@@ -1,0 +1,251 @@
+#include "studies/model_evaluation.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <random>
+#include <sstream>
+#include <thread>
+
+#include "causact/version.h"
+#include "learning/causative_trainer.h"
+#include "learning/reach_trainer.h"
+#include "learning/simple_trainer.h"
+#include "studies/cli_errors.h"
+#include "studies/simulated_stage_world.h"
+#include "studies/statistics.h"
+
+namespace causact {
+
+using nlohmann::json;
+
+namespace {
+
+constexpr double kJitter = 0.01;  ///< largest location offset of repeated trials [m]
+
+const char* programName(learning::SimpleProgram p) {
+  switch (p) {
+    case learning::SimpleProgram::Grasp: return "grasp";
+    case learning::SimpleProgram::Slap: return "slap";
+    case learning::SimpleProgram::Punch: return "punch";
+  }
+  return "?";
+}
+
+/// One planned evaluation trial.
+struct Task {
+  std::string stage, request;
+  NamedLocation where;
+  std::optional<learning::SimpleProgram> program;
+  std::optional<learning::CausativeObject> object;
+};
+
+struct Row {
+  std::string stage, request;
+  NamedLocation where;
+  learning::TrialRecord record;
+};
+
+/// Mean over locations of each location's success fraction, per set; also the
+/// per-location fractions (for the t-tests).
+struct SetRates {
+  std::map<std::string, double> bySet;
+  std::map<std::string, std::vector<double>> perLocation;
+  std::vector<double> allLocations;
+};
+
+SetRates calcRates(const std::vector<Row>& rows, const std::string& stage,
+                   const std::string& request) {
+  std::map<std::string, std::pair<int, int>> perLoc;  // name → (successes, trials)
+  std::map<std::string, std::string> setOf;
+  for (const Row& r : rows) {
+    if (r.stage != stage || (!request.empty() && r.request != request)) continue;
+    auto& c = perLoc[r.where.at.name];
+    c.first += r.record.success;
+    c.second += 1;
+    setOf[r.where.at.name] = r.where.set;
+  }
+  SetRates out;
+  for (const auto& [name, c] : perLoc) {
+    const double rate = double(c.first) / c.second;
+    out.perLocation[setOf[name]].push_back(rate);
+    out.allLocations.push_back(rate);
+  }
+  for (const auto& [set, v] : out.perLocation) {
+    double sum = 0;
+    for (double x : v) sum += x;
+    out.bySet[set] = sum / v.size();
+  }
+  return out;
+}
+
+json ratesJson(const SetRates& r) {
+  json j = json::object();
+  for (const auto& [set, v] : r.bySet) j[set] = v;
+  return j;
+}
+
+json pSeenOverUnseen(const SetRates& r) {
+  const auto s = r.perLocation.find("seen"), u = r.perLocation.find("unseen");
+  if (s == r.perLocation.end() || u == r.perLocation.end()) return nullptr;
+  return calcUnpairedTTest(s->second, u->second).pOneSided;
+}
+
+std::vector<Task> planTasks(const std::vector<std::string>& stages,
+                            const std::vector<NamedLocation>& locations,
+                            const EvaluationOptions& o) {
+  const TableWorkspace workspace;
+  std::mt19937_64 rng(o.seed);
+  std::uniform_real_distribution<double> jitter(-kJitter, kJitter);
+  auto placeFor = [&](const NamedLocation& l, int k) {
+    learning::Location at = l.at;
+    if (k == 0) return at;
+    const double dx = jitter(rng), dy = jitter(rng);
+    if (workspace.contains(at.x + dx, at.y + dy)) {
+      at.x += dx;
+      at.y += dy;
+    }
+    return at;
+  };
+  std::vector<Task> tasks;
+  for (const std::string& stage : stages)
+    for (const NamedLocation& l : locations)
+      for (int k = 0; k < o.trials; ++k) {
+        const NamedLocation where{placeFor(l, k), l.set};
+        if (stage == "reach") {
+          tasks.push_back({stage, "reach", where, std::nullopt, std::nullopt});
+        } else if (stage == "simple") {
+          for (auto p : {learning::SimpleProgram::Grasp, learning::SimpleProgram::Slap,
+                         learning::SimpleProgram::Punch})
+            tasks.push_back({stage, programName(p), where, p, std::nullopt});
+        } else {
+          for (const auto& obj : o.causativeObjects)
+            tasks.push_back({stage, obj.name, where, std::nullopt, obj});
+        }
+      }
+  return tasks;
+}
+
+std::string evaluationCsv(const std::vector<Row>& rows) {
+  std::ostringstream csv;
+  csv.precision(9);
+  csv << "stage,request,location,set,x,y,success,outcome,failure,score\n";
+  for (const Row& r : rows)
+    csv << r.stage << ',' << r.request << ',' << r.where.at.name << ',' << r.where.set << ','
+        << r.where.at.x << ',' << r.where.at.y << ',' << (r.record.success ? 1 : 0) << ','
+        << r.record.outcome << ',' << (r.record.failed ? "integrator" : "") << ','
+        << r.record.score << '\n';
+  return csv.str();
+}
+
+}  // namespace
+
+std::vector<std::string> trainedStages(const learning::ModelFile& model) {
+  std::vector<std::string> s;
+  if (model.reach) s.push_back("reach");
+  if (model.reach && model.simple) s.push_back("simple");
+  if (model.reach && model.causative) s.push_back("causative");
+  return s;
+}
+
+Evaluation evaluateModel(const learning::ModelFile& model,
+                         const std::vector<NamedLocation>& locations,
+                         const EvaluationOptions& o) {
+  if (o.trials < 1 || o.trials > 1000) throw BadInput("--trials: must lie in [1, 1000]");
+  if (o.threads < 1 || o.threads > 64) throw BadInput("--threads: must lie in [1, 64]");
+  const std::vector<std::string> available = trainedStages(model);
+  std::vector<std::string> stages = o.stages.empty() ? available : o.stages;
+  for (const std::string& s : stages) {
+    if (s != "reach" && s != "simple" && s != "causative")
+      throw BadInput("--stages: unknown stage '" + s + "' (reach, simple, causative)");
+    if (std::find(available.begin(), available.end(), s) == available.end())
+      throw BadInput("--stages: the model holds no trained '" + s + "' network");
+  }
+  if (stages.empty()) throw BadInput("--models: the model holds no trained network");
+  if (locations.empty()) throw BadInput("--locations: no locations to evaluate at");
+
+  // Every trial is planned first (locations jittered in a fixed order), then run on
+  // `threads` workers, each with its own world; results land in plan order, so they do
+  // not depend on the thread count.
+  const std::vector<Task> tasks = planTasks(stages, locations, o);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<Row> rows(tasks.size());
+  std::atomic<std::size_t> next{0};
+  std::atomic<int> simulated{0}, failed{0};
+  std::mutex errorMutex;
+  std::string error;
+  auto worker = [&] {
+    SimulatedStageWorld world{TrialSpec{}};
+    try {
+      for (std::size_t i = next++; i < tasks.size(); i = next++) {
+        const Task& t = tasks[i];
+        learning::TrialRecord rec;
+        if (t.program)
+          rec = learning::runSimpleEvaluationTrial(model.reach->network, model.simple->network,
+                                                   "cylinder", world, t.where.at, *t.program);
+        else if (t.object)
+          rec = learning::runCausativeEvaluationTrial(model.reach->network,
+                                                      model.causative->network,
+                                                      model.causative->plan, *t.object, world,
+                                                      t.where.at);
+        else
+          rec = learning::runReachEvaluationTrial(model.reach->network, "cylinder", world,
+                                                  t.where.at);
+        rows[i] = {t.stage, t.request, t.where, rec};
+      }
+    } catch (const std::exception& e) {
+      std::lock_guard<std::mutex> lock(errorMutex);
+      error = e.what();
+      next = tasks.size();
+    }
+    simulated += world.trialCount();
+    failed += world.failureCount();
+  };
+  std::vector<std::thread> pool;
+  for (int k = 0; k < o.threads; ++k) pool.emplace_back(worker);
+  for (std::thread& th : pool) th.join();
+  if (!error.empty()) throw std::runtime_error("evaluation: " + error);
+
+  Evaluation out;
+  out.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.csv = evaluationCsv(rows);
+  json& summary = out.summary;
+  summary = {{"version", kVersion},
+             {"seed", o.seed},
+             {"trials_per_cell", o.trials},
+             {"location_jitter_m", kJitter},
+             {"simulated_trials", simulated.load()},
+             {"failed_trials", failed.load()}};
+  json pValues = {{"reach_seen_gt_unseen", nullptr},
+                  {"simple_seen_gt_unseen", nullptr},
+                  {"causative_seen_gt_unseen", nullptr},
+                  {"simple_vs_causative", nullptr}};
+  std::map<std::string, SetRates> all;
+  for (const std::string& stage : stages) {
+    all[stage] = calcRates(rows, stage, "");
+    json s = ratesJson(all[stage]);
+    if (stage == "simple") {
+      json per = json::object();
+      for (const char* p : {"grasp", "slap", "punch"}) per[p] = ratesJson(calcRates(rows, stage, p));
+      s["per_program"] = per;
+    }
+    if (stage == "causative") {
+      json per = json::object();
+      for (const auto& obj : o.causativeObjects)
+        per[obj.name] = ratesJson(calcRates(rows, stage, obj.name));
+      s["per_object"] = per;
+    }
+    summary[stage] = s;
+    pValues[stage + "_seen_gt_unseen"] = pSeenOverUnseen(all[stage]);
+  }
+  if (all.count("simple") && all.count("causative"))
+    pValues["simple_vs_causative"] =
+        calcUnpairedTTest(all["simple"].allLocations, all["causative"].allLocations).pTwoSided;
+  summary["p_values"] = pValues;
+  return out;
+}
+
+}  // namespace causact

@@ -1,0 +1,79 @@
+#include "studies/stage_training.h"
+
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+
+#include "learning/causative_trainer.h"
+#include "learning/reach_trainer.h"
+#include "learning/simple_trainer.h"
+#include "studies/cli_errors.h"
+#include "studies/simulated_stage_world.h"
+
+namespace causact {
+
+namespace {
+
+/// Runs `trials` trials in blocks of 100, printing progress to stderr after each block.
+/// `runBlock(n)` runs n trials and returns their records.
+template <class RunBlock>
+std::vector<learning::TrialRecord> trainWithProgress(const std::string& stage, int trials,
+                                                     RunBlock runBlock) {
+  constexpr int kBlock = 100;
+  std::vector<learning::TrialRecord> curve;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int done = 0; done < trials;) {
+    const int n = std::min(kBlock, trials - done);
+    std::vector<learning::TrialRecord> block = runBlock(n);
+    const double rate = learning::calcSuccessRate(block, 0, block.size());
+    curve.insert(curve.end(), block.begin(), block.end());
+    done += n;
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::cerr << stage << ": trial " << done << "/" << trials << ", success " << rate
+              << " over the last " << n << ", noise " << curve.back().noise << ", store "
+              << curve.back().storeSize << ", " << s << " s\n";
+  }
+  return curve;
+}
+
+}  // namespace
+
+StageRun trainStage(const std::string& stage, const learning::LearnerConfig& config,
+                    std::uint64_t seed, const std::vector<learning::Location>& seen,
+                    learning::ModelFile& model) {
+  if (stage != "reach" && !model.reach)
+    throw BadInput("--models: stage '" + stage + "' needs a trained reach network");
+  if (stage != "reach" && seen.empty())
+    throw BadInput("--locations: no location in set 'seen' to train on");
+  SimulatedStageWorld world{TrialSpec{}};
+  StageRun run;
+  run.stage = stage;
+  const auto t0 = std::chrono::steady_clock::now();
+  if (stage == "reach") {
+    learning::ReachTrainerState s = learning::makeReachTrainerState(config.reach, seed);
+    run.curve = trainWithProgress(stage, config.reach.trials, [&](int n) {
+      return learning::trainReach(config.reach, s, world, n);
+    });
+    model.reach = s;
+  } else if (stage == "simple") {
+    learning::SimpleTrainerState s = learning::makeSimpleTrainerState(config.simple, seed);
+    run.curve = trainWithProgress(stage, config.simple.trials, [&](int n) {
+      return learning::trainSimple(config.simple, s, model.reach->network, world, seen, n);
+    });
+    model.simple = s;
+  } else if (stage == "causative") {
+    learning::CausativeTrainerState s = learning::makeCausativeTrainerState(config.causative, seed);
+    run.curve = trainWithProgress(stage, config.causative.trials, [&](int n) {
+      return learning::trainCausative(config.causative, s, model.reach->network, world, seen, n);
+    });
+    model.causative = s;
+  } else {
+    throw BadInput("unknown stage '" + stage + "' (expected reach, simple or causative)");
+  }
+  run.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  run.simulatedTrials = world.trialCount();
+  run.failedTrials = world.failureCount();
+  return run;
+}
+
+}  // namespace causact
