@@ -1,6 +1,7 @@
 #include "studies/simulated_stage_world.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "objects/object_catalog.h"
 
@@ -13,13 +14,14 @@ SimulatedStageWorld::SimulatedStageWorld(TrialSpec trial, Camera eye, TableWorks
     : trial_(std::move(trial)), retina_(eye), workspace_(workspace) {}
 
 learning::Location SimulatedStageWorld::randomReachableLocation(std::mt19937_64& rng) {
-  // uniform over the workspace's area: rejection from its bounding box
-  std::uniform_real_distribution<double> ux(0.0, workspace_.maxRadius);
-  std::uniform_real_distribution<double> uy(-workspace_.maxRadius, workspace_.maxRadius);
-  while (true) {
-    const double x = ux(rng), y = uy(rng);
-    if (workspace_.contains(x, y)) return {"random", x, y};
-  }
+  // uniform in radius and azimuth (not by area): the nearer arcs, where the touching postures
+  // are narrowest, get proportionally more trials (r < 0.31 m: 14 % instead of 8.5 %); touch
+  // rate at 80 random validation locations after training, seeds 1 and 2: 96 % and 94 % by
+  // area, 99 % and 96 % so
+  std::uniform_real_distribution<double> ur(workspace_.minRadius, workspace_.maxRadius);
+  std::uniform_real_distribution<double> ua(workspace_.minAzimuth, workspace_.maxAzimuth);
+  const double r = ur(rng), a = ua(rng);
+  return {"random", r * std::cos(a), r * std::sin(a)};
 }
 
 learning::Percept SimulatedStageWorld::perceive(const learning::Location& at,

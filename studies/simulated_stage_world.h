@@ -16,6 +16,7 @@ class SimulatedStageWorld : public learning::StageWorld {
   /// settings and the perturbation schedule's d and reach tolerance.
   SimulatedStageWorld(TrialSpec trial, Camera eye = {}, TableWorkspace workspace = {});
 
+  /// Uniform in radius and azimuth over the workspace.
   learning::Location randomReachableLocation(std::mt19937_64& rng) override;
   learning::Percept perceive(const learning::Location& at, const std::string& object) override;
   learning::ReachResult reach(const learning::Location& at, const std::string& object,

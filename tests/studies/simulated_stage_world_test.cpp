@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "learning/learner_config.h"
 
@@ -37,6 +38,28 @@ TEST(SimulatedStageWorld, DefaultPerceptRangesCoverTheReachableRegion) {
   }
   for (int k = 0; k < 3; ++k)
     EXPECT_GT((hi[k] - lo[k]) / (ranges.hi[k] - ranges.lo[k]), 0.6) << "input " << k;
+}
+
+TEST(SimulatedStageWorld, RandomLocationsAreUniformInRadiusAndAzimuth) {
+  SimulatedStageWorld world{TrialSpec{}};
+  const TableWorkspace ws;
+  std::mt19937_64 rng(7);
+  const int n = 20000;
+  int inner = 0;  // in the nearest tenth of the radial range
+  double sumR = 0, sumA = 0;
+  for (int i = 0; i < n; ++i) {
+    const auto at = world.randomReachableLocation(rng);
+    ASSERT_TRUE(ws.contains(at.x, at.y)) << at.x << " " << at.y;
+    const double r = std::hypot(at.x, at.y), a = std::atan2(at.y, at.x);
+    sumR += r;
+    sumA += a;
+    inner += r < ws.minRadius + 0.1 * (ws.maxRadius - ws.minRadius);
+  }
+  // means of uniform distributions, within 4 standard errors
+  const double dr = ws.maxRadius - ws.minRadius, da = ws.maxAzimuth - ws.minAzimuth;
+  EXPECT_NEAR(sumR / n, ws.minRadius + 0.5 * dr, 4 * dr / std::sqrt(12.0 * n));
+  EXPECT_NEAR(sumA / n, ws.minAzimuth + 0.5 * da, 4 * da / std::sqrt(12.0 * n));
+  EXPECT_NEAR(inner / double(n), 0.1, 4 * std::sqrt(0.09 / n));
 }
 
 }  // namespace
