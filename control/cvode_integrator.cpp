@@ -45,6 +45,8 @@ class CvodeLoopIntegrator : public LoopIntegrator {
     mem_ = CVodeCreate(CV_BDF, ctx_);
     check(CVodeInit(mem_, &CvodeLoopIntegrator::rhs, state_.getTime(), y_), "CVodeInit");
     check(CVodeSetUserData(mem_, this), "CVodeSetUserData");
+    // CVODE's messages go into the failure message instead of stderr
+    check(CVodeSetErrHandlerFn(mem_, &CvodeLoopIntegrator::keepError, this), "CVodeSetErrHandlerFn");
     check(CVodeSStolerances(mem_, settings_.accuracy, settings_.accuracy * settings_.absoluteScale),
           "CVodeSStolerances");
     A_ = SUNDenseMatrix(n_, n_, ctx_);
@@ -83,7 +85,9 @@ class CvodeLoopIntegrator : public LoopIntegrator {
         return {AdvanceResult::Failed, "CVODE exceeded " + std::to_string(settings_.maxSteps) + " steps"};
       realtype tReached = t_;
       const int flag = CVode(mem_, tOut, y_, &tReached, CV_ONE_STEP);
-      if (flag < 0) return {AdvanceResult::Failed, std::string("CVODE: ") + CVodeGetReturnFlagName(flag)};
+      if (flag < 0)
+        return {AdvanceResult::Failed, std::string("CVODE: ") + CVodeGetReturnFlagName(flag) +
+                                           (lastError_.empty() ? "" : ": " + lastError_)};
       ++steps_;
       t_ = tReached;
       // Keep the integrator's state at the accepted step and let Simbody's
@@ -123,9 +127,15 @@ class CvodeLoopIntegrator : public LoopIntegrator {
   std::int64_t rhsCount() const override { return rhsCalls_; }
 
  private:
+  static void keepError(int, const char* module, const char* function, char* msg, void* user) {
+    static_cast<CvodeLoopIntegrator*>(user)->lastError_ =
+        std::string(module) + " " + function + ": " + msg;
+  }
+
   static int rhs(realtype t, N_Vector y, N_Vector ydot, void* user) {
     auto* self = static_cast<CvodeLoopIntegrator*>(user);
     ++self->rhsCalls_;
+    if (self->rhsCalls_ > self->settings_.maxRhsEvaluations) return -1;  // unrecoverable: stop
     try {
       const realtype* yin = N_VGetArrayPointer(y);
       for (int i = 0; i < self->n_; ++i)
@@ -207,6 +217,7 @@ class CvodeLoopIntegrator : public LoopIntegrator {
   double t_ = 0.0;
   std::int64_t steps_ = 0;
   std::int64_t rhsCalls_ = 0;
+  std::string lastError_;  ///< CVODE's last error message
   State state_;    ///< at the last accepted step; also the RHS workspace
   State current_;  ///< what state() reports
   State scratch_;  ///< root-function workspace

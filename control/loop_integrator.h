@@ -30,6 +30,9 @@ struct IntegratorSettings {
   /// Internal steps per trial before giving up (a healthy 2 s trial in
   /// contact takes a few thousand).
   std::int64_t maxSteps = 200'000;
+  /// Equations-of-motion evaluations per trial before giving up: a healthy 2 s trial in
+  /// contact takes about 10 k; a stiff stall can spend minutes inside few steps.
+  std::int64_t maxRhsEvaluations = 300'000;
 };
 
 /// A zero crossing (from positive to non-positive) that stops the integration,

@@ -154,9 +154,12 @@ TrialRecord runTrial(const TrialSpec& spec) {
     const double tk = k * spec.sampleInterval;
     while (true) {
       const AdvanceResult r = integ->advanceTo(tk);
-      if (r.kind == AdvanceResult::Failed) {
+      if (r.kind == AdvanceResult::Failed || integ->rhsCount() > spec.integrator.maxRhsEvaluations) {
         out.failure = TrialFailure::kIntegrator;
-        out.failureMessage = r.message;
+        out.failureMessage = integ->rhsCount() > spec.integrator.maxRhsEvaluations
+                                 ? "exceeded " + std::to_string(spec.integrator.maxRhsEvaluations) +
+                                       " equations-of-motion evaluations"
+                                 : r.message;
         break;
       }
       if (r.kind == AdvanceResult::WitnessCrossed) {

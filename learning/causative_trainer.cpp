@@ -6,6 +6,7 @@
 #include "learning/motor_programs.h"
 #include "learning/random_draws.h"
 #include "learning/replay_training.h"
+#include "learning/trial_batches.h"
 #include "learning/simple_trainer.h"
 
 namespace causact::learning {
@@ -79,67 +80,95 @@ CausativeTrainerState makeCausativeTrainerState(const CausativeConfig& c, std::u
   return s;
 }
 
-TrialRecord runCausativeTrial(const CausativeConfig& c, CausativeTrainerState& s,
-                              const ReachNetwork& reach, StageWorld& world,
-                              const std::vector<Location>& seen) {
-  if (seen.empty()) throw std::invalid_argument("runCausativeTrial: no seen locations");
-  if (c.objects.empty()) throw std::invalid_argument("runCausativeTrial: no objects");
-  TrialRecord r;
+CausativeTrialPlan planCausativeTrial(const CausativeConfig& c, CausativeTrainerState& s,
+                                      const ReachNetwork& reach, StageWorld& world,
+                                      const std::vector<Location>& seen) {
+  if (seen.empty()) throw std::invalid_argument("planCausativeTrial: no seen locations");
+  if (c.objects.empty()) throw std::invalid_argument("planCausativeTrial: no objects");
+  CausativeTrialPlan plan;
+  TrialRecord& r = plan.record;
   r.trial = s.trial;
   r.noise = c.replay.noise.calcAmplitude(s.noiseStep);
   r.threshold = c.replay.threshold.calcThreshold(s.trial);
 
-  const Location& at = seen[drawIndex(s.rng, seen.size())];
-  const CausativeObject& object = c.objects[drawIndex(s.rng, c.objects.size())];
-  r.location = at.name;
-  r.x = at.x;
-  r.y = at.y;
-  r.request = object.name;
+  plan.at = seen[drawIndex(s.rng, seen.size())];
+  plan.object = c.objects[drawIndex(s.rng, c.objects.size())];
+  r.location = plan.at.name;
+  r.x = plan.at.x;
+  r.y = plan.at.y;
+  r.request = plan.object.name;
 
-  r.goal = reach.calcGoal(world.perceive(at, object.name));
-  const ActionPlan plan = s.plan.calcPlan(object.name);
+  r.goal = reach.calcGoal(world.perceive(plan.at, plan.object.name));
+  const ActionPlan actionPlan = s.plan.calcPlan(plan.object.name);
   // exploring: "cause" is activated experimentally and enables the causative network
   const MotorProgramSelection sel = selectMotorProgram(makeMotorProgramInput(MotorProgram::Cause));
   r.enabled = enabledName(sel.enabled);
   // the planned caused action is input from the start, before any event
-  r.planningInput = CausativeActionNetwork::makePlanningInput(plan.getPlannedAction());
+  r.planningInput = CausativeActionNetwork::makePlanningInput(actionPlan.getPlannedAction());
 
   const CascadeSelection pick =
       s.network.getCascade().calcSelection(s.network.makeContext(r.goal, r.planningInput),
                                            r.noise, s.rng);
-  const std::array<double, 3> d1{pick.values[0], pick.values[1], pick.values[2]};
-  const std::array<double, 3> d2{pick.values[3], pick.values[4], pick.values[5]};
+  plan.delta1 = {pick.values[0], pick.values[1], pick.values[2]};
+  plan.delta2 = {pick.values[3], pick.values[4], pick.values[5]};
   r.perturbation = pick.values;
+  ++s.trial;
+  if (c.replay.noise.clock == AnnealClock::Trial) ++s.noiseStep;
+  return plan;
+}
 
-  const CausativeResult res = world.causativeAction(at, object.name, r.goal, d1, d2);
-  fillCausativeOutcome(r, res, object.affords);
+TrialRecord learnFromCausativeTrial(const CausativeConfig& c, CausativeTrainerState& s,
+                                    const CausativeTrialPlan& plan, const CausativeResult& res) {
+  TrialRecord r = plan.record;
+  fillCausativeOutcome(r, res, plan.object.affords);
   if (!res.failed && res.event) {
     const CausativeAction a = *res.event;
     if (res.score >= r.threshold) {
       Eigen::VectorXd target(6);
-      for (int k = 0; k < 6; ++k) target[k] = pick.values[k];
+      for (int k = 0; k < 6; ++k) target[k] = r.perturbation[k];
       s.store.add({s.network.makeContext(r.goal, CausativeActionNetwork::makePlanningInput(a)),
                    target, res.score});
       r.logged = true;
       retrainOnStore(s.network.updCascade(), s.store, c.replay.learningRate,
                      c.replay.epochsPerRetrain, s.rng);
+      if (c.replay.noise.clock == AnnealClock::LoggedItem) ++s.noiseStep;
     }
     // the category present when a occurred → [cause, a]
-    s.plan.learn(object.name, a, c.planLearningRate, 1.0, c.planStepsPerEvent);
+    s.plan.learn(plan.object.name, a, c.planLearningRate, 1.0, c.planStepsPerEvent);
   }
   r.storeSize = s.store.size();
-  ++s.trial;
-  if (c.replay.noise.clock == AnnealClock::Trial || r.logged) ++s.noiseStep;
   return r;
+}
+
+TrialRecord runCausativeTrial(const CausativeConfig& c, CausativeTrainerState& s,
+                              const ReachNetwork& reach, StageWorld& world,
+                              const std::vector<Location>& seen) {
+  const CausativeTrialPlan plan = planCausativeTrial(c, s, reach, world, seen);
+  return learnFromCausativeTrial(
+      c, s, plan,
+      world.causativeAction(plan.at, plan.object.name, plan.record.goal, plan.delta1, plan.delta2));
+}
+
+std::vector<TrialRecord> trainCausative(const CausativeConfig& c, CausativeTrainerState& s,
+                                        const ReachNetwork& reach,
+                                        const std::vector<StageWorld*>& worlds,
+                                        const std::vector<Location>& seen, int trials) {
+  if (worlds.empty()) throw std::invalid_argument("trainCausative: no world");
+  return runTrialBatches<CausativeTrialPlan, CausativeResult>(
+      trials, c.replay.trialsPerUpdate, worlds,
+      [&](StageWorld& w) { return planCausativeTrial(c, s, reach, w, seen); },
+      [&](const CausativeTrialPlan& p, StageWorld& w) {
+        return w.causativeAction(p.at, p.object.name, p.record.goal, p.delta1, p.delta2);
+      },
+      [&](const CausativeTrialPlan& p, const CausativeResult& r) {
+        return learnFromCausativeTrial(c, s, p, r);
+      });
 }
 
 std::vector<TrialRecord> trainCausative(const CausativeConfig& c, CausativeTrainerState& s,
                                         const ReachNetwork& reach, StageWorld& world,
                                         const std::vector<Location>& seen, int trials) {
-  std::vector<TrialRecord> out;
-  out.reserve(std::max(0, trials));
-  for (int i = 0; i < trials; ++i) out.push_back(runCausativeTrial(c, s, reach, world, seen));
-  return out;
+  return trainCausative(c, s, reach, std::vector<StageWorld*>{&world}, seen, trials);
 }
 
 TrialRecord runCausativeEvaluationTrial(const ReachNetwork& reach,

@@ -81,18 +81,42 @@ struct CausativeTrainerState {
 /// @throws std::invalid_argument if config.objects is empty or has duplicate names.
 CausativeTrainerState makeCausativeTrainerState(const CausativeConfig& config, std::uint64_t seed);
 
-/// One trial of Algorithm 3: a random object of config.objects at a random seen location;
-/// the reach network gives the goal; the plan activation network gives the plan [P1, P2];
-/// exploring, the agent activates "cause" experimentally, which wins the motor-program
-/// competition and enables the causative network; the planned caused action feeds the
-/// causative network from the start; the cascade gives (Δ1, Δ2) with annealed noise. When
-/// the world reports an event a: the item (goal, planning unit of a) → (Δ1, Δ2) is logged
-/// if its score reaches the threshold and the network retrains; the plan activation network
-/// learns category → [cause, a]. Success: a is the event the object affords.
+/// A planned causative trial.
+struct CausativeTrialPlan {
+  TrialRecord record;   ///< perturbation holds Δ1 then Δ2
+  Location at;
+  CausativeObject object;
+  std::array<double, 3> delta1{}, delta2{};  ///< with noise [rad]
+};
+
+/// The first half of a trial of Algorithm 3: a random object of config.objects at a random
+/// seen location; the reach network gives the goal; the plan activation network gives the
+/// plan [P1, P2]; exploring, the agent activates "cause" experimentally, which wins the
+/// motor-program competition and enables the causative network; the planned caused action
+/// feeds the causative network from the start; the cascade gives (Δ1, Δ2) with annealed noise.
+CausativeTrialPlan planCausativeTrial(const CausativeConfig& config, CausativeTrainerState& state,
+                                      const ReachNetwork& reach, StageWorld& world,
+                                      const std::vector<Location>& seen);
+
+/// The second half: when the world reports an event a, the item (goal, planning unit of a)
+/// → (Δ1, Δ2) is logged if its score reaches the threshold and the network retrains; the
+/// plan activation network learns category → [cause, a]. Success: a is the event the object
+/// affords.
+TrialRecord learnFromCausativeTrial(const CausativeConfig& config, CausativeTrainerState& state,
+                                    const CausativeTrialPlan& plan, const CausativeResult& result);
+
+/// One whole trial: plan, act, learn.
 TrialRecord runCausativeTrial(const CausativeConfig& config, CausativeTrainerState& state,
                               const ReachNetwork& reach, StageWorld& world,
                               const std::vector<Location>& seen);
 
+/// `trials` trials in batches of config.replay.trialsPerUpdate, run on `worlds` side by side
+/// (trial_batches.h); the records do not depend on the number of worlds.
+std::vector<TrialRecord> trainCausative(const CausativeConfig& config, CausativeTrainerState& state,
+                                        const ReachNetwork& reach,
+                                        const std::vector<StageWorld*>& worlds,
+                                        const std::vector<Location>& seen, int trials);
+/// The same on one world.
 std::vector<TrialRecord> trainCausative(const CausativeConfig& config, CausativeTrainerState& state,
                                         const ReachNetwork& reach, StageWorld& world,
                                         const std::vector<Location>& seen, int trials);

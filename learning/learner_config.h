@@ -43,6 +43,9 @@ struct ReplayParams {
   int epochsPerRetrain = 5;         ///< passes over the store after each logged trial
   NoiseSchedule noise;              ///< exploration noise
   ThresholdSchedule threshold;      ///< minimum score to log
+  /// Trials planned with the same network before learning from them (trial_batches.h):
+  /// 1 is the paper's loop; 2 lets two worlds run a batch at once.
+  int trialsPerUpdate = 1;
 };
 
 /// Stage 1: the reach network (paper §2.3.1, Algorithm 1).
@@ -83,8 +86,13 @@ struct SimpleConfig {
   CodeParams code;
   PerturbationRanges perturbation;    ///< range of Δ
   JointRanges goalRanges;             ///< goal input scaled from these to [−1, 1]
-  ReplayParams replay{200, 0.3, 5, {1.0, 1000, AnnealShape::Linear, 3.0, AnnealClock::Trial},
-                      {0.0, 0.3, 1000}};
+  /// As for the reach stage, noise and threshold reach their end at the last trial; 20
+  /// passes per retrain (the reach network under-fitted with 5; not measured separately here).
+  /// Two trials per update, so two worlds run them at once (half the stage's wall time); the
+  /// reach stage keeps the paper's one (validation touch rate, seeds 1 and 2: 99 %, 96 % with
+  /// one; 93 %, 96 % with two).
+  ReplayParams replay{200, 0.3, 20, {1.0, 1500, AnnealShape::Linear, 3.0, AnnealClock::Trial},
+                      {0.0, 0.3, 1500}, 2};
 };
 
 /// An articulated object of stage 3 and the event it affords (evaluation: success).
@@ -105,8 +113,9 @@ struct CausativeConfig {
   PerturbationRanges delta1;          ///< range of Δ1
   PerturbationRanges delta2;          ///< range of Δ2
   JointRanges goalRanges;             ///< goal input scaled from these to [−1, 1]
-  ReplayParams replay{200, 0.3, 5, {1.0, 1000, AnnealShape::Linear, 3.0, AnnealClock::Trial},
-                      {0.0, 0.3, 1000}};
+  /// Two trials per update, as for the simple stage.
+  ReplayParams replay{200, 0.3, 20, {1.0, 1500, AnnealShape::Linear, 3.0, AnnealClock::Trial},
+                      {0.0, 0.3, 1500}, 2};
   int planHidden = 6;                 ///< plan activation hidden units
   double planLearningRate = 0.5;      ///< plan activation SGD rate at score 1
   int planStepsPerEvent = 20;         ///< plan activation SGD steps per recognised event

@@ -5,6 +5,7 @@
 
 #include "learning/random_draws.h"
 #include "learning/replay_training.h"
+#include "learning/trial_batches.h"
 
 namespace causact::learning {
 
@@ -59,19 +60,20 @@ ReachTrainerState makeReachTrainerState(const ReachConfig& c, std::uint64_t seed
   return s;
 }
 
-TrialRecord runReachTrial(const ReachConfig& c, ReachTrainerState& s, StageWorld& world) {
-  TrialRecord r;
+ReachTrialPlan planReachTrial(const ReachConfig& c, ReachTrainerState& s, StageWorld& world) {
+  ReachTrialPlan plan;
+  TrialRecord& r = plan.record;
   r.trial = s.trial;
   r.request = "reach";
   r.noise = c.replay.noise.calcAmplitude(s.noiseStep);
   r.threshold = c.replay.threshold.calcThreshold(s.trial);
 
-  const Location at = world.randomReachableLocation(s.rng);
-  r.location = at.name;
-  r.x = at.x;
-  r.y = at.y;
-  const Percept p = world.perceive(at, c.object);
-  std::array<double, 3> goal = s.network.calcGoal(p);
+  plan.at = world.randomReachableLocation(s.rng);
+  r.location = plan.at.name;
+  r.x = plan.at.x;
+  r.y = plan.at.y;
+  plan.percept = world.perceive(plan.at, c.object);
+  std::array<double, 3> goal = s.network.calcGoal(plan.percept);
   const JointRanges& jr = s.network.getJointRanges();
   for (int j = 0; j < 3; ++j) {
     const double half = r.noise * (jr.hi[j] - jr.lo[j]);
@@ -80,31 +82,48 @@ TrialRecord runReachTrial(const ReachConfig& c, ReachTrainerState& s, StageWorld
     goal[j] = r.noise > 0 ? reflectIntoRange(goal[j] + n, jr.lo[j], jr.hi[j]) : goal[j];
   }
   r.goal = goal;
+  ++s.trial;
+  if (c.replay.noise.clock == AnnealClock::Trial) ++s.noiseStep;
+  return plan;
+}
 
-  const ReachResult res = world.reach(at, c.object, goal);
+TrialRecord learnFromReachTrial(const ReachConfig& c, ReachTrainerState& s,
+                                const ReachTrialPlan& plan, const ReachResult& res) {
+  TrialRecord r = plan.record;
   r.failed = res.failed;
   r.success = res.touched && !res.failed;
   r.outcome = res.failed ? "failed" : res.touched ? "touch" : "none";
   r.score = res.touchScore;
   if (r.success && res.touchScore >= r.threshold) {
-    s.store.add({s.network.makeInput(p), s.network.makeTarget(res.bestTouchAngles),
+    s.store.add({s.network.makeInput(plan.percept), s.network.makeTarget(res.bestTouchAngles),
                  res.touchScore});
     r.logged = true;
     retrainOnStore(s.network.updNetwork(), s.store, c.replay.learningRate,
                    c.replay.epochsPerRetrain, s.rng);
+    if (c.replay.noise.clock == AnnealClock::LoggedItem) ++s.noiseStep;
   }
   r.storeSize = s.store.size();
-  ++s.trial;
-  if (c.replay.noise.clock == AnnealClock::Trial || r.logged) ++s.noiseStep;
   return r;
+}
+
+TrialRecord runReachTrial(const ReachConfig& c, ReachTrainerState& s, StageWorld& world) {
+  const ReachTrialPlan plan = planReachTrial(c, s, world);
+  return learnFromReachTrial(c, s, plan, world.reach(plan.at, c.object, plan.record.goal));
+}
+
+std::vector<TrialRecord> trainReach(const ReachConfig& c, ReachTrainerState& s,
+                                    const std::vector<StageWorld*>& worlds, int trials) {
+  if (worlds.empty()) throw std::invalid_argument("trainReach: no world");
+  return runTrialBatches<ReachTrialPlan, ReachResult>(
+      trials, c.replay.trialsPerUpdate, worlds,
+      [&](StageWorld& w) { return planReachTrial(c, s, w); },
+      [&](const ReachTrialPlan& p, StageWorld& w) { return w.reach(p.at, c.object, p.record.goal); },
+      [&](const ReachTrialPlan& p, const ReachResult& r) { return learnFromReachTrial(c, s, p, r); });
 }
 
 std::vector<TrialRecord> trainReach(const ReachConfig& c, ReachTrainerState& s, StageWorld& world,
                                     int trials) {
-  std::vector<TrialRecord> out;
-  out.reserve(std::max(0, trials));
-  for (int i = 0; i < trials; ++i) out.push_back(runReachTrial(c, s, world));
-  return out;
+  return trainReach(c, s, std::vector<StageWorld*>{&world}, trials);
 }
 
 TrialRecord runReachEvaluationTrial(const ReachNetwork& net, const std::string& object,

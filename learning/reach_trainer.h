@@ -66,13 +66,34 @@ struct ReachTrainerState {
 /// Initial state: the engine seeded with `seed`, then a random network drawn from it.
 ReachTrainerState makeReachTrainerState(const ReachConfig& config, std::uint64_t seed);
 
-/// One trial of Algorithm 1: a random reachable location; percept; goal = network output +
-/// annealed noise (reflected into the joint ranges); reach; if touched with a touch score at
-/// or above the rising threshold, log (percept → best touch angles, score) and retrain on the
-/// whole store (epochsPerRetrain shuffled passes, rate × score per item).
+/// A planned reach trial: where, what the eye saw, and the record so far (goal with noise).
+struct ReachTrialPlan {
+  TrialRecord record;
+  Location at;
+  Percept percept;
+};
+
+/// The first half of a trial of Algorithm 1: a random reachable location; percept; goal =
+/// network output + annealed noise (reflected into the goal range). Advances the trial
+/// counter (and the noise clock, if it counts trials).
+ReachTrialPlan planReachTrial(const ReachConfig& config, ReachTrainerState& state,
+                              StageWorld& world);
+
+/// The second half: if touched with a touch score at or above the rising threshold, log
+/// (percept → best touch angles, score) and retrain on the whole store (epochsPerRetrain
+/// shuffled passes, rate × score per item).
+TrialRecord learnFromReachTrial(const ReachConfig& config, ReachTrainerState& state,
+                                const ReachTrialPlan& plan, const ReachResult& result);
+
+/// One whole trial: plan, reach, learn.
 TrialRecord runReachTrial(const ReachConfig& config, ReachTrainerState& state, StageWorld& world);
 
-/// `trials` trials of runReachTrial.
+/// `trials` trials in batches of config.replay.trialsPerUpdate (trial_batches.h): a batch is
+/// planned in order, run on `worlds` side by side, and learnt from in order. The records do
+/// not depend on the number of worlds.
+std::vector<TrialRecord> trainReach(const ReachConfig& config, ReachTrainerState& state,
+                                    const std::vector<StageWorld*>& worlds, int trials);
+/// The same on one world.
 std::vector<TrialRecord> trainReach(const ReachConfig& config, ReachTrainerState& state,
                                     StageWorld& world, int trials);
 

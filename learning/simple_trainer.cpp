@@ -6,6 +6,7 @@
 #include "learning/motor_programs.h"
 #include "learning/random_draws.h"
 #include "learning/replay_training.h"
+#include "learning/trial_batches.h"
 
 namespace causact::learning {
 namespace {
@@ -71,54 +72,82 @@ SimpleTrainerState makeSimpleTrainerState(const SimpleConfig& c, std::uint64_t s
   return s;
 }
 
-TrialRecord runSimpleTrial(const SimpleConfig& c, SimpleTrainerState& s, const ReachNetwork& reach,
-                           StageWorld& world, const std::vector<Location>& seen) {
-  if (seen.empty()) throw std::invalid_argument("runSimpleTrial: no seen locations");
-  TrialRecord r;
+SimpleTrialPlan planSimpleTrial(const SimpleConfig& c, SimpleTrainerState& s,
+                                const ReachNetwork& reach, StageWorld& world,
+                                const std::vector<Location>& seen) {
+  if (seen.empty()) throw std::invalid_argument("planSimpleTrial: no seen locations");
+  SimpleTrialPlan plan;
+  TrialRecord& r = plan.record;
   r.trial = s.trial;
   r.noise = c.replay.noise.calcAmplitude(s.noiseStep);
   r.threshold = c.replay.threshold.calcThreshold(s.trial);
 
-  const Location& at = seen[drawIndex(s.rng, seen.size())];
-  const auto program = static_cast<SimpleProgram>(drawIndex(s.rng, 3));
-  r.location = at.name;
-  r.x = at.x;
-  r.y = at.y;
-  r.request = getName(program);
+  plan.at = seen[drawIndex(s.rng, seen.size())];
+  plan.program = static_cast<SimpleProgram>(drawIndex(s.rng, 3));
+  r.location = plan.at.name;
+  r.x = plan.at.x;
+  r.y = plan.at.y;
+  r.request = getName(plan.program);
   // the requested program wins the competition; its enable signal picks the network
-  const MotorProgramSelection sel = selectMotorProgram(makeMotorProgramInput(toMotorProgram(program)));
+  const MotorProgramSelection sel =
+      selectMotorProgram(makeMotorProgramInput(toMotorProgram(plan.program)));
   r.enabled = enabledName(sel.enabled);
 
-  r.goal = reach.calcGoal(world.perceive(at, c.object));
-  const Eigen::VectorXd context = s.network.makeContext(r.goal, program);
+  r.goal = reach.calcGoal(world.perceive(plan.at, c.object));
+  const Eigen::VectorXd context = s.network.makeContext(r.goal, plan.program);
   const CascadeSelection pick = s.network.getCascade().calcSelection(context, r.noise, s.rng);
-  const std::array<double, 3> delta{pick.values[0], pick.values[1], pick.values[2]};
-  r.perturbation.assign(delta.begin(), delta.end());
+  plan.delta = {pick.values[0], pick.values[1], pick.values[2]};
+  r.perturbation.assign(plan.delta.begin(), plan.delta.end());
+  ++s.trial;
+  if (c.replay.noise.clock == AnnealClock::Trial) ++s.noiseStep;
+  return plan;
+}
 
-  const SimpleResult res = world.simpleAction(at, c.object, r.goal, delta);
-  fillSimpleOutcome(r, res, program);
+TrialRecord learnFromSimpleTrial(const SimpleConfig& c, SimpleTrainerState& s,
+                                 const SimpleTrialPlan& plan, const SimpleResult& res) {
+  TrialRecord r = plan.record;
+  fillSimpleOutcome(r, res, plan.program);
   if (!res.failed && res.richClass && res.score >= r.threshold) {
     // the item maps the goal plus the class that *occurred* onto the perturbation applied
     Eigen::VectorXd target(3);
-    target << delta[0], delta[1], delta[2];
+    target << plan.delta[0], plan.delta[1], plan.delta[2];
     s.store.add({s.network.makeContext(r.goal, *res.richClass), target, res.score});
     r.logged = true;
     retrainOnStore(s.network.updCascade(), s.store, c.replay.learningRate,
                    c.replay.epochsPerRetrain, s.rng);
+    if (c.replay.noise.clock == AnnealClock::LoggedItem) ++s.noiseStep;
   }
   r.storeSize = s.store.size();
-  ++s.trial;
-  if (c.replay.noise.clock == AnnealClock::Trial || r.logged) ++s.noiseStep;
   return r;
+}
+
+TrialRecord runSimpleTrial(const SimpleConfig& c, SimpleTrainerState& s, const ReachNetwork& reach,
+                           StageWorld& world, const std::vector<Location>& seen) {
+  const SimpleTrialPlan plan = planSimpleTrial(c, s, reach, world, seen);
+  return learnFromSimpleTrial(
+      c, s, plan, world.simpleAction(plan.at, c.object, plan.record.goal, plan.delta));
+}
+
+std::vector<TrialRecord> trainSimple(const SimpleConfig& c, SimpleTrainerState& s,
+                                     const ReachNetwork& reach,
+                                     const std::vector<StageWorld*>& worlds,
+                                     const std::vector<Location>& seen, int trials) {
+  if (worlds.empty()) throw std::invalid_argument("trainSimple: no world");
+  return runTrialBatches<SimpleTrialPlan, SimpleResult>(
+      trials, c.replay.trialsPerUpdate, worlds,
+      [&](StageWorld& w) { return planSimpleTrial(c, s, reach, w, seen); },
+      [&](const SimpleTrialPlan& p, StageWorld& w) {
+        return w.simpleAction(p.at, c.object, p.record.goal, p.delta);
+      },
+      [&](const SimpleTrialPlan& p, const SimpleResult& r) {
+        return learnFromSimpleTrial(c, s, p, r);
+      });
 }
 
 std::vector<TrialRecord> trainSimple(const SimpleConfig& c, SimpleTrainerState& s,
                                      const ReachNetwork& reach, StageWorld& world,
                                      const std::vector<Location>& seen, int trials) {
-  std::vector<TrialRecord> out;
-  out.reserve(std::max(0, trials));
-  for (int i = 0; i < trials; ++i) out.push_back(runSimpleTrial(c, s, reach, world, seen));
-  return out;
+  return trainSimple(c, s, reach, std::vector<StageWorld*>{&world}, seen, trials);
 }
 
 TrialRecord runSimpleEvaluationTrial(const ReachNetwork& reach, const SimpleActionNetwork& simple,

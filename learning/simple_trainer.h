@@ -67,15 +67,39 @@ struct SimpleTrainerState {
 
 SimpleTrainerState makeSimpleTrainerState(const SimpleConfig& config, std::uint64_t seed);
 
-/// One trial of Algorithm 2: a random seen location and a random program; the program
-/// wins the motor-program competition and enables the simple-action network; the reach
-/// network gives the goal; the cascade gives Δ with annealed noise; on a rich tactile class
-/// scoring at or above the threshold, log (goal, *the class that occurred*) → Δ and retrain.
+/// A planned simple-action trial.
+struct SimpleTrialPlan {
+  TrialRecord record;
+  Location at;
+  SimpleProgram program = SimpleProgram::Grasp;  ///< requested
+  std::array<double, 3> delta{};                 ///< Δ with noise [rad]
+};
+
+/// The first half of a trial of Algorithm 2: a random seen location and a random program;
+/// the program wins the motor-program competition and enables the simple-action network;
+/// the reach network gives the goal; the cascade gives Δ with annealed noise.
 /// @throws std::invalid_argument if `seen` is empty.
+SimpleTrialPlan planSimpleTrial(const SimpleConfig& config, SimpleTrainerState& state,
+                                const ReachNetwork& reach, StageWorld& world,
+                                const std::vector<Location>& seen);
+
+/// The second half: on a rich tactile class scoring at or above the threshold, log (goal,
+/// *the class that occurred*) → Δ and retrain.
+TrialRecord learnFromSimpleTrial(const SimpleConfig& config, SimpleTrainerState& state,
+                                 const SimpleTrialPlan& plan, const SimpleResult& result);
+
+/// One whole trial: plan, act, learn.
 TrialRecord runSimpleTrial(const SimpleConfig& config, SimpleTrainerState& state,
                            const ReachNetwork& reach, StageWorld& world,
                            const std::vector<Location>& seen);
 
+/// `trials` trials in batches of config.replay.trialsPerUpdate, run on `worlds` side by side
+/// (trial_batches.h); the records do not depend on the number of worlds.
+std::vector<TrialRecord> trainSimple(const SimpleConfig& config, SimpleTrainerState& state,
+                                     const ReachNetwork& reach,
+                                     const std::vector<StageWorld*>& worlds,
+                                     const std::vector<Location>& seen, int trials);
+/// The same on one world.
 std::vector<TrialRecord> trainSimple(const SimpleConfig& config, SimpleTrainerState& state,
                                      const ReachNetwork& reach, StageWorld& world,
                                      const std::vector<Location>& seen, int trials);

@@ -121,7 +121,7 @@ void runCurriculum(const CurriculumRequest& r) {
   const auto t0 = std::chrono::steady_clock::now();
   json timings = json::object();
   for (const std::string& stage : stages) {
-    const StageRun run = trainStage(stage, config, r.seed, seen, model);
+    const StageRun run = trainStage(stage, config, r.seed, seen, model, r.threads);
     put(out / ("learning_" + stage + ".csv"), learningCurveCsv(run));
     put(models / "model.causact", modelFileText(model));  // checkpoint after every stage
     timings[stage] = stageRunJson(run);

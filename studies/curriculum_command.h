@@ -15,8 +15,8 @@ struct CurriculumRequest {
   std::string models;               ///< optional: start from the stages in this directory
   std::vector<std::string> stages;  ///< stages to train, in order; empty: all three
   std::uint64_t seed = 1;           ///< every stage's trainer and the evaluation jitter
-  int threads = 1;                  ///< evaluation workers; results do not depend on it
-  int trials = 1;                   ///< evaluation trials per cell
+  int threads = 1;                  ///< worlds for training batches and evaluation; results do not depend on it
+  int trials = 5;                   ///< evaluation trials per cell (repeats jittered by ≤ 1 cm)
 };
 
 /// Trains the requested stages in curriculum order (each with `seed`), checkpointing

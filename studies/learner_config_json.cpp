@@ -17,6 +17,7 @@ json scheduleJson(const ReplayParams& r) {
   return {{"store_capacity", r.storeCapacity},
           {"learning_rate", r.learningRate},
           {"epochs_per_retrain", r.epochsPerRetrain},
+          {"trials_per_update", r.trialsPerUpdate},
           {"noise",
            {{"initial", r.noise.initial},
             {"anneal_steps", r.noise.annealSteps},
@@ -56,6 +57,9 @@ void readSchedule(const json& j, ReplayParams& r, const std::string& path) {
   r.storeCapacity = j.at("store_capacity").get<std::size_t>();
   r.learningRate = j.at("learning_rate").get<double>();
   r.epochsPerRetrain = j.at("epochs_per_retrain").get<int>();
+  r.trialsPerUpdate = j.at("trials_per_update").get<int>();
+  if (r.trialsPerUpdate < 1 || r.trialsPerUpdate > 64)
+    throw BadInput("--config: '" + path + ".trials_per_update' must lie in [1, 64]");
   const json& n = j.at("noise");
   r.noise.initial = n.at("initial").get<double>();
   r.noise.annealSteps = n.at("anneal_steps").get<int>();

@@ -95,6 +95,9 @@ int run(int argc, char** argv) {
       ->capture_default_str();
   trainCmd->add_option("--locations", train.locations, "Locations CSV name,x,y,set (default: built-in)");
   trainCmd->add_option("--seed", train.seed, "Random seed")->capture_default_str();
+  trainCmd->add_option("--threads", train.threads,
+                       "Worlds running each batch of trials (results do not depend on it)")
+      ->capture_default_str();
 
   EvaluateRequest evaluate;
   std::string evalStages;
@@ -120,7 +123,7 @@ int run(int argc, char** argv) {
       ->capture_default_str();
   curriculumCmd->add_option("--seed", curriculum.seed, "Random seed")->capture_default_str();
   curriculumCmd->add_option("--threads", curriculum.threads,
-                            "Evaluation workers (results do not depend on it)")
+                            "Worlds for training batches and evaluation (results do not depend on it)")
       ->capture_default_str();
   curriculumCmd->add_option("--trials", curriculum.trials, "Evaluation trials per cell")
       ->capture_default_str();

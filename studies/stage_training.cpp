@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <iostream>
+#include <memory>
 
 #include "learning/causative_trainer.h"
 #include "learning/reach_trainer.h"
@@ -40,39 +41,47 @@ std::vector<learning::TrialRecord> trainWithProgress(const std::string& stage, i
 
 StageRun trainStage(const std::string& stage, const learning::LearnerConfig& config,
                     std::uint64_t seed, const std::vector<learning::Location>& seen,
-                    learning::ModelFile& model) {
+                    learning::ModelFile& model, int threads) {
   if (stage != "reach" && !model.reach)
     throw BadInput("--models: stage '" + stage + "' needs a trained reach network");
   if (stage != "reach" && seen.empty())
     throw BadInput("--locations: no location in set 'seen' to train on");
-  SimulatedStageWorld world{TrialSpec{}};
+  if (threads < 1 || threads > 64) throw BadInput("--threads: must lie in [1, 64]");
+  std::vector<std::unique_ptr<SimulatedStageWorld>> owned;
+  std::vector<learning::StageWorld*> worlds;
+  for (int k = 0; k < threads; ++k) {
+    owned.push_back(std::make_unique<SimulatedStageWorld>(TrialSpec{}));
+    worlds.push_back(owned.back().get());
+  }
   StageRun run;
   run.stage = stage;
   const auto t0 = std::chrono::steady_clock::now();
   if (stage == "reach") {
     learning::ReachTrainerState s = learning::makeReachTrainerState(config.reach, seed);
     run.curve = trainWithProgress(stage, config.reach.trials, [&](int n) {
-      return learning::trainReach(config.reach, s, world, n);
+      return learning::trainReach(config.reach, s, worlds, n);
     });
     model.reach = s;
   } else if (stage == "simple") {
     learning::SimpleTrainerState s = learning::makeSimpleTrainerState(config.simple, seed);
     run.curve = trainWithProgress(stage, config.simple.trials, [&](int n) {
-      return learning::trainSimple(config.simple, s, model.reach->network, world, seen, n);
+      return learning::trainSimple(config.simple, s, model.reach->network, worlds, seen, n);
     });
     model.simple = s;
   } else if (stage == "causative") {
     learning::CausativeTrainerState s = learning::makeCausativeTrainerState(config.causative, seed);
     run.curve = trainWithProgress(stage, config.causative.trials, [&](int n) {
-      return learning::trainCausative(config.causative, s, model.reach->network, world, seen, n);
+      return learning::trainCausative(config.causative, s, model.reach->network, worlds, seen, n);
     });
     model.causative = s;
   } else {
     throw BadInput("unknown stage '" + stage + "' (expected reach, simple or causative)");
   }
   run.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  run.simulatedTrials = world.trialCount();
-  run.failedTrials = world.failureCount();
+  for (const auto& w : owned) {
+    run.simulatedTrials += w->trialCount();
+    run.failedTrials += w->failureCount();
+  }
   return run;
 }
 

@@ -74,7 +74,7 @@ void runTrain(const TrainRequest& r) {
   if (r.out.empty()) throw BadInput("--out: a directory is required");
   requireFreshDirectory(r.out);
 
-  const StageRun run = trainStage(r.stage, config, r.seed, seen, model);
+  const StageRun run = trainStage(r.stage, config, r.seed, seen, model, r.threads);
 
   fs::create_directories(r.out);
   auto put = [&](const std::string& name, const std::string& text) {
@@ -89,6 +89,7 @@ void runTrain(const TrainRequest& r) {
                {"command", "train"},
                {"stage", r.stage},
                {"seed", r.seed},
+               {"threads", r.threads},
                {"config", r.config},
                {"models_from", r.models.empty() ? json(nullptr) : json(r.models)}});
   put("run.json", info.dump(2) + "\n");

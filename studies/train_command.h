@@ -19,6 +19,7 @@ struct TrainRequest {
   std::string config = "default";  ///< "default", "smoke", or a JSON file (learner_config_json.h)
   std::string locations;      ///< locations CSV; built-in locations if empty
   std::uint64_t seed = 1;
+  int threads = 1;            ///< worlds running each batch of trials (results do not depend on it)
 };
 
 /// Trains the stage and writes `out`/model.causact (self-contained: the reach

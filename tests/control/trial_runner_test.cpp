@@ -281,6 +281,18 @@ TEST(TrialRunner, GentleSideReachIsATouch) {
   EXPECT_TRUE(r.outcome.switchTimes.empty());
 }
 
+TEST(TrialRunner, EvaluationBudgetEndsAStalledTrialAsAnIntegratorFailure) {
+  for (IntegratorKind kind : {IntegratorKind::Cvode, IntegratorKind::CPodes, IntegratorKind::RKMerson}) {
+    TrialSpec spec = reachToCylinder();
+    spec.integrator.kind = kind;
+    spec.integrator.maxRhsEvaluations = 300;  // a healthy 1 s reach takes thousands
+    const TrialRecord r = runTrial(spec);
+    EXPECT_EQ(r.outcome.failure, TrialFailure::kIntegrator) << toString(kind);
+    EXPECT_LT(r.outcome.endTime, spec.duration) << toString(kind);
+    EXPECT_LE(r.outcome.rhsEvaluations, 300 + 200) << toString(kind);  // stops soon after
+  }
+}
+
 TEST(TrialRunner, StoppingAtFullTouchKeepsTheBestTouch) {
   TrialSpec spec = reachToCylinder();
   spec.duration = 1.5;

@@ -105,3 +105,16 @@ TEST(CausativeTrainer, SameSeedSameCurve) {
             trainCausative(c, b, reach, w2, seenLocations(), 200));
   EXPECT_EQ(a, b);
 }
+
+TEST(CausativeTrainer, BatchesGiveTheSameRecordsOnOneWorldOrTwo) {
+  CausativeConfig c = testConfig();
+  c.replay.trialsPerUpdate = 2;
+  FakeWorld a1, b1, b2;
+  const ReachNetwork reach = someReach();
+  CausativeTrainerState one = makeCausativeTrainerState(c, 8), two = makeCausativeTrainerState(c, 8);
+  EXPECT_EQ(
+      trainCausative(c, one, reach, std::vector<StageWorld*>{&a1}, seenLocations(), 120),
+      trainCausative(c, two, reach, std::vector<StageWorld*>{&b1, &b2}, seenLocations(), 120));
+  EXPECT_EQ(one, two);
+  EXPECT_GT(b2.causativeCalls, 0);
+}

@@ -96,3 +96,39 @@ TEST(ReachTrainer, LoggedItemClockAnnealsOnlyWhenItemsAreLogged) {
   EXPECT_EQ(s.noiseStep, logged);
   EXPECT_LT(busy.back().noise, c.replay.noise.initial);
 }
+
+TEST(ReachTrainer, BatchesGiveTheSameRecordsOnOneWorldOrTwo) {
+  ReachConfig c = testConfig();
+  c.trials = 120;
+  c.replay.trialsPerUpdate = 2;
+  FakeWorld a1, b1, b2;
+  ReachTrainerState one = makeReachTrainerState(c, 5), two = makeReachTrainerState(c, 5);
+  const auto serial = trainReach(c, one, std::vector<StageWorld*>{&a1}, c.trials);
+  const auto parallel = trainReach(c, two, std::vector<StageWorld*>{&b1, &b2}, c.trials);
+  EXPECT_EQ(serial, parallel);
+  EXPECT_EQ(one, two);
+  EXPECT_GT(b1.reachCalls, 0);
+  EXPECT_GT(b2.reachCalls, 0);  // both worlds ran trials
+}
+
+TEST(ReachTrainer, OneTrialPerUpdateIsThePapersLoop) {
+  ReachConfig c = testConfig();
+  c.trials = 80;
+  FakeWorld w1, w2;
+  ReachTrainerState a = makeReachTrainerState(c, 9), b = makeReachTrainerState(c, 9);
+  const auto batched = trainReach(c, a, w1, c.trials);
+  std::vector<TrialRecord> loop;
+  for (int i = 0; i < c.trials; ++i) loop.push_back(runReachTrial(c, b, w2));
+  EXPECT_EQ(batched, loop);
+  EXPECT_EQ(a, b);
+  // a batch of two differs once items are logged: its second trial used the network from
+  // before the first's item
+  c.trials = 400;
+  ReachTrainerState e = makeReachTrainerState(c, 9), f = makeReachTrainerState(c, 9);
+  FakeWorld w3, w4;
+  const auto single = trainReach(c, e, w3, c.trials);
+  c.replay.trialsPerUpdate = 2;
+  const auto paired = trainReach(c, f, w4, c.trials);
+  ASSERT_GT(single.back().storeSize, 0u);
+  EXPECT_FALSE(single == paired);
+}

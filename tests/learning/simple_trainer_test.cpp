@@ -76,3 +76,14 @@ TEST(SimpleTrainer, SameSeedSameCurve) {
             trainSimple(c, b, reach, w2, seenLocations(), 200));
   EXPECT_EQ(a, b);
 }
+
+TEST(SimpleTrainer, BatchesGiveTheSameRecordsOnOneWorldOrTwo) {
+  SimpleConfig c = testConfig();
+  c.replay.trialsPerUpdate = 2;
+  FakeWorld a1, b1, b2;
+  const ReachNetwork reach = someReach();
+  SimpleTrainerState one = makeSimpleTrainerState(c, 4), two = makeSimpleTrainerState(c, 4);
+  EXPECT_EQ(trainSimple(c, one, reach, std::vector<StageWorld*>{&a1}, seenLocations(), 120),
+            trainSimple(c, two, reach, std::vector<StageWorld*>{&b1, &b2}, seenLocations(), 120));
+  EXPECT_EQ(one, two);
+}

@@ -174,7 +174,7 @@ std::string slurpFile(const fs::path& p) {
 TEST(Cli, SmokeCurriculumWritesEveryFileOfTheContract) {
   const fs::path dir = freshDir("curriculum");
   const fs::path out = dir / "run";
-  const auto r = causact("curriculum --config smoke --seed 3 --threads 2 --out " + out.string());
+  const auto r = causact("curriculum --config smoke --seed 3 --threads 2 --trials 1 --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.out;
   for (const char* f : {"summary.json", "evaluation.csv", "figure7.png", "run.json", "config.json",
                         "locations.csv", "learning_reach.csv", "learning_simple.csv",

@@ -1,0 +1,70 @@
+// Trials of one batch run side by side (paper Appendix: each stage's trial loop).
+//
+// A stage plans the trials of a batch one after another with the same network (drawing
+// their locations, requests and noise from its engine in order), runs them in the world,
+// then learns from their outcomes in order. With one trial per batch this is the paper's
+// loop exactly; with more, the batch's trials can run on several worlds at once. Results
+// depend on the batch size, never on how many worlds run it.
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "learning/stage_world.h"
+#include "learning/trial_record.h"
+
+namespace causact::learning {
+
+/// Calls run(i, world) for i in [0, n), spreading the calls over `worlds` (one thread
+/// each when there are several). Rethrows the first exception after every thread ended.
+template <class Run>
+void runOnWorlds(std::size_t n, const std::vector<StageWorld*>& worlds, Run run) {
+  if (worlds.size() <= 1 || n <= 1) {
+    for (std::size_t i = 0; i < n; ++i) run(i, *worlds.front());
+    return;
+  }
+  std::mutex m;
+  std::exception_ptr error;
+  std::vector<std::thread> threads;
+  const std::size_t k = std::min(worlds.size(), n);
+  for (std::size_t w = 0; w < k; ++w)
+    threads.emplace_back([&, w] {
+      try {
+        for (std::size_t i = w; i < n; i += k) run(i, *worlds[w]);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(m);
+        if (!error) error = std::current_exception();
+      }
+    });
+  for (auto& t : threads) t.join();
+  if (error) std::rethrow_exception(error);
+}
+
+/// A stage's trial loop in batches of `batch` (≥ 1): plan(world) plans one trial on the
+/// first world (in order, with the stage's engine); act(plan, world) runs it; learn(plan,
+/// result) learns from it in order and returns its record.
+template <class Plan, class Result, class PlanFn, class ActFn, class LearnFn>
+std::vector<TrialRecord> runTrialBatches(int trials, int batch,
+                                         const std::vector<StageWorld*>& worlds, PlanFn plan,
+                                         ActFn act, LearnFn learn) {
+  std::vector<TrialRecord> out;
+  out.reserve(static_cast<std::size_t>(std::max(0, trials)));
+  batch = std::max(1, batch);
+  for (int done = 0; done < trials;) {
+    const int n = std::min(batch, trials - done);
+    std::vector<Plan> plans;
+    for (int i = 0; i < n; ++i) plans.push_back(plan(*worlds.front()));
+    std::vector<Result> results(static_cast<std::size_t>(n));
+    runOnWorlds(static_cast<std::size_t>(n), worlds,
+                [&](std::size_t i, StageWorld& w) { results[i] = act(plans[i], w); });
+    for (int i = 0; i < n; ++i) out.push_back(learn(plans[i], results[i]));
+    done += n;
+  }
+  return out;
+}
+
+}  // namespace causact::learning
