@@ -30,9 +30,10 @@ struct IntegratorSettings {
   /// Internal steps per trial before giving up (a healthy 2 s trial in
   /// contact takes a few thousand).
   std::int64_t maxSteps = 200'000;
-  /// Equations-of-motion evaluations per trial before giving up: a healthy 2 s trial in
-  /// contact takes about 10 k; a stiff stall can spend minutes inside few steps.
-  std::int64_t maxRhsEvaluations = 300'000;
+  /// Equations-of-motion evaluations per trial before giving up: a healthy 2 s trial pressing
+  /// the cylinder takes about 5 k; a stiff stall can spend minutes inside a few steps (at
+  /// 300 k, the 11 stalls of a default causative stage cost 220 of its 636 s).
+  std::int64_t maxRhsEvaluations = 100'000;
 };
 
 /// A zero crossing (from positive to non-positive) that stops the integration,

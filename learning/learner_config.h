@@ -65,7 +65,7 @@ struct ReachConfig {
   /// The noise reaches zero, and the threshold its final value, at the last trial: when they
   /// did so at trial 700, the 300 noise-free trials after it trained the network on its own
   /// touches only and its touch rate at 80 random validation locations fell to 74 %; annealed
-  /// to the end it is 96 % (seed 1).
+  /// to the end it is 96 % (seed 1; locations then uniform by area, see SimulatedStageWorld).
   ReplayParams replay{200, 0.5, 50, {1.0, 1000, AnnealShape::Linear, 3.0, AnnealClock::Trial},
                       {0.0, 0.3, 1000}};
 };
