@@ -12,6 +12,7 @@
 
 #include "causact/version.h"
 #include "learning/causative_trainer.h"
+#include "learning/motor_programs.h"
 #include "learning/reach_trainer.h"
 #include "learning/simple_trainer.h"
 #include "studies/cli_errors.h"
@@ -25,15 +26,6 @@ using nlohmann::json;
 namespace {
 
 constexpr double kJitter = 0.01;  ///< largest location offset of repeated trials [m]
-
-const char* programName(learning::SimpleProgram p) {
-  switch (p) {
-    case learning::SimpleProgram::Grasp: return "grasp";
-    case learning::SimpleProgram::Slap: return "slap";
-    case learning::SimpleProgram::Punch: return "punch";
-  }
-  return "?";
-}
 
 /// One planned evaluation trial.
 struct Task {
@@ -120,7 +112,7 @@ std::vector<Task> planTasks(const std::vector<std::string>& stages,
         } else if (stage == "simple") {
           for (auto p : {learning::SimpleProgram::Grasp, learning::SimpleProgram::Slap,
                          learning::SimpleProgram::Punch})
-            tasks.push_back({stage, programName(p), where, p, std::nullopt});
+            tasks.push_back({stage, learning::getName(p), where, p, std::nullopt});
         } else {
           for (const auto& obj : o.causativeObjects)
             tasks.push_back({stage, obj.name, where, std::nullopt, obj});

@@ -62,8 +62,6 @@ void runTrain(const TrainRequest& r) {
   const std::vector<NamedLocation> locations =
       r.locations.empty() ? defaultLocations() : readLocationsCsv(r.locations);
   const std::vector<learning::Location> seen = locationsInSet(locations, "seen");
-  if (r.stage != "reach" && seen.empty())
-    throw BadInput("--locations: no location in set 'seen' to train on");
   learning::ModelFile model;
   if (r.stage != "reach") {
     if (r.models.empty())

@@ -1,15 +1,14 @@
 #include "studies/training_bench.h"
 
 #include <chrono>
-#include <filesystem>
 
 #include "learning/learner_config.h"
-#include "learning/model_file.h"
 #include "learning/reach_trainer.h"
 #include "learning/simple_trainer.h"
 #include "studies/cli_errors.h"
 #include "studies/locations.h"
 #include "studies/simulated_stage_world.h"
+#include "studies/train_command.h"
 
 namespace causact {
 
@@ -34,14 +33,9 @@ json runTrainingBench(int trials, const std::string& modelsDir) {
   const learning::LearnerConfig config = learning::makeDefaultLearnerConfig();
   std::optional<learning::ReachNetwork> reach;
   if (!modelsDir.empty()) {
-    const std::string path = (std::filesystem::path(modelsDir) / "model.causact").string();
-    try {
-      const learning::ModelFile m = learning::loadModelFile(path);
-      if (m.reach) reach = m.reach->network;
-    } catch (const std::exception& e) {
-      throw BadInput("--models: " + path + ": " + e.what());
-    }
-    if (!reach) throw BadInput("--models: '" + path + "' holds no reach network");
+    const learning::ModelFile m = loadModelDirectory(modelsDir);
+    if (!m.reach) throw BadInput("--models: '" + modelsDir + "' holds no reach network");
+    reach = m.reach->network;
   }
   json out = json::object();
   SimulatedStageWorld world{TrialSpec{}};
