@@ -45,6 +45,11 @@ struct TrialSample {
   ArmAngles goal{};                   ///< active goal [rad]
   JointTorques torques;               ///< [N·m]
   std::array<double, 3> hand{};       ///< palm centre, W [m]
+  /// The object's reference point in the hand frame H (palm; HandParameters), 0 if no object [m].
+  std::array<double, 3> objectInHand{};
+  /// The passive hand: wrist flexion and deviation, then each digit's base and distal
+  /// flexion in HandParameters::digits order [rad].
+  std::vector<double> handAngles;
   std::vector<double> regionForce;    ///< skin force per region, any contact [N]
   double objectDisplacement = 0;      ///< [rad] or [m] (SceneObject::displacement)
 };

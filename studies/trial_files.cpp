@@ -73,11 +73,12 @@ json trialOutcomeJson(const TrialOutcome& o) {
   };
 }
 
-void writeTrialCsv(std::ostream& out, const TrialRecord& r) {
+void writeTrialCsv(std::ostream& out, const TrialRecord& r, const HandParameters& hand) {
   out << "t,phase";
   for (const char* group : {"q", "u", "goal", "tau_pid", "tau_gravity", "tau_coriolis"})
     for (int j = 1; j <= 3; ++j) out << ',' << group << j;
-  out << ",hand_x,hand_y,hand_z";
+  out << ",hand_x,hand_y,hand_z,object_hx,object_hy,object_hz,wrist_flexion,wrist_deviation";
+  for (const DigitParameters& d : hand.digits) out << ',' << d.name << "_base," << d.name << "_distal";
   for (const std::string& name : r.regionNames) out << ",force_" << name;
   out << ",object_displacement\n";
   out << std::setprecision(9);
@@ -87,6 +88,8 @@ void writeTrialCsv(std::ostream& out, const TrialRecord& r) {
                                &s.torques.coriolis})
       for (double x : *v) out << ',' << x;
     for (double x : s.hand) out << ',' << x;
+    for (double x : s.objectInHand) out << ',' << x;
+    for (double x : s.handAngles) out << ',' << x;
     for (double x : s.regionForce) out << ',' << x;
     out << ',' << s.objectDisplacement << '\n';
   }
@@ -97,7 +100,7 @@ void writeTrialDirectory(const std::string& dir, const TrialSpec& spec, const Tr
   requireFreshDirectory(dir);
   fs::create_directories(d);
   std::ostringstream csv;
-  writeTrialCsv(csv, r);
+  writeTrialCsv(csv, r, spec.world.hand);
   writeFileAtomically((d / "timeseries.csv").string(), csv.str());
   const json record = {{"version", kVersion},
                        {"spec", trialSpecJson(spec)},

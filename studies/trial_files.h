@@ -16,9 +16,12 @@ nlohmann::json trialSpecJson(const TrialSpec& spec);
 nlohmann::json trialOutcomeJson(const TrialOutcome& outcome);
 
 /// Time series, one row per sample: t, phase, q1..3, u1..3, goal1..3,
-/// tau_pid1..3, tau_gravity1..3, tau_coriolis1..3, hand_x/y/z, one force
-/// column per skin region (force_<region>), object_displacement.
-void writeTrialCsv(std::ostream& out, const TrialRecord& record);
+/// tau_pid1..3, tau_gravity1..3, tau_coriolis1..3, hand_x/y/z (palm centre, W),
+/// object_hx/hy/hz (the object's reference point in the hand frame H),
+/// wrist_flexion, wrist_deviation, <digit>_base and <digit>_distal for each digit of
+/// `hand`, one force column per skin region (force_<region>), object_displacement.
+/// Lengths in m, angles in rad, torques in N·m, forces in N.
+void writeTrialCsv(std::ostream& out, const TrialRecord& record, const HandParameters& hand);
 
 /// Writes `dir`/timeseries.csv and `dir`/trial.json (spec, outcome, version).
 /// `dir` must not exist yet or be empty; files appear only when complete.

@@ -158,6 +158,8 @@ void expectSameSamples(const TrialSample& a, const TrialSample& b) {
   EXPECT_EQ(a.torques.gravity, b.torques.gravity);
   EXPECT_EQ(a.torques.coriolis, b.torques.coriolis);
   EXPECT_EQ(a.hand, b.hand);
+  EXPECT_EQ(a.objectInHand, b.objectInHand);
+  EXPECT_EQ(a.handAngles, b.handAngles);
   EXPECT_EQ(a.regionForce, b.regionForce);
   EXPECT_EQ(a.objectDisplacement, b.objectDisplacement);
 }
@@ -279,6 +281,29 @@ TEST(TrialRunner, GentleSideReachIsATouch) {
   EXPECT_GT(r.outcome.tactile.touchScore, 0.0);
   for (double rich : r.outcome.tactile.richScores) EXPECT_EQ(rich, 0.0);
   EXPECT_TRUE(r.outcome.switchTimes.empty());
+
+  // Where the cylinder is in the hand frame H: a rigid change of frame keeps its
+  // distance to the palm centre, (palmLength/2, palmThickness/2, 0) in H; at the end
+  // the fingers rest on it, so it lies ahead of the palm centre along the hand (+x)
+  // on the palmar side (+y).
+  const HandParameters& hand = spec.world.hand;
+  const std::array<double, 3> palmCentre_H{0.5 * hand.palmLength, 0.5 * hand.palmThickness, 0.0};
+  for (const TrialSample& x : r.samples)
+    ASSERT_NEAR(distance(x.objectInHand, palmCentre_H), distance(x.hand, cylinderCentre()), 1e-9) << x.t;
+  EXPECT_GT(r.samples.back().objectInHand[0], palmCentre_H[0]);
+  EXPECT_GT(r.samples.back().objectInHand[1], palmCentre_H[1]);
+  // The passive hand's angles: wrist (2) then base and distal of each digit, relaxed at the start.
+  const std::vector<double>& first = r.samples.front().handAngles;
+  ASSERT_EQ(first.size(), 2 + 2 * hand.digits.size());
+  for (std::size_t d = 0; d < hand.digits.size(); ++d) {
+    EXPECT_NEAR(first[2 + 2 * d], hand.digits[d].restBase, 1e-9) << hand.digits[d].name;
+    EXPECT_NEAR(first[3 + 2 * d], hand.digits[d].restDistal, 1e-9) << hand.digits[d].name;
+  }
+  // by the end the fingers are pressed away from their rest posture
+  double moved = 0.0;
+  for (std::size_t k = 4; k < first.size(); ++k)
+    moved = std::max(moved, std::abs(r.samples.back().handAngles[k] - first[k]));
+  EXPECT_GT(moved, 0.01);
 }
 
 TEST(TrialRunner, EvaluationBudgetEndsAStalledTrialAsAnIntegratorFailure) {
