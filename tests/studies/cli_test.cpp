@@ -207,6 +207,14 @@ TEST(Cli, SmokeCurriculumWritesEveryFileOfTheContract) {
                 .code,
             0);
   EXPECT_EQ(slurpFile(eval / "evaluation.csv"), slurpFile(out / "evaluation.csv"));
+
+  // the same seed and config reproduce the whole run, here on one thread instead of two
+  const fs::path again = dir / "again";
+  ASSERT_EQ(causact("curriculum --config smoke --seed 3 --threads 1 --trials 1 --out " + again.string()).code, 0);
+  for (const char* f : {"summary.json", "evaluation.csv", "learning_reach.csv", "learning_simple.csv",
+                        "learning_causative.csv", "models/model.causact", "config.json"})
+    EXPECT_EQ(slurpFile(again / f), slurpFile(out / f)) << f;
+
   // an existing output directory is refused
   EXPECT_EQ(causact("curriculum --config smoke --out " + out.string()).code, 2);
 }
