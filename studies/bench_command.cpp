@@ -62,6 +62,9 @@ double median(std::vector<double> v) {
 }  // namespace
 
 json runBench(const BenchRequest& request) {
+  // a bad --models fails before anything runs
+  const std::optional<learning::ReachNetwork> reach =
+      request.trainingTrials > 0 ? loadBenchReach(request.models) : std::nullopt;
   json result = {{"version", kVersion},
                  {"repeats", request.repeats},
                  {"accuracy", request.accuracy},
@@ -97,7 +100,7 @@ json runBench(const BenchRequest& request) {
     result["realtime_factor"][trial.name] = trial.spec.duration / times["cvode_s"].get<double>();
   }
   if (request.trainingTrials > 0)
-    result["training"] = runTrainingBench(request.trainingTrials, request.models);
+    result["training"] = runTrainingBench(request.trainingTrials, reach);
   return result;
 }
 

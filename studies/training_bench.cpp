@@ -29,14 +29,15 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-json runTrainingBench(int trials, const std::string& modelsDir) {
+std::optional<learning::ReachNetwork> loadBenchReach(const std::string& modelsDir) {
+  if (modelsDir.empty()) return std::nullopt;
+  const learning::ModelFile m = loadModelDirectory(modelsDir);
+  if (!m.reach) throw BadInput("--models: '" + modelsDir + "' holds no reach network");
+  return m.reach->network;
+}
+
+json runTrainingBench(int trials, const std::optional<learning::ReachNetwork>& reach) {
   const learning::LearnerConfig config = learning::makeDefaultLearnerConfig();
-  std::optional<learning::ReachNetwork> reach;
-  if (!modelsDir.empty()) {
-    const learning::ModelFile m = loadModelDirectory(modelsDir);
-    if (!m.reach) throw BadInput("--models: '" + modelsDir + "' holds no reach network");
-    reach = m.reach->network;
-  }
   json out = json::object();
   SimulatedStageWorld world{TrialSpec{}};
   {

@@ -94,7 +94,7 @@ TEST(Cli, BadInputExitsTwoAndWritesNothing) {
         "scene --out " + out + " --at 0.3", "scene --out " + out + " --at 0.3,abc",
         "scene --out " + out + " --view top", "scene --out " + out + " --arm 9,0,0",
         "scene --out " + (dir / "missing" / "x.png").string(), "scene", "describe --bogus",
-        "frobnicate"}) {
+        "frobnicate", "bench --training-trials 1 --models " + (dir / "nowhere").string()}) {
     EXPECT_EQ(causact(args).code, 2) << args;
   }
   EXPECT_TRUE(fs::is_empty(dir));
