@@ -112,8 +112,7 @@ CausativeTrialPlan planCausativeTrial(const CausativeConfig& c, CausativeTrainer
   plan.delta1 = {pick.values[0], pick.values[1], pick.values[2]};
   plan.delta2 = {pick.values[3], pick.values[4], pick.values[5]};
   r.perturbation = pick.values;
-  ++s.trial;
-  if (c.replay.noise.clock == AnnealClock::Trial) ++s.noiseStep;
+  countPlannedTrial(c.replay, s.trial, s.noiseStep);
   return plan;
 }
 
@@ -126,12 +125,11 @@ TrialRecord learnFromCausativeTrial(const CausativeConfig& c, CausativeTrainerSt
     if (res.score >= r.threshold) {
       Eigen::VectorXd target(6);
       for (int k = 0; k < 6; ++k) target[k] = r.perturbation[k];
-      s.store.add({s.network.makeContext(r.goal, CausativeActionNetwork::makePlanningInput(a)),
-                   target, res.score});
+      logAndRetrain(s.network.updCascade(), s.store,
+                    {s.network.makeContext(r.goal, CausativeActionNetwork::makePlanningInput(a)),
+                     target, res.score},
+                    c.replay, s.rng, s.noiseStep);
       r.logged = true;
-      retrainOnStore(s.network.updCascade(), s.store, c.replay.learningRate,
-                     c.replay.epochsPerRetrain, s.rng);
-      if (c.replay.noise.clock == AnnealClock::LoggedItem) ++s.noiseStep;
     }
     // the category present when a occurred → [cause, a]
     s.plan.learn(plan.object.name, a, c.planLearningRate, 1.0, c.planStepsPerEvent);

@@ -82,8 +82,7 @@ ReachTrialPlan planReachTrial(const ReachConfig& c, ReachTrainerState& s, StageW
     goal[j] = r.noise > 0 ? reflectIntoRange(goal[j] + n, jr.lo[j], jr.hi[j]) : goal[j];
   }
   r.goal = goal;
-  ++s.trial;
-  if (c.replay.noise.clock == AnnealClock::Trial) ++s.noiseStep;
+  countPlannedTrial(c.replay, s.trial, s.noiseStep);
   return plan;
 }
 
@@ -95,12 +94,11 @@ TrialRecord learnFromReachTrial(const ReachConfig& c, ReachTrainerState& s,
   r.outcome = res.failed ? "failed" : res.touched ? "touch" : "none";
   r.score = res.touchScore;
   if (r.success && res.touchScore >= r.threshold) {
-    s.store.add({s.network.makeInput(plan.percept), s.network.makeTarget(res.bestTouchAngles),
-                 res.touchScore});
+    logAndRetrain(s.network.updNetwork(), s.store,
+                  {s.network.makeInput(plan.percept), s.network.makeTarget(res.bestTouchAngles),
+                   res.touchScore},
+                  c.replay, s.rng, s.noiseStep);
     r.logged = true;
-    retrainOnStore(s.network.updNetwork(), s.store, c.replay.learningRate,
-                   c.replay.epochsPerRetrain, s.rng);
-    if (c.replay.noise.clock == AnnealClock::LoggedItem) ++s.noiseStep;
   }
   r.storeSize = s.store.size();
   return r;

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "learning/cascade.h"
+#include "learning/learner_config.h"
 #include "learning/mlp.h"
 #include "learning/replay_store.h"
 
@@ -17,5 +18,23 @@ void retrainOnStore(Mlp& net, const ReplayStore& store, double learningRate, int
 /// As above for a cascade: item input = context, item target = the component values.
 void retrainOnStore(Cascade& cascade, const ReplayStore& store, double learningRate, int epochs,
                     std::mt19937_64& rng);
+
+/// Counts a planned trial: one more trial, and one more noise step when the noise anneals
+/// per trial (AnnealClock::Trial).
+inline void countPlannedTrial(const ReplayParams& p, int& trial, int& noiseStep) {
+  ++trial;
+  if (p.noise.clock == AnnealClock::Trial) ++noiseStep;
+}
+
+/// The logging step of Algorithms 1–3: adds `item` to `store`, retrains `net` (an Mlp or a
+/// Cascade) on the whole store with p's rate and passes, and takes one more noise step when
+/// the noise anneals per logged item (AnnealClock::LoggedItem).
+template <class Network>
+void logAndRetrain(Network& net, ReplayStore& store, ReplayItem item, const ReplayParams& p,
+                   std::mt19937_64& rng, int& noiseStep) {
+  store.add(std::move(item));
+  retrainOnStore(net, store, p.learningRate, p.epochsPerRetrain, rng);
+  if (p.noise.clock == AnnealClock::LoggedItem) ++noiseStep;
+}
 
 }  // namespace causact::learning

@@ -98,8 +98,7 @@ SimpleTrialPlan planSimpleTrial(const SimpleConfig& c, SimpleTrainerState& s,
   const CascadeSelection pick = s.network.getCascade().calcSelection(context, r.noise, s.rng);
   plan.delta = {pick.values[0], pick.values[1], pick.values[2]};
   r.perturbation.assign(plan.delta.begin(), plan.delta.end());
-  ++s.trial;
-  if (c.replay.noise.clock == AnnealClock::Trial) ++s.noiseStep;
+  countPlannedTrial(c.replay, s.trial, s.noiseStep);
   return plan;
 }
 
@@ -111,11 +110,10 @@ TrialRecord learnFromSimpleTrial(const SimpleConfig& c, SimpleTrainerState& s,
     // the item maps the goal plus the class that *occurred* onto the perturbation applied
     Eigen::VectorXd target(3);
     target << plan.delta[0], plan.delta[1], plan.delta[2];
-    s.store.add({s.network.makeContext(r.goal, *res.richClass), target, res.score});
+    logAndRetrain(s.network.updCascade(), s.store,
+                  {s.network.makeContext(r.goal, *res.richClass), target, res.score}, c.replay,
+                  s.rng, s.noiseStep);
     r.logged = true;
-    retrainOnStore(s.network.updCascade(), s.store, c.replay.learningRate,
-                   c.replay.epochsPerRetrain, s.rng);
-    if (c.replay.noise.clock == AnnealClock::LoggedItem) ++s.noiseStep;
   }
   r.storeSize = s.store.size();
   return r;
