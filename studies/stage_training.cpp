@@ -15,12 +15,15 @@ namespace causact {
 
 namespace {
 
-/// Runs `trials` trials in blocks of 100, printing progress to stderr after each block.
-/// `runBlock(n)` runs n trials and returns their records.
+/// Runs `trials` trials in blocks of about 100, printing progress to stderr after each
+/// block. `runBlock(n)` runs n trials and returns their records. A block is a whole number
+/// of the stage's batches (`trialsPerUpdate`), so blocks split the trial loop exactly where
+/// one call for all trials would end a batch.
 template <class RunBlock>
 std::vector<learning::TrialRecord> trainWithProgress(const std::string& stage, int trials,
-                                                     RunBlock runBlock) {
-  constexpr int kBlock = 100;
+                                                     int trialsPerUpdate, RunBlock runBlock) {
+  const int batch = std::max(1, trialsPerUpdate);
+  const int kBlock = (100 + batch - 1) / batch * batch;
   std::vector<learning::TrialRecord> curve;
   const auto t0 = std::chrono::steady_clock::now();
   for (int done = 0; done < trials;) {
@@ -58,19 +61,19 @@ StageRun trainStage(const std::string& stage, const learning::LearnerConfig& con
   const auto t0 = std::chrono::steady_clock::now();
   if (stage == "reach") {
     learning::ReachTrainerState s = learning::makeReachTrainerState(config.reach, seed);
-    run.curve = trainWithProgress(stage, config.reach.trials, [&](int n) {
+    run.curve = trainWithProgress(stage, config.reach.trials, config.reach.replay.trialsPerUpdate, [&](int n) {
       return learning::trainReach(config.reach, s, worlds, n);
     });
     model.reach = s;
   } else if (stage == "simple") {
     learning::SimpleTrainerState s = learning::makeSimpleTrainerState(config.simple, seed);
-    run.curve = trainWithProgress(stage, config.simple.trials, [&](int n) {
+    run.curve = trainWithProgress(stage, config.simple.trials, config.simple.replay.trialsPerUpdate, [&](int n) {
       return learning::trainSimple(config.simple, s, model.reach->network, worlds, seen, n);
     });
     model.simple = s;
   } else if (stage == "causative") {
     learning::CausativeTrainerState s = learning::makeCausativeTrainerState(config.causative, seed);
-    run.curve = trainWithProgress(stage, config.causative.trials, [&](int n) {
+    run.curve = trainWithProgress(stage, config.causative.trials, config.causative.replay.trialsPerUpdate, [&](int n) {
       return learning::trainCausative(config.causative, s, model.reach->network, worlds, seen, n);
     });
     model.causative = s;
