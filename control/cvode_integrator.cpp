@@ -85,6 +85,9 @@ class CvodeLoopIntegrator : public LoopIntegrator {
         return {AdvanceResult::Failed, "CVODE exceeded " + std::to_string(settings_.maxSteps) + " steps"};
       realtype tReached = t_;
       const int flag = CVode(mem_, tOut, y_, &tReached, CV_ONE_STEP);
+      if (flag < 0 && rhsCalls_ > settings_.maxRhsEvaluations)  // rhs refused to go on
+        return {AdvanceResult::Failed, "CVODE exceeded " + std::to_string(settings_.maxRhsEvaluations) +
+                                           " equations-of-motion evaluations"};
       if (flag < 0)
         return {AdvanceResult::Failed, std::string("CVODE: ") + CVodeGetReturnFlagName(flag) +
                                            (lastError_.empty() ? "" : ": " + lastError_)};

@@ -51,19 +51,25 @@ class SimbodyLoopIntegrator : public LoopIntegrator {
     // return to us every so often, so the per-trial step limit can be enforced
     integ_->setInternalStepLimit(1000);
     maxSteps_ = settings.maxSteps;
+    maxRhs_ = settings.maxRhsEvaluations;
     integ_->setReturnEveryInternalStep(false);
   }
   void initialize(const State& state) override { integ_->initialize(state); }
   AdvanceResult advanceTo(double t) override {
     try {
       while (true) {
-        // never let one stepTo() carry the count past the per-trial limit
-        const std::int64_t left = maxSteps_ - integ_->getNumStepsTaken();
+        // never let one stepTo() carry the counts far past the per-trial limits (a step
+        // takes at least one equations-of-motion evaluation)
+        const std::int64_t left = std::min(maxSteps_ - integ_->getNumStepsTaken(),
+                                           maxRhs_ - integ_->getNumRealizations());
         integ_->setInternalStepLimit(static_cast<int>(std::max<std::int64_t>(1, std::min<std::int64_t>(1000, left))));
         const auto status = integ_->stepTo(t);
         if (integ_->getNumStepsTaken() >= maxSteps_)
           return {AdvanceResult::Failed,
                   std::string(integ_->getMethodName()) + " exceeded " + std::to_string(maxSteps_) + " steps"};
+        if (integ_->getNumRealizations() > maxRhs_)
+          return {AdvanceResult::Failed, std::string(integ_->getMethodName()) + " exceeded " +
+                                             std::to_string(maxRhs_) + " equations-of-motion evaluations"};
         switch (status) {
           case Integrator::ReachedReportTime:
           case Integrator::ReachedScheduledEvent:
@@ -98,6 +104,7 @@ class SimbodyLoopIntegrator : public LoopIntegrator {
  private:
   std::unique_ptr<Integrator> integ_;
   std::int64_t maxSteps_ = 0;
+  std::int64_t maxRhs_ = 0;
   bool witnessed_ = false;
 };
 

@@ -163,12 +163,9 @@ TrialRecord runTrial(const TrialSpec& spec) {
     const double tk = k * spec.sampleInterval;
     while (true) {
       const AdvanceResult r = integ->advanceTo(tk);
-      if (r.kind == AdvanceResult::Failed || integ->rhsCount() > spec.integrator.maxRhsEvaluations) {
+      if (r.kind == AdvanceResult::Failed) {
         out.failure = TrialFailure::kIntegrator;
-        out.failureMessage = integ->rhsCount() > spec.integrator.maxRhsEvaluations
-                                 ? "exceeded " + std::to_string(spec.integrator.maxRhsEvaluations) +
-                                       " equations-of-motion evaluations"
-                                 : r.message;
+        out.failureMessage = r.message;
         break;
       }
       if (r.kind == AdvanceResult::WitnessCrossed) {
