@@ -20,7 +20,9 @@
 namespace causact::learning {
 
 /// Calls run(i, world) for i in [0, n), spreading the calls over `worlds` (one thread
-/// each when there are several). Rethrows the first exception after every thread ended.
+/// each when there are several; world w takes i = w, w + k, …). `run` must place its result
+/// by i, and a world must not carry anything from one call to the next, so results do not
+/// depend on the number of worlds. Rethrows the first exception after every thread ended.
 template <class Run>
 void runOnWorlds(std::size_t n, const std::vector<StageWorld*>& worlds, Run run) {
   if (worlds.size() <= 1 || n <= 1) {

@@ -1,20 +1,18 @@
 #include "studies/model_evaluation.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <map>
-#include <mutex>
 #include <optional>
 #include <random>
 #include <sstream>
-#include <thread>
 
 #include "causact/version.h"
 #include "learning/causative_trainer.h"
 #include "learning/motor_programs.h"
 #include "learning/reach_trainer.h"
 #include "learning/simple_trainer.h"
+#include "learning/trial_batches.h"
 #include "studies/cli_errors.h"
 #include "studies/simulated_stage_world.h"
 #include "studies/statistics.h"
@@ -165,41 +163,25 @@ Evaluation evaluateModel(const learning::ModelFile& model,
   const std::vector<Task> tasks = planTasks(stages, locations, o);
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<Row> rows(tasks.size());
-  std::atomic<std::size_t> next{0};
-  std::atomic<int> simulated{0}, failed{0};
-  std::mutex errorMutex;
-  std::string error;
-  auto worker = [&] {
-    SimulatedStageWorld world{TrialSpec{}};
-    try {
-      for (std::size_t i = next++; i < tasks.size(); i = next++) {
-        const Task& t = tasks[i];
-        learning::TrialRecord rec;
-        if (t.program)
-          rec = learning::runSimpleEvaluationTrial(model.reach->network, model.simple->network,
-                                                   "cylinder", world, t.where.at, *t.program);
-        else if (t.object)
-          rec = learning::runCausativeEvaluationTrial(model.reach->network,
-                                                      model.causative->network,
-                                                      model.causative->plan, *t.object, world,
-                                                      t.where.at);
-        else
-          rec = learning::runReachEvaluationTrial(model.reach->network, "cylinder", world,
-                                                  t.where.at);
-        rows[i] = {t.stage, t.request, t.where, rec};
-      }
-    } catch (const std::exception& e) {
-      std::lock_guard<std::mutex> lock(errorMutex);
-      error = e.what();
-      next = tasks.size();
-    }
-    simulated += world.trialCount();
-    failed += world.failureCount();
-  };
-  std::vector<std::thread> pool;
-  for (int k = 0; k < o.threads; ++k) pool.emplace_back(worker);
-  for (std::thread& th : pool) th.join();
-  if (!error.empty()) throw std::runtime_error("evaluation: " + error);
+  const SimulatedWorlds worlds(o.threads);
+  try {
+    learning::runOnWorlds(tasks.size(), worlds.pointers(), [&](std::size_t i, learning::StageWorld& world) {
+      const Task& t = tasks[i];
+      learning::TrialRecord rec;
+      if (t.program)
+        rec = learning::runSimpleEvaluationTrial(model.reach->network, model.simple->network,
+                                                 "cylinder", world, t.where.at, *t.program);
+      else if (t.object)
+        rec = learning::runCausativeEvaluationTrial(model.reach->network, model.causative->network,
+                                                    model.causative->plan, *t.object, world,
+                                                    t.where.at);
+      else
+        rec = learning::runReachEvaluationTrial(model.reach->network, "cylinder", world, t.where.at);
+      rows[i] = {t.stage, t.request, t.where, rec};
+    });
+  } catch (const std::exception& e) {
+    throw std::runtime_error(std::string("evaluation: ") + e.what());
+  }
 
   Evaluation out;
   out.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -209,8 +191,8 @@ Evaluation evaluateModel(const learning::ModelFile& model,
              {"seed", o.seed},
              {"trials_per_cell", o.trials},
              {"location_jitter_m", kJitter},
-             {"simulated_trials", simulated.load()},
-             {"failed_trials", failed.load()}};
+             {"simulated_trials", worlds.trialCount()},
+             {"failed_trials", worlds.failureCount()}};
   json pValues = {{"reach_seen_gt_unseen", nullptr},
                   {"simple_seen_gt_unseen", nullptr},
                   {"causative_seen_gt_unseen", nullptr},

@@ -104,4 +104,23 @@ learning::CausativeResult SimulatedStageWorld::causativeAction(
   return out;
 }
 
+SimulatedWorlds::SimulatedWorlds(int count) {
+  for (int k = 0; k < count; ++k) {
+    owned_.push_back(std::make_unique<SimulatedStageWorld>(TrialSpec{}));
+    pointers_.push_back(owned_.back().get());
+  }
+}
+
+int SimulatedWorlds::trialCount() const {
+  int n = 0;
+  for (const auto& w : owned_) n += w->trialCount();
+  return n;
+}
+
+int SimulatedWorlds::failureCount() const {
+  int n = 0;
+  for (const auto& w : owned_) n += w->failureCount();
+  return n;
+}
+
 }  // namespace causact

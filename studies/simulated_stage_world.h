@@ -1,6 +1,9 @@
 // The simulator seen through the learner's interface (learning::StageWorld).
 #pragma once
 
+#include <memory>
+#include <vector>
+
 #include "biomech/retina/retina.h"
 #include "biomech/workspace.h"
 #include "control/trial.h"
@@ -46,6 +49,20 @@ class SimulatedStageWorld : public learning::StageWorld {
   TableWorkspace workspace_;
   int trials_ = 0;
   int failures_ = 0;
+};
+
+/// `count` default SimulatedStageWorlds, one per thread of a stage or an evaluation.
+class SimulatedWorlds {
+ public:
+  explicit SimulatedWorlds(int count);
+  /// The worlds as the trainers and learning::runOnWorlds take them.
+  const std::vector<learning::StageWorld*>& pointers() const { return pointers_; }
+  int trialCount() const;    ///< trials run so far, all worlds
+  int failureCount() const;  ///< of which failed (integrator)
+
+ private:
+  std::vector<std::unique_ptr<SimulatedStageWorld>> owned_;
+  std::vector<learning::StageWorld*> pointers_;
 };
 
 }  // namespace causact

@@ -50,12 +50,8 @@ StageRun trainStage(const std::string& stage, const learning::LearnerConfig& con
   if (stage != "reach" && seen.empty())
     throw BadInput("--locations: no location in set 'seen' to train on");
   if (threads < 1 || threads > 64) throw BadInput("--threads: must lie in [1, 64]");
-  std::vector<std::unique_ptr<SimulatedStageWorld>> owned;
-  std::vector<learning::StageWorld*> worlds;
-  for (int k = 0; k < threads; ++k) {
-    owned.push_back(std::make_unique<SimulatedStageWorld>(TrialSpec{}));
-    worlds.push_back(owned.back().get());
-  }
+  const SimulatedWorlds simulated(threads);
+  const std::vector<learning::StageWorld*>& worlds = simulated.pointers();
   StageRun run;
   run.stage = stage;
   const auto t0 = std::chrono::steady_clock::now();
@@ -81,10 +77,8 @@ StageRun trainStage(const std::string& stage, const learning::LearnerConfig& con
     throw BadInput("unknown stage '" + stage + "' (expected reach, simple or causative)");
   }
   run.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  for (const auto& w : owned) {
-    run.simulatedTrials += w->trialCount();
-    run.failedTrials += w->failureCount();
-  }
+  run.simulatedTrials = simulated.trialCount();
+  run.failedTrials = simulated.failureCount();
   return run;
 }
 
