@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -68,7 +69,8 @@ std::vector<learning::Location> locationsInSet(const std::vector<NamedLocation>&
 
 std::string locationsCsv(const std::vector<NamedLocation>& all) {
   std::ostringstream s;
-  s.precision(9);
+  // every digit a double needs, so a locations file read back gives the same trials
+  s.precision(std::numeric_limits<double>::max_digits10);
   s << "name,x,y,set\n";
   for (const NamedLocation& l : all) s << l.at.name << ',' << l.at.x << ',' << l.at.y << ',' << l.set << '\n';
   return s.str();
