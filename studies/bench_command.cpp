@@ -63,8 +63,8 @@ double median(std::vector<double> v) {
 
 json runBench(const BenchRequest& request) {
   // a bad --models fails before anything runs
-  const std::optional<learning::ReachNetwork> reach =
-      request.trainingTrials > 0 ? loadBenchReach(request.models) : std::nullopt;
+  const std::optional<learning::ModelFile> models =
+      request.trainingTrials > 0 ? loadBenchModels(request.models) : std::nullopt;
   json result = {{"version", kVersion},
                  {"repeats", request.repeats},
                  {"accuracy", request.accuracy},
@@ -100,7 +100,7 @@ json runBench(const BenchRequest& request) {
     result["realtime_factor"][trial.name] = trial.spec.duration / times["cvode_s"].get<double>();
   }
   if (request.trainingTrials > 0)
-    result["training"] = runTrainingBench(request.trainingTrials, reach);
+    result["training"] = runTrainingBench(request.trainingTrials, models);
   return result;
 }
 
