@@ -15,6 +15,7 @@
 #include "learning/trial_batches.h"
 #include "studies/cli_errors.h"
 #include "studies/simulated_stage_world.h"
+#include "studies/stage_training.h"
 #include "studies/statistics.h"
 
 namespace causact {
@@ -149,7 +150,7 @@ Evaluation evaluateModel(const learning::ModelFile& model,
   const std::vector<std::string> available = trainedStages(model);
   std::vector<std::string> stages = o.stages.empty() ? available : o.stages;
   for (const std::string& s : stages) {
-    if (s != "reach" && s != "simple" && s != "causative")
+    if (std::find(stageNames().begin(), stageNames().end(), s) == stageNames().end())
       throw BadInput("--stages: unknown stage '" + s + "' (reach, simple, causative)");
     if (std::find(available.begin(), available.end(), s) == available.end())
       throw BadInput("--stages: the model holds no trained '" + s + "' network");
