@@ -131,7 +131,7 @@ void runCurriculum(const CurriculumRequest& r) {
   options.trials = r.trials;
   options.seed = r.seed;
   options.threads = r.threads;
-  options.causativeObjects = config.causative.objects;
+  options.setObjects(config);
   std::cerr << "evaluating " << trainedStages(model).size() << " stages at " << locations.size()
             << " locations on " << r.threads << " thread(s)\n";
   Evaluation e = evaluateModel(model, locations, options);

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "studies/cli_errors.h"
+#include "studies/learner_config_json.h"
 #include "studies/locations.h"
 #include "studies/model_evaluation.h"
 #include "studies/output_files.h"
@@ -31,6 +32,9 @@ void runEvaluate(const EvaluateRequest& req) {
   options.seed = req.seed;
   options.threads = req.threads;
   options.stages = req.stages;
+  // the objects the models were trained on, from the directory's configuration when it has one
+  const fs::path config = fs::path(req.models) / "config.json";
+  if (fs::exists(config)) options.setObjects(resolveLearnerConfig(config.string()));
   Evaluation e = evaluateModel(model, locations, options);
   e.summary["models"] = req.models;
 

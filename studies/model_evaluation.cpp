@@ -171,13 +171,13 @@ Evaluation evaluateModel(const learning::ModelFile& model,
       learning::TrialRecord rec;
       if (t.program)
         rec = learning::runSimpleEvaluationTrial(model.reach->network, model.simple->network,
-                                                 "cylinder", world, t.where.at, *t.program);
+                                                 o.simpleObject, world, t.where.at, *t.program);
       else if (t.object)
         rec = learning::runCausativeEvaluationTrial(model.reach->network, model.causative->network,
                                                     model.causative->plan, *t.object, world,
                                                     t.where.at);
       else
-        rec = learning::runReachEvaluationTrial(model.reach->network, "cylinder", world, t.where.at);
+        rec = learning::runReachEvaluationTrial(model.reach->network, o.reachObject, world, t.where.at);
       rows[i] = {t.stage, t.request, t.where, rec};
     });
   } catch (const std::exception& e) {

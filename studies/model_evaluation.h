@@ -20,9 +20,19 @@ struct EvaluationOptions {
   std::uint64_t seed = 1;           ///< location jitter of repeated trials
   int threads = 1;                  ///< parallel workers; results do not depend on it
   std::vector<std::string> stages;  ///< subset of reach, simple, causative; empty: all trained
-  /// Objects of the causative stage and the events they afford.
+  /// The objects each stage is evaluated on, as the models were trained (LearnerConfig's
+  /// reach.object, simple.object and causative.objects with the events they afford).
+  std::string reachObject = learning::ReachConfig{}.object;
+  std::string simpleObject = learning::SimpleConfig{}.object;
   std::vector<learning::CausativeObject> causativeObjects =
       learning::CausativeConfig{}.objects;
+
+  /// Takes the three object settings from `config`.
+  void setObjects(const learning::LearnerConfig& config) {
+    reachObject = config.reach.object;
+    simpleObject = config.simple.object;
+    causativeObjects = config.causative.objects;
+  }
 };
 
 /// What an evaluation produced.

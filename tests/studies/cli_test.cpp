@@ -207,6 +207,13 @@ TEST(Cli, SmokeCurriculumWritesEveryFileOfTheContract) {
                 .code,
             0);
   EXPECT_EQ(slurpFile(eval / "evaluation.csv"), slurpFile(out / "evaluation.csv"));
+  // evaluate takes the trained objects from the directory's config.json: a corrupt one is
+  // refused (exit 2) before anything is written
+  const fs::path corrupt = dir / "corrupt";
+  fs::copy(out / "models", corrupt);
+  std::ofstream(corrupt / "config.json") << "{ not json";
+  EXPECT_EQ(causact("evaluate --models " + corrupt.string() + " --out " + (dir / "eval_corrupt").string()).code, 2);
+  EXPECT_FALSE(fs::exists(dir / "eval_corrupt"));
 
   // the same seed and config reproduce the whole run, here on one thread instead of two
   const fs::path again = dir / "again";
