@@ -9,8 +9,7 @@ namespace causact {
 namespace {
 const SimTK::Vec3 kPanelColour(0.72, 0.47, 0.26);
 const SimTK::Vec3 kPostColour(0.4, 0.28, 0.18);
-const double kPostGap = 0.002;      // hinge post clearance from the panel's edge [m]
-const double kLatchOverlap = 0.003; // latch post overlaps the free edge, seen from −x [m]
+const double kPostGap = 0.002;  // hinge post clearance from the panel's edge [m]
 }  // namespace
 
 Door::Door(const DoorParams& p) : params_(p) {
@@ -26,22 +25,13 @@ void Door::addTo(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsy
   const DoorParams& p = params_;
   const double w = p.panelWidth, t = p.panelThickness;
 
-  // frame: hinge post beside the +y edge, latch post in front of the free (−y) edge
+  // frame: the hinge post beside the +y edge. The closed stop is the hinge's own
+  // (MobilityLinearStop below), so the free edge is open to a push from the front.
   const Vec3 postHalf(p.postSide / 2, p.postSide / 2, p.postHeight / 2);
   const Vec3 p_Ahinge(0, w / 2 + kPostGap + p.postSide / 2, p.postHeight / 2);
-  const Vec3 p_Alatch(-t / 2 - p.postSide / 2, -w / 2 - p.postSide / 2 + kLatchOverlap,
-                      p.postHeight / 2);
-  MassProperties postMass = calcBoxMassProperties(p.density, postHalf, p_Ahinge);
-  const MassProperties latchMass = calcBoxMassProperties(p.density, postHalf, p_Alatch);
-  // combined mass properties of the two posts, about A's origin
-  const double m = postMass.getMass() + latchMass.getMass();
-  const Vec3 com = (postMass.getMass() * p_Ahinge + latchMass.getMass() * p_Alatch) / m;
-  const Inertia I_A = postMass.calcInertia() + latchMass.calcInertia();
-  Body::Rigid frame(MassProperties(m, com, UnitInertia(I_A / m)));
-  for (const Vec3& p_APost : {p_Ahinge, p_Alatch}) {
-    frame.addDecoration(Transform(p_APost), DecorativeBrick(postHalf).setColor(kPostColour));
-    addBoxContact(frame, Transform(p_APost), postHalf, p.contact, ctx);
-  }
+  Body::Rigid frame(calcBoxMassProperties(p.density, postHalf, p_Ahinge));
+  frame.addDecoration(Transform(p_Ahinge), DecorativeBrick(postHalf).setColor(kPostColour));
+  addBoxContact(frame, Transform(p_Ahinge), postHalf, p.contact, ctx);
   frame_ = MobilizedBody::Weld(matter.updGround(), Transform(Vec3(at.x, at.y, 0)), frame,
                                Transform());
 

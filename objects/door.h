@@ -31,8 +31,8 @@ struct DoorParams {
 ///
 /// Frame body A (welded): origin at the placement (x, y, 0) = the centre of the
 /// panel's footprint at rest, axes aligned with W; it carries the hinge post (+y
-/// side) and the latch post (−y side, in front of the panel's free edge: the
-/// closed stop that keeps the door from opening toward the agent).
+/// side). The hinge's closed stop at φ = 0 keeps the door from opening toward the
+/// agent; no latch post covers the free edge, the part a push opens most easily.
 /// Panel frame P: origin on the hinge axis at the panel's bottom, (0, w/2, gap) in
 /// A, aligned with A when closed; the panel spans y ∈ [−w, 0] in P. The hinge
 /// angle φ turns about +z: φ > 0 swings the free edge forward (+x), so pushing
