@@ -91,7 +91,7 @@ CausativeTrialPlan planCausativeTrial(const CausativeConfig& c, CausativeTrainer
   r.noise = c.replay.noise.calcAmplitude(s.noiseStep);
   r.threshold = c.replay.threshold.calcThreshold(s.trial);
 
-  plan.at = seen[drawIndex(s.rng, seen.size())];
+  plan.at = jitterLocation(seen[drawIndex(s.rng, seen.size())], c.placementJitter, s.rng);
   plan.object = c.objects[drawIndex(s.rng, c.objects.size())];
   r.location = plan.at.name;
   r.x = plan.at.x;

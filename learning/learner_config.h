@@ -86,6 +86,10 @@ struct SimpleConfig {
   CodeParams code;
   PerturbationRanges perturbation;    ///< range of Δ
   JointRanges goalRanges;             ///< goal input scaled from these to [−1, 1]
+  /// Each trial's placement is a seen location moved by up to this much in W x and in y
+  /// (uniform) [m]: an object set down by hand never stands twice on the same spot, and the
+  /// evaluation repeats its trials at the same jitter. 0 trains at the exact locations.
+  double placementJitter = 0.01;
   /// As for the reach stage, noise and threshold reach their end at the last trial; 20
   /// passes per retrain (the reach network under-fitted with 5; not measured separately here).
   /// Two trials per update, so two worlds run them at once (half the stage's wall time); the
@@ -113,6 +117,7 @@ struct CausativeConfig {
   PerturbationRanges delta1;          ///< range of Δ1
   PerturbationRanges delta2;          ///< range of Δ2
   JointRanges goalRanges;             ///< goal input scaled from these to [−1, 1]
+  double placementJitter = 0.01;      ///< as SimpleConfig::placementJitter [m]
   /// Two trials per update, as for the simple stage.
   ReplayParams replay{200, 0.3, 20, {1.0, 1500, AnnealShape::Linear, 3.0, AnnealClock::Trial},
                       {0.0, 0.3, 1500}, 2};

@@ -82,7 +82,7 @@ SimpleTrialPlan planSimpleTrial(const SimpleConfig& c, SimpleTrainerState& s,
   r.noise = c.replay.noise.calcAmplitude(s.noiseStep);
   r.threshold = c.replay.threshold.calcThreshold(s.trial);
 
-  plan.at = seen[drawIndex(s.rng, seen.size())];
+  plan.at = jitterLocation(seen[drawIndex(s.rng, seen.size())], c.placementJitter, s.rng);
   plan.program = static_cast<SimpleProgram>(drawIndex(s.rng, 3));
   r.location = plan.at.name;
   r.x = plan.at.x;

@@ -7,6 +7,8 @@
 #include <random>
 #include <string>
 
+#include "learning/random_draws.h"
+
 namespace causact::learning {
 
 /// Retinal input of the reach network (paper §2.3.1).
@@ -27,6 +29,15 @@ struct Location {
   double x = 0;      ///< [m]
   double y = 0;      ///< [m]
 };
+
+/// `at` moved by a uniform draw in [−jitter, jitter] in x and in y [m]; the name is kept.
+inline Location jitterLocation(const Location& at, double jitter, std::mt19937_64& rng) {
+  if (jitter <= 0) return at;
+  Location out = at;
+  out.x += drawUniform(rng, -jitter, jitter);
+  out.y += drawUniform(rng, -jitter, jitter);
+  return out;
+}
 
 /// Outcome of a plain reach (stage 1).
 struct ReachResult {

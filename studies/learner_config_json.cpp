@@ -109,6 +109,7 @@ json learnerConfigJson(const LearnerConfig& c) {
         {"init_range", c.simple.initRange},
         {"code", {{"buckets", c.simple.code.buckets}, {"peak", c.simple.code.peak}, {"flank", c.simple.code.flank}}},
         {"perturbation_rad", rangesJson(c.simple.perturbation.lo, c.simple.perturbation.hi)},
+        {"placement_jitter_m", c.simple.placementJitter},
         {"replay", scheduleJson(c.simple.replay)}}},
       {"causative",
        {{"trials", c.causative.trials},
@@ -118,6 +119,7 @@ json learnerConfigJson(const LearnerConfig& c) {
         {"code", {{"buckets", c.causative.code.buckets}, {"peak", c.causative.code.peak}, {"flank", c.causative.code.flank}}},
         {"delta1_rad", rangesJson(c.causative.delta1.lo, c.causative.delta1.hi)},
         {"delta2_rad", rangesJson(c.causative.delta2.lo, c.causative.delta2.hi)},
+        {"placement_jitter_m", c.causative.placementJitter},
         {"plan_hidden", c.causative.planHidden},
         {"plan_learning_rate", c.causative.planLearningRate},
         {"plan_steps_per_event", c.causative.planStepsPerEvent},
@@ -148,6 +150,7 @@ LearnerConfig applyLearnerConfigJson(LearnerConfig c, const json& overrides) {
                      s["code"]["flank"].get<double>()};
     readRanges(s.at("perturbation_rad"), c.simple.perturbation.lo, c.simple.perturbation.hi,
                "simple.perturbation_rad");
+    c.simple.placementJitter = s.at("placement_jitter_m").get<double>();
     readSchedule(s.at("replay"), c.simple.replay, "simple.replay");
     const json& k = merged["causative"];
     c.causative.trials = k.at("trials").get<int>();
@@ -164,10 +167,16 @@ LearnerConfig applyLearnerConfigJson(LearnerConfig c, const json& overrides) {
     c.causative.planHidden = k.at("plan_hidden").get<int>();
     c.causative.planLearningRate = k.at("plan_learning_rate").get<double>();
     c.causative.planStepsPerEvent = k.at("plan_steps_per_event").get<int>();
+    c.causative.placementJitter = k.at("placement_jitter_m").get<double>();
     readSchedule(k.at("replay"), c.causative.replay, "causative.replay");
   } catch (const json::exception& e) {
     throw BadInput(std::string("--config: ") + e.what());
   }
+  for (const auto& [key, jitter] : {std::pair{"simple.placement_jitter_m", c.simple.placementJitter},
+                                    std::pair{"causative.placement_jitter_m",
+                                              c.causative.placementJitter}})
+    if (!(jitter >= 0.0 && jitter <= 0.05))
+      throw BadInput(std::string("--config: '") + key + "' must lie in [0, 0.05] m");
   for (const auto& [key, object] : {std::pair{"reach.object", c.reach.object},
                                     std::pair{"simple.object", c.simple.object}}) {
     try {

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "fake_worlds.h"
 
 using namespace causact::learning;
@@ -117,4 +120,26 @@ TEST(CausativeTrainer, BatchesGiveTheSameRecordsOnOneWorldOrTwo) {
       trainCausative(c, two, reach, std::vector<StageWorld*>{&b1, &b2}, seenLocations(), 120));
   EXPECT_EQ(one, two);
   EXPECT_GT(b2.causativeCalls, 0);
+}
+
+TEST(CausativeTrainer, PlacementsAreSeenLocationsJitteredByAtMostPlacementJitter) {
+  CausativeConfig c = testConfig();
+  c.placementJitter = 0.01;
+  FakeWorld world;
+  const ReachNetwork reach = someReach();
+  CausativeTrainerState s = makeCausativeTrainerState(c, 6);
+  const auto seen = seenLocations();
+  double largest = 0.0;
+  for (int i = 0; i < 200; ++i) {
+    const CausativeTrialPlan plan = planCausativeTrial(c, s, reach, world, seen);
+    const auto it = std::find_if(seen.begin(), seen.end(),
+                                 [&](const Location& l) { return l.name == plan.at.name; });
+    ASSERT_NE(it, seen.end()) << plan.at.name;
+    EXPECT_LE(std::abs(plan.at.x - it->x), c.placementJitter);
+    EXPECT_LE(std::abs(plan.at.y - it->y), c.placementJitter);
+    largest = std::max({largest, std::abs(plan.at.x - it->x), std::abs(plan.at.y - it->y)});
+    EXPECT_EQ(plan.record.x, plan.at.x);
+    EXPECT_EQ(plan.record.y, plan.at.y);
+  }
+  EXPECT_GT(largest, 0.9 * c.placementJitter);
 }

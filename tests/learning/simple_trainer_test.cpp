@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "fake_worlds.h"
 #include "learning/motor_programs.h"
 
@@ -86,4 +89,39 @@ TEST(SimpleTrainer, BatchesGiveTheSameRecordsOnOneWorldOrTwo) {
   EXPECT_EQ(trainSimple(c, one, reach, std::vector<StageWorld*>{&a1}, seenLocations(), 120),
             trainSimple(c, two, reach, std::vector<StageWorld*>{&b1, &b2}, seenLocations(), 120));
   EXPECT_EQ(one, two);
+}
+
+TEST(SimpleTrainer, PlacementsAreSeenLocationsJitteredByAtMostPlacementJitter) {
+  SimpleConfig c = testConfig();
+  c.placementJitter = 0.01;
+  FakeWorld world;
+  const ReachNetwork reach = someReach();
+  SimpleTrainerState s = makeSimpleTrainerState(c, 6);
+  const auto seen = seenLocations();
+  double largest = 0.0;
+  for (int i = 0; i < 200; ++i) {
+    const SimpleTrialPlan plan = planSimpleTrial(c, s, reach, world, seen);
+    const auto it = std::find_if(seen.begin(), seen.end(),
+                                 [&](const Location& l) { return l.name == plan.at.name; });
+    ASSERT_NE(it, seen.end()) << plan.at.name;
+    const double dx = plan.at.x - it->x, dy = plan.at.y - it->y;
+    EXPECT_LE(std::abs(dx), c.placementJitter);
+    EXPECT_LE(std::abs(dy), c.placementJitter);
+    largest = std::max({largest, std::abs(dx), std::abs(dy)});
+    // the record names the placement the trial used
+    EXPECT_EQ(plan.record.x, plan.at.x);
+    EXPECT_EQ(plan.record.y, plan.at.y);
+  }
+  // uniform over ±1 cm: the largest of 400 offsets is within 1 mm of the bound
+  EXPECT_GT(largest, 0.9 * c.placementJitter);
+
+  c.placementJitter = 0.0;
+  for (int i = 0; i < 20; ++i) {
+    const SimpleTrialPlan plan = planSimpleTrial(c, s, reach, world, seen);
+    const auto it = std::find_if(seen.begin(), seen.end(),
+                                 [&](const Location& l) { return l.name == plan.at.name; });
+    ASSERT_NE(it, seen.end());
+    EXPECT_EQ(plan.at.x, it->x);
+    EXPECT_EQ(plan.at.y, it->y);
+  }
 }
