@@ -11,7 +11,9 @@ namespace causact {
 /// where an object can be placed and still be touched by the hand.
 struct TableWorkspace {
   /// Horizontal distance from below the shoulder [m]. Nearer than 0.28 m no
-  /// posture within the joint ranges brings the palm to the cylinder.
+  /// posture with the shoulder pitch up to 1.5 rad brings the palm to the
+  /// cylinder. The pitch range (to 2.0 rad) reaches a little nearer; the region
+  /// is kept so that the seen and unseen locations stay inside it.
   double minRadius = 0.28;
   double maxRadius = 0.50;    ///< [m]
   double minAzimuth = -0.75;  ///< from W x toward W y (left positive) [rad]

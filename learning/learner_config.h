@@ -17,7 +17,7 @@ namespace causact::learning {
 /// Defaults: biomech's ArmParameters ranges.
 struct JointRanges {
   std::array<double, 3> lo{-1.05, -0.50, 0.0};  ///< [rad]
-  std::array<double, 3> hi{1.40, 1.50, 2.50};   ///< [rad]
+  std::array<double, 3> hi{1.40, 2.00, 2.50};   ///< [rad]
 };
 
 /// Ranges over which the reach network's inputs are scaled to [−1, 1]. Defaults: what the
@@ -58,8 +58,9 @@ struct ReachConfig {
   /// Goal coding range: the logistic outputs 0…1 map onto it, and exploration noise is a
   /// fraction of it, reflected into it; the world clamps goals to the arm's ranges. The arm's
   /// ranges widened by 0.3 rad each side, so that touch postures near a joint limit (pitch up
-  /// to 1.47 rad of 1.50 at the near edge) are not targets deep in the logistic's saturation.
-  JointRanges joints{{-1.35, -0.80, -0.30}, {1.70, 1.80, 2.80}};
+  /// to 1.47 rad of 1.50 at the near edge, when that was the limit) are not targets deep in the
+  /// logistic's saturation.
+  JointRanges joints{{-1.35, -0.80, -0.30}, {1.70, 2.30, 2.80}};
   /// 50 passes over the store per retrain: with 5 the network stays under-fitted (touch
   /// rate of the noise-free training trials 700–1000: 64 % with 5, 81 % with 20, 86 % with 50).
   /// The noise reaches zero, and the threshold its final value, at the last trial: when they
