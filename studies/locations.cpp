@@ -1,5 +1,6 @@
 #include "studies/locations.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -65,6 +66,29 @@ std::vector<learning::Location> locationsInSet(const std::vector<NamedLocation>&
   for (const NamedLocation& l : all)
     if (l.set == set) out.push_back(l.at);
   return out;
+}
+
+void requireJitteredPlacementsInside(const std::vector<learning::Location>& seen, double jitter,
+                                     const std::string& key, const TableWorkspace& workspace) {
+  for (const learning::Location& l : seen) {
+    // The square's corners bound its azimuth and its largest radius; its point nearest
+    // the shoulder (below the W origin) bounds the smallest radius.
+    bool inside = true;
+    for (double sx : {-1.0, 1.0})
+      for (double sy : {-1.0, 1.0})
+        inside = inside && workspace.contains(l.x + sx * jitter, l.y + sy * jitter);
+    const double nx = std::clamp(0.0, l.x - jitter, l.x + jitter);
+    const double ny = std::clamp(0.0, l.y - jitter, l.y + jitter);
+    inside = inside && std::hypot(nx, ny) >= workspace.minRadius;
+    if (!inside) {
+      std::ostringstream m;
+      m << "--locations: seen location '" << l.name << "' (" << l.x << ", " << l.y
+        << ") lies within " << key << " = " << jitter
+        << " m of the edge of the reachable region (" << workspace.describe()
+        << "); move it inward or lower the jitter";
+      throw BadInput(m.str());
+    }
+  }
 }
 
 std::string locationsCsv(const std::vector<NamedLocation>& all) {

@@ -30,6 +30,12 @@ std::vector<NamedLocation> readLocationsCsv(const std::string& path,
 std::vector<learning::Location> locationsInSet(const std::vector<NamedLocation>& all,
                                                const std::string& set);
 
+/// Throws unless every placement a trainer may draw, `at` moved by up to `jitter` in x and y
+/// (SimpleConfig::placementJitter), lies in `workspace`; `key` names the jitter's config key.
+/// @throws BadInput naming the location.
+void requireJitteredPlacementsInside(const std::vector<learning::Location>& seen, double jitter,
+                                     const std::string& key, const TableWorkspace& workspace = {});
+
 /// Writes the rows as a CSV file with a header.
 std::string locationsCsv(const std::vector<NamedLocation>& all);
 

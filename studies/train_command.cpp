@@ -69,6 +69,11 @@ void runTrain(const TrainRequest& r) {
     model = loadModelDirectory(r.models);
     if (!model.reach) throw BadInput("--models: '" + r.models + "' holds no reach network");
   }
+  if (r.stage == "simple")
+    requireJitteredPlacementsInside(seen, config.simple.placementJitter, "simple.placement_jitter_m");
+  if (r.stage == "causative")
+    requireJitteredPlacementsInside(seen, config.causative.placementJitter,
+                                    "causative.placement_jitter_m");
   if (r.out.empty()) throw BadInput("--out: a directory is required");
   requireFreshDirectory(r.out);
 

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "studies/cli_errors.h"
 #include "studies/locations.h"
 
 namespace causact {
@@ -24,6 +25,30 @@ TEST(Locations, CsvRoundTripIsExact) {
     EXPECT_EQ(back[i].set, all[i].set);
   }
   std::filesystem::remove(p);
+}
+
+TEST(Locations, JitteredPlacementsMustStayInTheReachableRegion) {
+  const TableWorkspace ws;
+  const double j = 0.01;
+  // the built-in seen locations keep the default jitter inside
+  EXPECT_NO_THROW(requireJitteredPlacementsInside(
+      locationsInSet(defaultLocations(), "seen"), j, "simple.placement_jitter_m"));
+  // 5 mm inside the inner arc, straight ahead: the square's near edge crosses the arc
+  const learning::Location nearEdge{"near", ws.minRadius + 0.005, 0.0};
+  EXPECT_THROW(requireJitteredPlacementsInside({nearEdge}, j, "k"), BadInput);
+  EXPECT_NO_THROW(requireJitteredPlacementsInside({nearEdge}, 0.004, "k"));
+  EXPECT_NO_THROW(requireJitteredPlacementsInside({nearEdge}, 0.0, "k"));
+  // 5 mm inside the outer arc: a far corner leaves it
+  const learning::Location farEdge{"far", ws.maxRadius - 0.005, 0.0};
+  EXPECT_THROW(requireJitteredPlacementsInside({farEdge}, j, "k"), BadInput);
+  // the message names the location and the key
+  try {
+    requireJitteredPlacementsInside({nearEdge}, j, "causative.placement_jitter_m");
+    FAIL() << "no throw";
+  } catch (const BadInput& e) {
+    EXPECT_NE(std::string(e.what()).find("'near'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("causative.placement_jitter_m"), std::string::npos);
+  }
 }
 
 }  // namespace
