@@ -102,14 +102,7 @@ void runCurriculum(const CurriculumRequest& r) {
     throw BadInput("--stages: without reach, --models must hold a trained reach network");
   if ((stages.size() > 1 || stages.front() != "reach") && seen.empty())
     throw BadInput("--locations: no location in set 'seen' to train on");
-  const auto trains = [&](const char* stage) {
-    return std::find(stages.begin(), stages.end(), stage) != stages.end();
-  };
-  if (trains("simple"))
-    requireJitteredPlacementsInside(seen, config.simple.placementJitter, "simple.placement_jitter_m");
-  if (trains("causative"))
-    requireJitteredPlacementsInside(seen, config.causative.placementJitter,
-                                    "causative.placement_jitter_m");
+  for (const std::string& stage : stages) requireStagePlacementsInside(stage, config, seen);
   if (r.threads < 1 || r.threads > 64) throw BadInput("--threads: must lie in [1, 64]");
   if (r.trials < 1 || r.trials > 1000) throw BadInput("--trials: must lie in [1, 1000]");
   if (r.out.empty()) throw BadInput("--out: a directory is required");

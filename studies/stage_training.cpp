@@ -9,6 +9,7 @@
 #include "learning/reach_trainer.h"
 #include "learning/simple_trainer.h"
 #include "studies/cli_errors.h"
+#include "studies/locations.h"
 #include "studies/simulated_stage_world.h"
 
 namespace causact {
@@ -41,6 +42,15 @@ std::vector<learning::TrialRecord> trainWithProgress(const std::string& stage, i
 }
 
 }  // namespace
+
+void requireStagePlacementsInside(const std::string& stage, const learning::LearnerConfig& config,
+                                  const std::vector<learning::Location>& seen) {
+  if (stage == "simple")
+    requireJitteredPlacementsInside(seen, config.simple.placementJitter, "simple.placement_jitter_m");
+  if (stage == "causative")
+    requireJitteredPlacementsInside(seen, config.causative.placementJitter,
+                                    "causative.placement_jitter_m");
+}
 
 StageRun trainStage(const std::string& stage, const learning::LearnerConfig& config,
                     std::uint64_t seed, const std::vector<learning::Location>& seen,

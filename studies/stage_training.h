@@ -28,6 +28,13 @@ struct StageRun {
   int failedTrials = 0;
 };
 
+/// Throws unless every jittered placement `stage` may train at stays in the reachable region
+/// (requireJitteredPlacementsInside with the stage's placementJitter; reach has none).
+/// Commands call it before writing anything.
+/// @throws BadInput naming the location and the config key.
+void requireStagePlacementsInside(const std::string& stage, const learning::LearnerConfig& config,
+                                  const std::vector<learning::Location>& seen);
+
 /// Trains `stage` ("reach", "simple" or "causative") with `config` and `seed`, reading the
 /// earlier stages from `model` and storing the new trainer state into it. Simple and
 /// causative train at `seen`. `threads` worlds run each batch of trials side by side (the

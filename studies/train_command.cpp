@@ -69,11 +69,7 @@ void runTrain(const TrainRequest& r) {
     model = loadModelDirectory(r.models);
     if (!model.reach) throw BadInput("--models: '" + r.models + "' holds no reach network");
   }
-  if (r.stage == "simple")
-    requireJitteredPlacementsInside(seen, config.simple.placementJitter, "simple.placement_jitter_m");
-  if (r.stage == "causative")
-    requireJitteredPlacementsInside(seen, config.causative.placementJitter,
-                                    "causative.placement_jitter_m");
+  requireStagePlacementsInside(r.stage, config, seen);
   if (r.out.empty()) throw BadInput("--out: a directory is required");
   requireFreshDirectory(r.out);
 

@@ -5,11 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cmath>
 
 #include "fake_worlds.h"
 
 using namespace causact::learning;
+using causact::learning::testing::checkJitteredPlacement;
 using causact::learning::testing::FakeWorld;
 using causact::learning::testing::seenLocations;
 
@@ -132,14 +132,7 @@ TEST(CausativeTrainer, PlacementsAreSeenLocationsJitteredByAtMostPlacementJitter
   double largest = 0.0;
   for (int i = 0; i < 200; ++i) {
     const CausativeTrialPlan plan = planCausativeTrial(c, s, reach, world, seen);
-    const auto it = std::find_if(seen.begin(), seen.end(),
-                                 [&](const Location& l) { return l.name == plan.at.name; });
-    ASSERT_NE(it, seen.end()) << plan.at.name;
-    EXPECT_LE(std::abs(plan.at.x - it->x), c.placementJitter);
-    EXPECT_LE(std::abs(plan.at.y - it->y), c.placementJitter);
-    largest = std::max({largest, std::abs(plan.at.x - it->x), std::abs(plan.at.y - it->y)});
-    EXPECT_EQ(plan.record.x, plan.at.x);
-    EXPECT_EQ(plan.record.y, plan.at.y);
+    largest = std::max(largest, checkJitteredPlacement(plan.at, plan.record, seen, c.placementJitter));
   }
   EXPECT_GT(largest, 0.9 * c.placementJitter);
 }

@@ -1,13 +1,17 @@
 // Analytic StageWorld fakes for the trainer tests: simple closed-form rules, no physics.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "learning/random_draws.h"
 #include "learning/stage_world.h"
+#include "learning/trial_record.h"
 
 namespace causact::learning::testing {
 
@@ -110,6 +114,23 @@ class FakeWorld : public StageWorld {
 
 inline std::vector<Location> seenLocations() {
   return {{"s1", 0.30, -0.20}, {"s2", 0.35, 0.15}, {"s3", 0.45, -0.05}, {"s4", 0.50, 0.22}};
+}
+
+/// Checks a planned placement `at` and its record `r` against the seen location of the same
+/// name: within ±`jitter` in x and in y, and the record carries the placement used. Returns
+/// the larger of the two offsets [m] (−1 if no seen location has that name).
+inline double checkJitteredPlacement(const Location& at, const TrialRecord& r,
+                                     const std::vector<Location>& seen, double jitter) {
+  const auto it = std::find_if(seen.begin(), seen.end(),
+                               [&](const Location& l) { return l.name == at.name; });
+  EXPECT_NE(it, seen.end()) << at.name;
+  if (it == seen.end()) return -1.0;
+  const double dx = std::abs(at.x - it->x), dy = std::abs(at.y - it->y);
+  EXPECT_LE(dx, jitter);
+  EXPECT_LE(dy, jitter);
+  EXPECT_EQ(r.x, at.x);
+  EXPECT_EQ(r.y, at.y);
+  return std::max(dx, dy);
 }
 
 }  // namespace causact::learning::testing

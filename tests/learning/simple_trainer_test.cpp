@@ -4,12 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cmath>
 
 #include "fake_worlds.h"
 #include "learning/motor_programs.h"
 
 using namespace causact::learning;
+using causact::learning::testing::checkJitteredPlacement;
 using causact::learning::testing::FakeWorld;
 using causact::learning::testing::seenLocations;
 
@@ -101,16 +101,7 @@ TEST(SimpleTrainer, PlacementsAreSeenLocationsJitteredByAtMostPlacementJitter) {
   double largest = 0.0;
   for (int i = 0; i < 200; ++i) {
     const SimpleTrialPlan plan = planSimpleTrial(c, s, reach, world, seen);
-    const auto it = std::find_if(seen.begin(), seen.end(),
-                                 [&](const Location& l) { return l.name == plan.at.name; });
-    ASSERT_NE(it, seen.end()) << plan.at.name;
-    const double dx = plan.at.x - it->x, dy = plan.at.y - it->y;
-    EXPECT_LE(std::abs(dx), c.placementJitter);
-    EXPECT_LE(std::abs(dy), c.placementJitter);
-    largest = std::max({largest, std::abs(dx), std::abs(dy)});
-    // the record names the placement the trial used
-    EXPECT_EQ(plan.record.x, plan.at.x);
-    EXPECT_EQ(plan.record.y, plan.at.y);
+    largest = std::max(largest, checkJitteredPlacement(plan.at, plan.record, seen, c.placementJitter));
   }
   // uniform over ±1 cm: the largest of 400 offsets is within 1 mm of the bound
   EXPECT_GT(largest, 0.9 * c.placementJitter);
@@ -118,10 +109,6 @@ TEST(SimpleTrainer, PlacementsAreSeenLocationsJitteredByAtMostPlacementJitter) {
   c.placementJitter = 0.0;
   for (int i = 0; i < 20; ++i) {
     const SimpleTrialPlan plan = planSimpleTrial(c, s, reach, world, seen);
-    const auto it = std::find_if(seen.begin(), seen.end(),
-                                 [&](const Location& l) { return l.name == plan.at.name; });
-    ASSERT_NE(it, seen.end());
-    EXPECT_EQ(plan.at.x, it->x);
-    EXPECT_EQ(plan.at.y, it->y);
+    EXPECT_EQ(checkJitteredPlacement(plan.at, plan.record, seen, 0.0), 0.0);
   }
 }
