@@ -100,6 +100,29 @@ TaxelLayout makeTaxelLayout(const HandParameters& hand) {
       addTaxel(layout, back, HandPart::Palm, -1,
                {fx * hand.palmLength, -halfT + (1.0 - proud) * rb, fz * hand.palmWidth}, rb,
                hand.backThreshold);
+
+  // The backs of the digits. The knuckle taxels cover the fingers' base and middle joints
+  // only, and the thumb has none, so without these an object pressing a digit from behind
+  // passes through the phalanx until it meets the pad spheres from inside (the cylinder
+  // rested 1.8 cm inside the thumb, pushing its pad toward the fingers). Spheres offset to
+  // the dorsal side, so that the pads still stand 7 mm clear of them, make the digits solid:
+  // two on each thumb phalanx, one near the end of each finger's distal phalanx.
+  const int digitBacks = addRegion(layout, "digit_backs", SkinClass::Back, -1);
+  for (int d = 0; d < static_cast<int>(hand.digits.size()); ++d) {
+    const DigitParameters& g = hand.digits[d];
+    const double rCore = 0.75 * g.radius, yCore = -0.3 * g.radius;
+    if (g.flexionSign < 0) {
+      for (double fx : {0.3, 0.75}) {
+        addTaxel(layout, digitBacks, HandPart::Proximal, d, {fx * g.proximalLength, yCore, 0.0},
+                 rCore, hand.backThreshold);
+        addTaxel(layout, digitBacks, HandPart::Distal, d, {fx * g.distalLength, yCore, 0.0},
+                 rCore, hand.backThreshold);
+      }
+    } else {
+      addTaxel(layout, digitBacks, HandPart::Distal, d, {0.7 * g.distalLength, yCore, 0.0}, rCore,
+               hand.backThreshold);
+    }
+  }
   return layout;
 }
 

@@ -40,7 +40,9 @@ struct TaxelLayout {
 /// Builds the layout: per digit a distal pad of 4 taxels (2×2) plus a tip
 /// taxel, 2 taxels on the proximal phalanx pad; a 3×3 palm array; knuckle
 /// taxels over each finger's base joint, on the back of each proximal
-/// phalanx and over each middle joint; a 2×2 back-of-hand array.
+/// phalanx and over each middle joint; a 2×2 back-of-hand array; spheres on
+/// the back of the thumb's phalanges and of the fingers' distal phalanges (region
+/// "digit_backs"), so that every digit is solid from behind.
 TaxelLayout makeTaxelLayout(const HandParameters& hand);
 
 }  // namespace causact

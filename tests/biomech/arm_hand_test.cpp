@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "control/world.h"
 
 namespace causact {
@@ -74,6 +76,54 @@ TEST(ArmHand, EveryFingerpadHasAtLeastFourTaxels) {
   // palm and back are less sensitive than the pads
   EXPECT_GT(body.hand().palmThreshold, body.hand().padThreshold);
   EXPECT_GT(body.hand().backThreshold, body.hand().padThreshold);
+}
+
+/// Which of a phalanx's contact spheres a large sphere (radius R, centre on the phalanx's
+/// x–y plane at x) meets first when it approaches along the phalanx y axis from the back
+/// (side = −1) or from the pad side (+1): the one it touches at the largest distance.
+const TaxelSpec* firstMet(const TaxelLayout& layout, HandPart part, int digit, double x,
+                          double side, double R) {
+  const TaxelSpec* first = nullptr;
+  double bestY = -1e9;
+  for (const TaxelSpec& t : layout.taxels) {
+    if (t.part != part || t.digit != digit) continue;
+    const double reach2 = (R + t.radius) * (R + t.radius) - (x - t.centre[0]) * (x - t.centre[0]) -
+                          t.centre[2] * t.centre[2];
+    if (reach2 <= 0) continue;
+    const double y = side * t.centre[1] + std::sqrt(reach2);  // probe centre distance at touch
+    if (y > bestY) bestY = y, first = &t;
+  }
+  return first;
+}
+
+// An object pressed against a digit from behind must meet the back of the digit, not pass
+// through the phalanx into its pads; from the pad side it must still meet the pads.
+TEST(ArmHand, DigitsAreSolidFromBehindAndPadsLeadOnThePadSide) {
+  const ArmHand body;
+  const TaxelLayout& layout = body.taxels();
+  const double R = 0.03;  // the cylinder's radius [m]
+  for (int d = 0; d < static_cast<int>(body.hand().digits.size()); ++d) {
+    const DigitParameters& g = body.hand().digits[d];
+    for (const auto& [part, length] : {std::pair{HandPart::Proximal, g.proximalLength},
+                                       std::pair{HandPart::Distal, g.distalLength}}) {
+      for (double f = 0.1; f <= 0.9 + 1e-9; f += 0.05) {
+        const TaxelSpec* back = firstMet(layout, part, d, f * length, -1.0, R);
+        ASSERT_NE(back, nullptr) << g.name << " " << f;
+        const SkinClass skin = layout.regions[back->region].skin;
+        EXPECT_TRUE(skin != SkinClass::Pad && skin != SkinClass::Phalanx)
+            << g.name << (part == HandPart::Proximal ? " proximal" : " distal") << " at " << f
+            << " of its length: met from behind by " << layout.regions[back->region].name;
+      }
+      for (double f = 0.35; f <= 0.65 + 1e-9; f += 0.05) {
+        const TaxelSpec* pad = firstMet(layout, part, d, f * length, +1.0, R);
+        ASSERT_NE(pad, nullptr);
+        const SkinClass skin = layout.regions[pad->region].skin;
+        EXPECT_TRUE(skin == SkinClass::Pad || skin == SkinClass::Phalanx)
+            << g.name << " at " << f << ": met on the pad side by "
+            << layout.regions[pad->region].name;
+      }
+    }
+  }
 }
 
 TEST(ArmHand, RestPostureIsClearOfTheTable) {
