@@ -10,6 +10,7 @@
 #include "causact/version.h"
 #include "learning/causative_trainer.h"
 #include "learning/motor_programs.h"
+#include "learning/random_draws.h"
 #include "learning/reach_trainer.h"
 #include "learning/simple_trainer.h"
 #include "learning/trial_batches.h"
@@ -89,12 +90,14 @@ std::vector<Task> planTasks(const std::vector<std::string>& stages,
                             const std::vector<NamedLocation>& locations,
                             const EvaluationOptions& o) {
   const TableWorkspace workspace;
+  // drawUniform, not std::uniform_real_distribution: the same seed gives the same
+  // placements with every standard library.
   std::mt19937_64 rng(o.seed);
-  std::uniform_real_distribution<double> jitter(-kJitter, kJitter);
   auto placeFor = [&](const NamedLocation& l, int k) {
     learning::Location at = l.at;
     if (k == 0) return at;
-    const double dx = jitter(rng), dy = jitter(rng);
+    const double dx = learning::drawUniform(rng, -kJitter, kJitter);
+    const double dy = learning::drawUniform(rng, -kJitter, kJitter);
     if (workspace.contains(at.x + dx, at.y + dy)) {
       at.x += dx;
       at.y += dy;
