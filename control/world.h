@@ -12,6 +12,14 @@
 
 namespace causact {
 
+/// Revision of what a trial simulates: body, hand and its contact geometry, objects,
+/// controller defaults. Every change that alters trial outcomes bumps it. Model
+/// directories record the revision they were trained in (world.json), and a build with
+/// another revision refuses them instead of evaluating a network in a body it never had.
+///   1  the first recorded revision: digits solid from behind, shoulder pitch up to
+///      2.0 rad, door without a latch post
+inline constexpr int kWorldRevision = 1;
+
 /// Physical settings of the world.
 struct WorldParameters {
   ArmParameters arm;

@@ -118,6 +118,7 @@ void runCurriculum(const CurriculumRequest& r) {
   put(out / "locations.csv", locationsCsv(locations));
   put(models / "config.json", configText);
   put(models / "locations.csv", locationsCsv(locations));
+  put(models / "world.json", worldRecordText());
 
   const auto t0 = std::chrono::steady_clock::now();
   json timings = json::object();

@@ -20,7 +20,7 @@ struct CurriculumRequest {
 };
 
 /// Trains the requested stages in curriculum order (each with `seed`), checkpointing
-/// `out`/models/ (model.causact, config.json, locations.csv: usable by `evaluate --models`)
+/// `out`/models/ (model.causact, config.json, locations.csv, world.json: usable by `evaluate --models`)
 /// and writing `out`/learning_<stage>.csv after each stage; then evaluates every trained
 /// stage and writes `out`/summary.json, `out`/evaluation.csv, `out`/figure7.png (via
 /// notebooks_data/figure7.py and /usr/bin/python3; skipped with a warning if that fails),

@@ -74,6 +74,7 @@ json describeModel(const WorldParameters& world, const Camera& eye,
   const TactileParameters tp;
   return {
       {"version", kVersion},
+      {"world_revision", kWorldRevision},
       {"frame", "W: origin on the table top below the shoulder; x forward, y left, z up"},
       {"arm",
        {{"actuated_dofs", ArmHand::kActuatedDofs},

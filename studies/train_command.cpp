@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 
@@ -14,6 +15,7 @@
 #include "studies/cli_errors.h"
 #include "studies/learner_config_json.h"
 #include "studies/locations.h"
+#include "studies/model_description.h"
 #include "studies/output_files.h"
 #include "studies/stage_training.h"
 
@@ -22,9 +24,36 @@ namespace causact {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
+void requireSameWorld(const std::string& dir) {
+  const fs::path record = fs::path(dir) / "world.json";
+  if (!fs::exists(record))
+    throw BadInput("--models: '" + dir + "' has no world.json: it was written before causact " +
+                   "recorded the world a model is trained in, so it may belong to another body; " +
+                   "retrain it");
+  json world;
+  try {
+    std::ifstream in(record);
+    world = json::parse(in);
+  } catch (const std::exception& e) {
+    throw BadInput("--models: " + record.string() + ": " + e.what());
+  }
+  if (!world.contains("world_revision") || !world["world_revision"].is_number_integer())
+    throw BadInput("--models: " + record.string() + ": no integer 'world_revision'");
+  const int revision = world["world_revision"].get<int>();
+  if (revision != kWorldRevision)
+    throw BadInput("--models: '" + dir + "' was trained in world revision " +
+                   std::to_string(revision) + ", this build simulates revision " +
+                   std::to_string(kWorldRevision) + " (control/world.h lists the changes); retrain it");
+}
+
+std::string worldRecordText() {
+  return describeModel(WorldParameters{}, Camera{}, TableWorkspace{}).dump(2) + "\n";
+}
+
 learning::ModelFile loadModelDirectory(const std::string& dir) {
   const fs::path in = fs::path(dir) / "model.causact";
   if (!fs::exists(in)) throw BadInput("--models: '" + in.string() + "' does not exist");
+  requireSameWorld(dir);
   try {
     return learning::loadModelFile(in.string());
   } catch (const std::exception& e) {
@@ -80,6 +109,7 @@ void runTrain(const TrainRequest& r) {
     writeFileAtomically((fs::path(r.out) / name).string(), text);
   };
   put("model.causact", modelFileText(model));
+  put("world.json", worldRecordText());
   put("learning_" + r.stage + ".csv", learningCurveCsv(run));
   put("locations.csv", locationsCsv(locations));
   put("config.json", learnerConfigJson(config).dump(2) + "\n");

@@ -23,14 +23,20 @@ struct TrainRequest {
 };
 
 /// Trains the stage and writes `out`/model.causact (self-contained: the reach
-/// network it was given is included), `out`/learning_<stage>.csv,
+/// network it was given is included), `out`/world.json (worldRecordText), `out`/learning_<stage>.csv,
 /// `out`/locations.csv, `out`/config.json (the resolved learner configuration) and `out`/run.json (stage, seed, config, version,
 /// trial and failure counts, wall time).
 /// @throws BadInput for a bad request (nothing is written then).
 void runTrain(const TrainRequest& request);
 
-/// model.causact of a model directory. @throws BadInput naming the file if it is missing or bad.
+/// model.causact of a model directory, after requireSameWorld.
+/// @throws BadInput naming the file if it is missing or bad.
 learning::ModelFile loadModelDirectory(const std::string& dir);
+/// Refuses a model directory trained in another world: its world.json must exist and carry
+/// this build's kWorldRevision. @throws BadInput naming the directory and both revisions.
+void requireSameWorld(const std::string& dir);
+/// world.json of a model directory: describeModel() of the built-in world, with its revision.
+std::string worldRecordText();
 /// A stage run's counts and timing for run.json.
 nlohmann::json stageRunJson(const StageRun& run);
 /// The learning-curve CSV text of a stage run.

@@ -23,9 +23,11 @@ struct CommandResult {
   std::string out;
 };
 
-/// Runs the causact binary with `args`; captures stdout (stderr discarded).
-CommandResult causact(const std::string& args) {
-  const std::string cmd = std::string(CAUSACT_BINARY) + " " + args + " 2>/dev/null";
+/// Runs the causact binary with `args`; captures stdout, and stderr too if `withStderr`
+/// (discarded otherwise).
+CommandResult causact(const std::string& args, bool withStderr = false) {
+  const std::string cmd =
+      std::string(CAUSACT_BINARY) + " " + args + (withStderr ? " 2>&1" : " 2>/dev/null");
   FILE* pipe = popen(cmd.c_str(), "r");
   std::string out;
   char buf[4096];
@@ -116,6 +118,7 @@ TEST(Cli, SmokeTrainingOfReachThenSimpleWritesSelfContainedModels) {
   EXPECT_TRUE(r.reach.has_value());
   EXPECT_FALSE(r.simple.has_value());
   EXPECT_EQ(countLines(reach / "learning_reach.csv"), 1u + 12u);  // header + smoke trials
+  EXPECT_TRUE(fs::exists(reach / "world.json"));
   std::ifstream runFile(reach / "run.json");
   const auto run = nlohmann::json::parse(runFile);
   EXPECT_EQ(run["seed"], 5);
@@ -179,7 +182,7 @@ TEST(Cli, SmokeCurriculumWritesEveryFileOfTheContract) {
   for (const char* f : {"summary.json", "evaluation.csv", "figure7.png", "run.json", "config.json",
                         "locations.csv", "learning_reach.csv", "learning_simple.csv",
                         "learning_causative.csv", "models/model.causact", "models/config.json",
-                        "models/locations.csv"})
+                        "models/locations.csv", "models/world.json"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   const auto model = causact::learning::loadModelFile((out / "models/model.causact").string());
   EXPECT_TRUE(model.reach && model.simple && model.causative);
@@ -214,6 +217,29 @@ TEST(Cli, SmokeCurriculumWritesEveryFileOfTheContract) {
   std::ofstream(corrupt / "config.json") << "{ not json";
   EXPECT_EQ(causact("evaluate --models " + corrupt.string() + " --out " + (dir / "eval_corrupt").string()).code, 2);
   EXPECT_FALSE(fs::exists(dir / "eval_corrupt"));
+
+  // models trained in another world (another revision in world.json, or none recorded) are
+  // refused by evaluate and by training that builds on them, naming the revisions
+  std::ifstream worldFile(out / "models/world.json");
+  auto world = nlohmann::json::parse(worldFile);
+  EXPECT_EQ(world, nlohmann::json::parse(causact("describe --json").out));
+  const int revision = world["world_revision"].get<int>();
+  const fs::path other = dir / "other_world";
+  fs::copy(out / "models", other);
+  world["world_revision"] = revision + 1;
+  std::ofstream(other / "world.json") << world.dump(2);
+  const auto refused = causact("evaluate --models " + other.string() + " --out " + (dir / "eval_other").string(), true);
+  EXPECT_EQ(refused.code, 2);
+  EXPECT_NE(refused.out.find("world revision " + std::to_string(revision + 1)), std::string::npos) << refused.out;
+  EXPECT_FALSE(fs::exists(dir / "eval_other"));
+  EXPECT_EQ(causact("train causative --config smoke --models " + other.string() + " --out " +
+                    (dir / "train_other").string())
+                .code,
+            2);
+  EXPECT_FALSE(fs::exists(dir / "train_other"));
+  fs::remove(other / "world.json");
+  EXPECT_EQ(causact("evaluate --models " + other.string() + " --out " + (dir / "eval_other").string()).code, 2);
+  EXPECT_FALSE(fs::exists(dir / "eval_other"));
 
   // the same seed and config reproduce the whole run, here on one thread instead of two
   const fs::path again = dir / "again";
