@@ -10,9 +10,9 @@
 #include "causact/version.h"
 #include "learning/causative_trainer.h"
 #include "learning/motor_programs.h"
-#include "learning/random_draws.h"
 #include "learning/reach_trainer.h"
 #include "learning/simple_trainer.h"
+#include "learning/stage_world.h"
 #include "learning/trial_batches.h"
 #include "studies/cli_errors.h"
 #include "studies/simulated_stage_world.h"
@@ -90,19 +90,13 @@ std::vector<Task> planTasks(const std::vector<std::string>& stages,
                             const std::vector<NamedLocation>& locations,
                             const EvaluationOptions& o) {
   const TableWorkspace workspace;
-  // drawUniform, not std::uniform_real_distribution: the same seed gives the same
-  // placements with every standard library.
+  // the trainers' portable jitter: the same seed gives the same placements with every
+  // standard library; a repeat that would leave the region keeps the exact spot
   std::mt19937_64 rng(o.seed);
   auto placeFor = [&](const NamedLocation& l, int k) {
-    learning::Location at = l.at;
-    if (k == 0) return at;
-    const double dx = learning::drawUniform(rng, -kJitter, kJitter);
-    const double dy = learning::drawUniform(rng, -kJitter, kJitter);
-    if (workspace.contains(at.x + dx, at.y + dy)) {
-      at.x += dx;
-      at.y += dy;
-    }
-    return at;
+    if (k == 0) return l.at;
+    const learning::Location moved = learning::jitterLocation(l.at, kJitter, rng);
+    return workspace.contains(moved.x, moved.y) ? moved : l.at;
   };
   std::vector<Task> tasks;
   for (const std::string& stage : stages)
