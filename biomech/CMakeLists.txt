@@ -10,6 +10,7 @@ target_link_libraries(causact_tactile PRIVATE causact_warnings)
 add_library(causact_biomech
   arm_hand.cpp
   arm_kinematics.cpp
+  simbody_body_contacts.cpp
   taxel_sensor.cpp
 )
 target_include_directories(causact_biomech PUBLIC ${PROJECT_SOURCE_DIR})

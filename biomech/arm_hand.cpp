@@ -49,7 +49,8 @@ ArmHand::ArmHand(ArmParameters arm, HandParameters hand)
 }
 
 void ArmHand::addTo(SimbodyMatterSubsystem& matter, GeneralForceSubsystem& forces,
-                    ContactCliqueId clique, const BodyOptions& options) {
+                    ContactCliqueId clique, const BodyOptions& options,
+                    SphereContactTracking tracking) {
   const SegmentParameters& ua = arm_.upperArm;
   const SegmentParameters& fa = arm_.forearm;
 
@@ -141,6 +142,15 @@ void ArmHand::addTo(SimbodyMatterSubsystem& matter, GeneralForceSubsystem& force
 
   // --- taxels and sleeve contact surfaces ------------------------------------
   surfaces_.clear();
+  const auto addSphere = [&](MobilizedBody& mobod, const Vec3& centre, double radius,
+                             const ContactMaterial& material, int taxel) {
+    int ordinal = -1;
+    if (tracking == SphereContactTracking::Simbody)
+      ordinal = mobod.updBody().addContactSurface(
+          Transform(centre),
+          ContactSurface(ContactGeometry::Sphere(radius), material).joinClique(clique));
+    surfaces_.push_back({mobod.getMobilizedBodyIndex(), ordinal, taxel, centre, radius, material});
+  };
   for (std::size_t i = 0; i < layout_.taxels.size(); ++i) {
     const TaxelSpec& t = layout_.taxels[i];
     const SkinClass skin = layout_.regions[t.region].skin;
@@ -153,10 +163,7 @@ void ArmHand::addTo(SimbodyMatterSubsystem& matter, GeneralForceSubsystem& force
     const ContactMaterial material(soft ? hand_.padSkinStiffness : hand_.palmSkinStiffness,
                                    hand_.skinDissipation, hand_.skinStaticFriction,
                                    hand_.skinDynamicFriction);
-    const int ordinal = body.addContactSurface(
-        Transform(toVec3(t.centre)),
-        ContactSurface(ContactGeometry::Sphere(t.radius), material).joinClique(clique));
-    surfaces_.push_back({mobod.getMobilizedBodyIndex(), ordinal, static_cast<int>(i)});
+    addSphere(mobod, toVec3(t.centre), t.radius, material, static_cast<int>(i));
   }
   if (options.contact) {
     // Non-sensing sleeve spheres so the forearm and upper arm cannot pass
@@ -169,10 +176,7 @@ void ArmHand::addTo(SimbodyMatterSubsystem& matter, GeneralForceSubsystem& force
       for (double f : {0.35, 0.65, 0.92}) {
         // the limb tapers toward its distal joint (the wrist is narrow)
         const double radius = seg->radius * (f > 0.9 ? 0.7 : 1.0);
-        const int ordinal = mobod->updBody().addContactSurface(
-            Transform(Vec3(f * seg->length, 0, 0)),
-            ContactSurface(ContactGeometry::Sphere(radius), sleeve).joinClique(clique));
-        surfaces_.push_back({mobod->getMobilizedBodyIndex(), ordinal, -1});
+        addSphere(*mobod, Vec3(f * seg->length, 0, 0), radius, sleeve, -1);
       }
   }
 }

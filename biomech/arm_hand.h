@@ -18,12 +18,26 @@ struct BodyOptions {
   bool stops = true;     ///< compliant joint-limit stops
 };
 
-/// One contact surface the body added: which body, its ordinal on that body,
-/// and the taxel it is (−1 for the non-sensing sleeve spheres on the arm).
+/// Who pairs the body's contact spheres with the world's surfaces.
+enum class SphereContactTracking {
+  /// The spheres are only described (ArmHand::surfaces()); HandContactForce
+  /// meets them with the world's surfaces (the default, and fast).
+  HandContactForce,
+  /// The spheres are Simbody contact surfaces too, so Simbody's contact tracker
+  /// pairs them with every other surface (needed for mesh objects; the
+  /// reference HandContactForce is tested against).
+  Simbody,
+};
+
+/// One contact sphere of the body: which body, where, its skin, and the taxel
+/// it is (−1 for the non-sensing sleeve spheres on the arm).
 struct BodySurface {
   SimTK::MobilizedBodyIndex body;
-  int ordinal = -1;
+  int ordinal = -1;         ///< its index among the body's Simbody contact surfaces, or −1
   int taxel = -1;
+  SimTK::Vec3 centre_B{0};  ///< sphere centre in the body frame [m]
+  double radius = 0;        ///< [m]
+  SimTK::ContactMaterial material;
 };
 
 /// The arm and hand (paper §2.1; DESIGN.md "The world").
@@ -41,10 +55,12 @@ class ArmHand {
  public:
   ArmHand(ArmParameters arm = {}, HandParameters hand = {});
 
-  /// Adds bodies, joints, passive forces, decorations and contact surfaces.
-  /// Every surface joins `clique`, so the hand never collides with itself.
+  /// Adds bodies, joints, passive forces, decorations and contact spheres.
+  /// With SphereContactTracking::Simbody the spheres become Simbody contact
+  /// surfaces that join `clique`, so the hand never collides with itself.
   void addTo(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
-             SimTK::ContactCliqueId clique, const BodyOptions& options = {});
+             SimTK::ContactCliqueId clique, const BodyOptions& options = {},
+             SphereContactTracking tracking = SphereContactTracking::Simbody);
 
   const ArmParameters& arm() const { return arm_; }
   const HandParameters& hand() const { return hand_; }

@@ -1,4 +1,4 @@
-// Reads every taxel's normal contact force from Simbody's compliant contact.
+// Reads every taxel's normal contact force from the body's contacts.
 #pragma once
 
 #include <utility>
@@ -7,6 +7,7 @@
 #include <Simbody.h>
 
 #include "biomech/arm_hand.h"
+#include "biomech/body_contacts.h"
 #include "biomech/tactile_frame.h"
 
 namespace causact {
@@ -19,9 +20,9 @@ namespace causact {
 /// (frame W), which the tactile classifier uses to check opposition.
 class TaxelSensor {
  public:
-  /// Binds to the body's surfaces; call after system.realizeTopology().
-  TaxelSensor(const ArmHand& body, const SimTK::ContactTrackerSubsystem& tracker,
-              const SimTK::CompliantContactSubsystem& contact);
+  /// Reads the contacts `source` computes on `body`'s spheres; both must
+  /// outlive the sensor.
+  TaxelSensor(const ArmHand& body, const BodyContactSource& source);
 
   /// Every taxel's normal force and every region's summed force at `state`
   /// (realized to Stage::Velocity or later). Readings below a taxel's
@@ -38,22 +39,12 @@ class TaxelSensor {
   int regionCount() const { return static_cast<int>(body_.taxels().regions.size()); }
 
  private:
-  struct Hit {
-    int surface;          ///< index into body_.surfaces()
-    SimTK::MobilizedBodyIndex other;  ///< the body touched
-    SimTK::Vec3 force_W;  ///< contact force on the body's surface [N]
-    double normal;        ///< its normal component [N] (compressive positive)
-  };
-  std::vector<Hit> collect(const SimTK::State& state) const;
-  /// The frame of the hits on bodies in `touching` (all hits if null).
-  TactileFrame frameFrom(double t, const std::vector<Hit>& hits,
+  /// The frame of the contacts with bodies in `touching` (all contacts if null).
+  TactileFrame frameFrom(double t, const std::vector<SphereContact>& contacts,
                          const std::vector<SimTK::MobilizedBodyIndex>* touching) const;
 
   const ArmHand& body_;
-  const SimTK::ContactTrackerSubsystem& tracker_;
-  const SimTK::CompliantContactSubsystem& contact_;
-  std::vector<int> surfaceOf_;  ///< ContactSurfaceIndex → index in body_.surfaces(), or −1
-  std::vector<SimTK::ContactSurfaceIndex> surfaceIndex_;  ///< per body surface
+  const BodyContactSource& source_;
 };
 
 }  // namespace causact

@@ -1,5 +1,7 @@
 #include "control/world.h"
 
+#include "biomech/simbody_body_contacts.h"
+#include "control/hand_contact_force.h"
 #include "objects/primitive_contact.h"
 
 namespace causact {
@@ -52,20 +54,33 @@ World::World(const WorldParameters& params, std::unique_ptr<SceneObject> object,
       ContactSurface(ContactGeometry::HalfSpace(), table).joinClique(worldClique));
   decorateGround(matter_, params_.arm);
 
-  body_.addTo(matter_, forces_, bodyClique, params_.body);
+  const bool mesh = params_.objectContact == ObjectContactModel::ElasticFoundation;
+  const SphereContactTracking tracking =
+      mesh ? SphereContactTracking::Simbody : params_.handContact;
+  body_.addTo(matter_, forces_, bodyClique, params_.body, tracking);
   if (object_) {
     ObjectContext ctx;
     ctx.worldClique = worldClique;
     ctx.contactModel = params_.objectContact;
-    const bool mesh = params_.objectContact == ObjectContactModel::ElasticFoundation;
     ctx.material = ContactMaterial(mesh ? params_.meshFoundationStiffness : params_.objectStiffness,
                                    params_.surfaceDissipation, params_.surfaceStaticFriction,
                                    params_.surfaceDynamicFriction);
     object_->addTo(matter_, forces_, at_, ctx);
   }
+  // The world's surfaces stay Simbody contact surfaces (all in one clique, so
+  // the tracker pairs none of them); HandContactForce reads them from the bodies.
+  if (tracking == SphereContactTracking::HandContactForce && params_.body.contact) {
+    auto* hand = new HandContactForce(matter_, body_, params_.frictionTransitionVelocity);
+    Force::Custom(forces_, hand);  // the force subsystem owns it
+    bodyContacts_ = hand;
+  }
   if (addForces) addForces(system_, forces_, body_);
   system_.realizeTopology();
-  taxels_ = std::make_unique<TaxelSensor>(body_, tracker_, contact_);
+  if (!bodyContacts_) {
+    simbodyContacts_ = std::make_unique<SimbodyBodyContacts>(body_, tracker_, contact_);
+    bodyContacts_ = simbodyContacts_.get();
+  }
+  taxels_ = std::make_unique<TaxelSensor>(body_, *bodyContacts_);
 }
 
 State World::restState() const {

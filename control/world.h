@@ -7,6 +7,7 @@
 #include <Simbody.h>
 
 #include "biomech/arm_hand.h"
+#include "biomech/body_contacts.h"
 #include "biomech/taxel_sensor.h"
 #include "objects/scene_object.h"
 
@@ -18,7 +19,10 @@ namespace causact {
 /// another revision refuses them instead of evaluating a network in a body it never had.
 ///   1  the first recorded revision: digits solid from behind, shoulder pitch up to
 ///      2.0 rad, door without a latch post
-inline constexpr int kWorldRevision = 1;
+///   2  hand contact by HandContactForce instead of Simbody's tracker: the same force
+///      law, but Simbody's dissipated-energy state no longer grows in contact, so the
+///      integrator takes other steps and trials end slightly differently
+inline constexpr int kWorldRevision = 2;
 
 /// Physical settings of the world.
 struct WorldParameters {
@@ -32,6 +36,10 @@ struct WorldParameters {
   /// How object surfaces meet the hand: analytic Hertz primitives (default)
   /// or elastic-foundation meshes.
   ObjectContactModel objectContact = ObjectContactModel::Hertz;
+  /// Who pairs the body's spheres with the table and the object: our
+  /// HandContactForce (default), or Simbody's contact tracker (the reference
+  /// it is tested against, about twice as slow). Mesh objects always use Simbody's.
+  SphereContactTracking handContact = SphereContactTracking::HandContactForce;
   /// Table top (Hertz half-space at z = 0) and object surfaces.
   double tableStiffness = 2.0e7;       ///< [Pa]
   double objectStiffness = 2.0e7;      ///< Hertz object surfaces (hard plastic-like) [Pa]
@@ -68,6 +76,8 @@ class World {
   const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
   const SimTK::ContactTrackerSubsystem& tracker() const { return tracker_; }
   const SimTK::CompliantContactSubsystem& contact() const { return contact_; }
+  /// The contacts on the body's spheres, from whichever pairs them.
+  const BodyContactSource& bodyContacts() const { return *bodyContacts_; }
   const ArmHand& body() const { return body_; }
   /// The gravity force element, or null when gravity is off.
   const SimTK::Force::Gravity* gravity() const { return params_.gravity ? &gravity_ : nullptr; }
@@ -87,6 +97,8 @@ class World {
   ArmHand body_;
   std::unique_ptr<SceneObject> object_;
   TablePlacement at_;
+  std::unique_ptr<BodyContactSource> simbodyContacts_;  ///< with SphereContactTracking::Simbody
+  const BodyContactSource* bodyContacts_ = nullptr;    ///< the one in use
   std::unique_ptr<TaxelSensor> taxels_;
 };
 
