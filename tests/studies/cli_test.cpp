@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -152,6 +153,36 @@ TEST(Cli, SmokeTrainingOfReachThenSimpleWritesSelfContainedModels) {
   EXPECT_EQ(summary["trials_per_cell"], 1);
   const std::size_t nLocations = countLines(simple / "locations.csv") - 1;
   EXPECT_EQ(countLines(eval / "evaluation.csv"), 1 + nLocations * (1 + 3));
+  // a row holds the goal and perturbation the networks chose: `causact trial` re-runs it
+  {
+    std::ifstream csv(eval / "evaluation.csv");
+    std::string header, line;
+    std::getline(csv, header);
+    EXPECT_EQ(header.rfind("stage,request,location,set,x,y,success,outcome,failure,score,goal_az,"
+                           "goal_pitch,goal_elbow,delta1_az,delta1_pitch,delta1_elbow,delta2_az,",
+                           0),
+              0u);
+    int rerun = 0;
+    while (std::getline(csv, line) && rerun < 2) {
+      std::vector<std::string> f;
+      std::stringstream ss(line);
+      for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+      if (f[0] != "simple") continue;
+      ASSERT_GE(f.size(), 16u) << line;
+      const fs::path trial = dir / ("rerun" + std::to_string(rerun++));
+      ASSERT_EQ(causact("trial --object cylinder --at " + f[4] + "," + f[5] + " --goal=" + f[10] +
+                        "," + f[11] + "," + f[12] + " --perturb=" + f[13] + "," + f[14] + "," +
+                        f[15] + " --out " + trial.string())
+                    .code,
+                0);
+      std::ifstream t(trial / "trial.json");
+      const auto outcome = nlohmann::json::parse(t)["outcome"];
+      const std::string cls = outcome["tactile"]["class"];
+      EXPECT_EQ(cls, f[7]) << line;
+      EXPECT_NEAR(outcome["tactile"]["score"].get<double>(), std::stod(f[9]), 1e-9) << line;
+    }
+    EXPECT_EQ(rerun, 2);
+  }
   EXPECT_EQ(causact("evaluate --models " + simple.string() + " --out " + eval.string()).code, 2);
   // results do not depend on the thread count
   const fs::path eval2 = dir / "eval2";
