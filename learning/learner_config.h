@@ -96,7 +96,13 @@ struct SimpleConfig {
   /// Two trials per update, so two worlds run them at once (half the stage's wall time); the
   /// reach stage keeps the paper's one (validation touch rate, seeds 1 and 2: 99 %, 96 % with
   /// one; 93 %, 96 % with two).
-  ReplayParams replay{200, 0.3, 20, {1.0, 1500, AnnealShape::Linear, 3.0, AnnealClock::Trial},
+  /// Learning rate 0.1: with 0.3 every retrain (20 passes, items in random order) moved the
+  /// network so far that its choice at a goal could flip between the modes its items hold
+  /// (seed 1: seen5 punch Δ pitch 0.25 in its last trials, 0.70 after the last retrains).
+  /// Simple stage from one reach model, seeds 1–3, seen (5 trials per cell) / 40 validation
+  /// locations: 0.3 gave 41.1/35.0, 52.2/40.0, 54.4/49.2 %; 0.1 gave 51.1/47.5, 52.2/40.8,
+  /// 53.3/47.5 % (the causative stage keeps 0.3, below).
+  ReplayParams replay{200, 0.1, 20, {1.0, 1500, AnnealShape::Linear, 3.0, AnnealClock::Trial},
                       {0.0, 0.3, 1500}, 2};
 };
 
@@ -119,7 +125,10 @@ struct CausativeConfig {
   PerturbationRanges delta2;          ///< range of Δ2
   JointRanges goalRanges;             ///< goal input scaled from these to [−1, 1]
   double placementJitter = 0.01;      ///< as SimpleConfig::placementJitter [m]
-  /// Two trials per update, as for the simple stage.
+  /// Two trials per update, as for the simple stage. Learning rate 0.3: 0.1 (seeds 1, 2,
+  /// from one simple model) fitted the seen locations better, 84.4 and 78.9 % against 58.9
+  /// and 74.4 %, but carried over worse to the 40 validation locations, 53.3 and 67.5 %
+  /// against 65.0 and 71.7 %.
   ReplayParams replay{200, 0.3, 20, {1.0, 1500, AnnealShape::Linear, 3.0, AnnealClock::Trial},
                       {0.0, 0.3, 1500}, 2};
   int planHidden = 6;                 ///< plan activation hidden units
