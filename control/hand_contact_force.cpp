@@ -46,11 +46,9 @@ Vec3 pointVelocity(const Transform& X_GB, const SpatialVec& V_GB, const Vec3& p_
 
 HandContactForce::HandContactForce(const SimbodyMatterSubsystem& matter, const ArmHand& body,
                                    double transitionVelocity)
-    : matter_(matter), transitionVelocity_(transitionVelocity) {
+    : matter_(matter), transitionVelocity_(transitionVelocity), spheres_(body.surfaces()) {
   if (!(transitionVelocity > 0))
     throw std::invalid_argument("HandContactForce: transition velocity must be > 0");
-  for (const BodySurface& s : body.surfaces())
-    spheres_.push_back({s.body, s.centre_B, s.radius, s.material});
 
   const std::vector<MobilizedBodyIndex> own = body.bodies();
   for (MobilizedBodyIndex b(0); b < matter.getNumBodies(); ++b) {
@@ -97,7 +95,7 @@ void HandContactForce::findTouches(const State& state, std::vector<Touch>& touch
     X_GS[j] = pose(surfaces_[j].body) * surfaces_[j].X_BS;
 
   for (std::size_t i = 0; i < spheres_.size(); ++i) {
-    const Sphere& sphere = spheres_[i];
+    const BodySurface& sphere = spheres_[i];
     const double r = sphere.radius;
     const Vec3 c_G = pose(sphere.body) * sphere.centre_B;
     for (std::size_t j = 0; j < surfaces_.size(); ++j) {
@@ -172,7 +170,7 @@ void HandContactForce::findTouches(const State& state, std::vector<Touch>& touch
             stribeckFriction(us, ud, uv * transitionVelocity_, vslip / transitionVelocity_);
         friction = (-fNormal * mu / vslip) * slip;
       }
-      touches.push_back({static_cast<int>(i), static_cast<int>(j), p_G,
+      touches.push_back({static_cast<int>(i), static_cast<int>(j), c_G, p_G,
                          fNormal * Vec3(n_G) + friction, 0.4 * fH * x});
     }
   }
@@ -183,11 +181,8 @@ std::vector<SphereContact> HandContactForce::contacts(const State& state) const 
   findTouches(state, touches);
   std::vector<SphereContact> out;
   out.reserve(touches.size());
-  for (const Touch& t : touches) {
-    const Sphere& s = spheres_[t.sphere];
-    const Vec3 centre = matter_.getMobilizedBody(s.body).getBodyTransform(state) * s.centre_B;
-    out.push_back({t.sphere, surfaces_[t.surface].body, centre, t.point_G, t.force_G});
-  }
+  for (const Touch& t : touches)
+    out.push_back({t.sphere, surfaces_[t.surface].body, t.centre_G, t.point_G, t.force_G});
   return out;
 }
 

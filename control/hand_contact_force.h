@@ -55,17 +55,11 @@ class HandContactForce : public SimTK::Force::Custom::Implementation, public Bod
     double radius = 0;           ///< CappedCylinder [m]
     SimTK::ContactMaterial material;
   };
-  struct Sphere {
-    SimTK::MobilizedBodyIndex body;
-    SimTK::Vec3 centre_B;
-    double radius;
-    SimTK::ContactMaterial material;
-  };
   /// One sphere–surface contact: where, the force on the sphere, stored energy.
   struct Touch {
     int sphere;
     int surface;
-    SimTK::Vec3 point_G, force_G;
+    SimTK::Vec3 centre_G, point_G, force_G;
     double potentialEnergy;
   };
   /// Every contact that carries force at `state`, in sphere order.
@@ -73,7 +67,7 @@ class HandContactForce : public SimTK::Force::Custom::Implementation, public Bod
 
   const SimTK::SimbodyMatterSubsystem& matter_;
   double transitionVelocity_;
-  std::vector<Sphere> spheres_;        ///< as ArmHand::surfaces()
+  std::vector<BodySurface> spheres_;  ///< ArmHand::surfaces()
   std::vector<WorldSurface> surfaces_;
 };
 

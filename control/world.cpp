@@ -69,7 +69,7 @@ World::World(const WorldParameters& params, std::unique_ptr<SceneObject> object,
   }
   // The world's surfaces stay Simbody contact surfaces (all in one clique, so
   // the tracker pairs none of them); HandContactForce reads them from the bodies.
-  if (tracking == SphereContactTracking::HandContactForce && params_.body.contact) {
+  if (tracking == SphereContactTracking::HandContactForce) {
     auto* hand = new HandContactForce(matter_, body_, params_.frictionTransitionVelocity);
     Force::Custom(forces_, hand);  // the force subsystem owns it
     bodyContacts_ = hand;

@@ -22,20 +22,24 @@ std::string number(double v) {
 
 void writeLearningCurveCsv(std::ostream& out, const std::vector<TrialRecord>& records) {
   out << "trial,location,x,y,request,outcome,success,score,noise,threshold,logged,store_size,"
-         "failed,enabled,goal_az,goal_pitch,goal_elbow,"
-         "delta1_az,delta1_pitch,delta1_elbow,delta2_az,delta2_pitch,delta2_elbow\n";
+         "failed,enabled,"
+      << kGoalAndPerturbationColumns << '\n';
   for (const auto& r : records) {
     out << r.trial << ',' << csvField(r.location) << ',' << number(r.x) << ',' << number(r.y) << ','
         << csvField(r.request) << ','
         << csvField(r.outcome) << ',' << (r.success ? 1 : 0) << ',' << number(r.score) << ','
         << number(r.noise) << ',' << number(r.threshold) << ',' << (r.logged ? 1 : 0) << ','
         << r.storeSize << ',' << (r.failed ? 1 : 0) << ',' << csvField(r.enabled);
-    for (double g : r.goal) out << ',' << number(g);
-    // six perturbation columns: Δ (simple) fills the first three, Δ1 and Δ2 (causative) all six
-    for (std::size_t k = 0; k < 6; ++k)
-      out << ',' << (k < r.perturbation.size() ? number(r.perturbation[k]) : std::string());
+    writeGoalAndPerturbation(out, r);
     out << '\n';
   }
+}
+
+void writeGoalAndPerturbation(std::ostream& out, const TrialRecord& r) {
+  for (double g : r.goal) out << ',' << number(g);
+  // six perturbation columns: Δ (simple) fills the first three, Δ1 and Δ2 (causative) all six
+  for (std::size_t k = 0; k < 6; ++k)
+    out << ',' << (k < r.perturbation.size() ? number(r.perturbation[k]) : std::string());
 }
 
 double calcSuccessRate(const std::vector<TrialRecord>& records, std::size_t begin,

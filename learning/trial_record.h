@@ -45,6 +45,14 @@ struct TrialRecord {
 /// no such perturbation): enough to re-run any trial from its row.
 void writeLearningCurveCsv(std::ostream& out, const std::vector<TrialRecord>& records);
 
+/// Header of the goal and perturbation columns, without a leading comma.
+inline constexpr const char* kGoalAndPerturbationColumns =
+    "goal_az,goal_pitch,goal_elbow,"
+    "delta1_az,delta1_pitch,delta1_elbow,delta2_az,delta2_pitch,delta2_elbow";
+/// The record's goal and perturbation values (17 digits, enough to re-run the trial), each
+/// after a comma; empty where the stage has no such perturbation.
+void writeGoalAndPerturbation(std::ostream& out, const TrialRecord& r);
+
 /// Fraction of successful records in [begin, end) (0 for an empty range).
 double calcSuccessRate(const std::vector<TrialRecord>& records, std::size_t begin,
                        std::size_t end);

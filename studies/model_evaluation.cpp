@@ -14,6 +14,7 @@
 #include "learning/simple_trainer.h"
 #include "learning/stage_world.h"
 #include "learning/trial_batches.h"
+#include "learning/trial_record.h"
 #include "studies/cli_errors.h"
 #include "studies/simulated_stage_world.h"
 #include "studies/stage_training.h"
@@ -121,20 +122,14 @@ std::string evaluationCsv(const std::vector<Row>& rows) {
   std::ostringstream csv;
   csv.precision(17);  // enough to re-run a trial exactly
   csv << "stage,request,location,set,x,y,success,outcome,failure,score,"
-         "goal_az,goal_pitch,goal_elbow,"
-         "delta1_az,delta1_pitch,delta1_elbow,delta2_az,delta2_pitch,delta2_elbow\n";
+      << learning::kGoalAndPerturbationColumns << '\n';
   for (const Row& r : rows) {
     csv << r.stage << ',' << r.request << ',' << r.where.at.name << ',' << r.where.set << ','
         << r.where.at.x << ',' << r.where.at.y << ',' << (r.record.success ? 1 : 0) << ','
         << r.record.outcome << ',' << (r.record.failed ? "integrator" : "") << ','
         << r.record.score;
-    // the goal and perturbations the networks chose, so any trial can be re-run with
-    // `causact trial` (empty where the stage has no such perturbation)
-    for (double g : r.record.goal) csv << ',' << g;
-    for (std::size_t k = 0; k < 6; ++k) {
-      csv << ',';
-      if (k < r.record.perturbation.size()) csv << r.record.perturbation[k];
-    }
+    // the goal and perturbations the networks chose, so `causact trial` can re-run it
+    learning::writeGoalAndPerturbation(csv, r.record);
     csv << '\n';
   }
   return csv.str();
