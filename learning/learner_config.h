@@ -67,8 +67,16 @@ struct ReachConfig {
   /// did so at trial 700, the 300 noise-free trials after it trained the network on its own
   /// touches only and its touch rate at 80 random validation locations fell to 74 %; annealed
   /// to the end it is 96 % (seed 1; locations then uniform by area, see SimulatedStageWorld).
+  /// The logging threshold rises to 0.75, above a palm touch (0.5) and the back of the hand
+  /// (0.25), so the last items are pad touches: with 0.3 the store kept palm and back touches
+  /// to the end, and the network's goal at the near locations touched with the back of the
+  /// hand. Seeds 1–3, 3 trials at each of the 40 validation locations: back-of-hand touches
+  /// 37, 32, 36 of 120 with 0.3, 23, 4, 26 with 0.75; pad touches 71, 78, 69 → 84, 88, 88;
+  /// touch rate 97.5, 100, 100 → 100 % (and 100 % at the seen locations). The simple stage
+  /// trained from these goals, seen (5 per cell) / validation: 51.1/47.5, 45.6/35.8,
+  /// 57.8/42.5 % from 0.3; 65.6/50.8, 75.6/61.7, 57.8/48.3 % from 0.75.
   ReplayParams replay{200, 0.5, 50, {1.0, 1000, AnnealShape::Linear, 3.0, AnnealClock::Trial},
-                      {0.0, 0.3, 1000}};
+                      {0.0, 0.75, 1000}};
 };
 
 /// Coarse-code settings shared by the cascades (paper §2.3.2).
@@ -152,6 +160,8 @@ inline LearnerConfig makeSmokeLearnerConfig() {
   c.reach.trials = 12;
   c.reach.replay.noise.annealSteps = 8;
   c.reach.replay.threshold.riseTrials = 8;
+  // A dozen trials cannot wait for pad touches: the smoke stage logs any touch above 0.3.
+  c.reach.replay.threshold.final = 0.3;
   c.reach.replay.epochsPerRetrain = 2;
   c.simple.trials = 12;
   c.simple.replay.noise.annealSteps = 8;
