@@ -137,8 +137,14 @@ struct CausativeConfig {
   /// from one simple model) fitted the seen locations better, 84.4 and 78.9 % against 58.9
   /// and 74.4 %, but carried over worse to the 40 validation locations, 53.3 and 67.5 %
   /// against 65.0 and 71.7 %.
+  /// The logging threshold rises to 0.5. An event scores at least threshold / full scale
+  /// (ActionRecognitionParams: 1/3 for bend and open, 0.4 for squash), so a final 0.3 never
+  /// refused an event; 0.5 keeps only the clearer ones (an open of 30°, a bend of 22.5°, a
+  /// squash of 2.5 cm). From the same simple models, seeds 1–3, seen (5 per cell) / 40
+  /// validation locations: 76.7/53.3, 65.6/50.0, 76.7/54.2 % with 0.3; 78.9/52.5,
+  /// 71.1/69.2, 74.4/57.5 % with 0.5 (means 73.0/52.5 → 74.8/59.7 %).
   ReplayParams replay{200, 0.3, 20, {1.0, 1500, AnnealShape::Linear, 3.0, AnnealClock::Trial},
-                      {0.0, 0.3, 1500}, 2};
+                      {0.0, 0.5, 1500}, 2};
   int planHidden = 6;                 ///< plan activation hidden units
   double planLearningRate = 0.5;      ///< plan activation SGD rate at score 1
   int planStepsPerEvent = 20;         ///< plan activation SGD steps per recognised event
