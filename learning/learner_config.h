@@ -71,7 +71,7 @@ struct ReachConfig {
   /// (0.25), so the last items are pad touches: with 0.3 the store kept palm and back touches
   /// to the end, and the network's goal at the near locations touched with the back of the
   /// hand. Seeds 1–3, 3 trials at each of the 40 validation locations: back-of-hand touches
-  /// 37, 32, 36 of 120 with 0.3, 23, 4, 26 with 0.75; pad touches 71, 78, 69 → 84, 88, 88;
+  /// 37, 32, 36 of 120 with 0.3, 23, 4, 26 with 0.75; pad touches 71, 78, 69 → 84, 86, 88;
   /// touch rate 97.5, 100, 100 → 100 % (and 100 % at the seen locations). The simple stage
   /// trained from these goals, seen (5 per cell) / validation: 51.1/47.5, 45.6/35.8,
   /// 57.8/42.5 % from 0.3; 65.6/50.8, 75.6/61.7, 57.8/48.3 % from 0.75.
