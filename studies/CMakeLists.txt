@@ -10,6 +10,7 @@ add_library(causact_studies
   model_description.cpp
   model_evaluation.cpp
   output_files.cpp
+  perturbation_map.cpp
   scene_command.cpp
   simulated_stage_world.cpp
   stage_training.cpp

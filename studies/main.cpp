@@ -1,4 +1,5 @@
 // causact: the command line. Subcommands are thin; the work lives in the libraries.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -14,6 +15,7 @@
 #include "studies/evaluate_command.h"
 #include "studies/model_description.h"
 #include "studies/output_files.h"
+#include "studies/perturbation_map.h"
 #include "studies/scene_command.h"
 #include "studies/train_command.h"
 #include "studies/trial_files.h"
@@ -65,6 +67,25 @@ int run(int argc, char** argv) {
                        "Hand-to-target distance d that removes the last perturbation [m]")
       ->capture_default_str();
   trialCmd->add_option("--out", trialOut, "Directory to create (must not hold files)")->required();
+
+  PerturbationMapSpec map;
+  std::string mapAt = "0.35,0", mapGoal, mapValues = "-0.75,-0.5,-0.25,0,0.25,0.5,0.75", mapOut;
+  CLI::App* mapCmd = app.add_subcommand(
+      "map", "Run one trial per perturbation on a grid around a goal; write map.csv and map.json");
+  mapCmd->add_option("--object", map.base.object, "cylinder, lever, door, plates or none")
+      ->capture_default_str();
+  mapCmd->add_option("--at", mapAt, "Object location X,Y on the table [m]")->capture_default_str();
+  mapCmd->add_option("--goal", mapGoal, "Goal arm angles Q1,Q2,Q3 [rad]")->required();
+  mapCmd->add_option("--values", mapValues,
+                     "Values of each perturbation component [rad]; the grid is their cube")
+      ->capture_default_str();
+  mapCmd->add_option("--duration", map.base.duration, "Trial length [s]")->capture_default_str();
+  mapCmd->add_option("--removal-distance", map.base.schedule.removalDistance,
+                     "Hand-to-target distance d that removes the perturbation [m]")
+      ->capture_default_str();
+  mapCmd->add_option("--threads", map.threads, "Trials run at once (results do not depend on it)")
+      ->capture_default_str();
+  mapCmd->add_option("--out", mapOut, "Directory to create (must not hold files)")->required();
 
   BenchRequest bench;
   CLI::App* benchCmd = app.add_subcommand(
@@ -201,6 +222,29 @@ int run(int argc, char** argv) {
         std::ofstream(bench.jsonPath) << result.dump(2) << "\n";
         std::cout << "wrote " << bench.jsonPath << "\n";
       }
+      return kExitOk;
+    }
+    if (*mapCmd) {
+      const auto at = parseNumberList(mapAt, 2, "--at");
+      map.base.at = {at[0], at[1]};
+      const auto g = parseNumberList(mapGoal, 3, "--goal");
+      map.base.schedule.goal = {g[0], g[1], g[2]};
+      map.values = parseNumberList(
+          mapValues, 1 + std::count(mapValues.begin(), mapValues.end(), ','), "--values");
+      if (map.threads < 1) throw BadInput("--threads: must be at least 1");
+      try {
+        validateTrialSpec(map.base);
+      } catch (const std::invalid_argument& e) {
+        throw BadInput(std::string("map: ") + e.what());
+      }
+      requireFreshDirectory(mapOut);  // before the trials run, not after
+      const auto cells = runPerturbationMap(map);
+      writePerturbationMap(mapOut, map, cells);
+      const auto summary = summarizePerturbationMap(map, cells);
+      std::cout << cells.size() << " perturbations:";
+      for (const auto& [label, v] : summary["outcomes"].items())
+        std::cout << " " << label << " " << v["count"].get<int>();
+      std::cout << "\nwrote " << mapOut << "/map.csv and map.json\n";
       return kExitOk;
     }
     if (*trialCmd) {

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -297,6 +298,77 @@ TEST(Cli, TrainRejectsBadInputWithoutWriting) {
            "curriculum --config smoke --threads 0 --out " + out})
     EXPECT_EQ(causact(args).code, 2) << args;
   EXPECT_TRUE(fs::is_empty(dir));
+}
+
+
+std::vector<std::vector<std::string>> readCsvRows(const fs::path& p) {
+  std::ifstream f(p);
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(f, line);) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.push_back("");
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+TEST(Cli, PerturbationMapRunsTheTrialOfEveryCell) {
+  const fs::path dir = freshDir("map");
+  const std::string base = "map --at 0.44,0 --goal=-0.21,1.215,1.215 --values=-0.5,0.5 --duration 1";
+  ASSERT_EQ(causact(base + " --out " + (dir / "one").string()).code, 0);
+  ASSERT_EQ(causact(base + " --threads 2 --out " + (dir / "two").string()).code, 0);
+  // results do not depend on the thread count
+  EXPECT_EQ(slurpFile(dir / "one" / "map.csv"), slurpFile(dir / "two" / "map.csv"));
+
+  const auto rows = readCsvRows(dir / "one" / "map.csv");
+  ASSERT_EQ(rows.size(), 9u);  // header + 2³ cells, az slowest
+  EXPECT_EQ(rows[0][0], "d_az");
+  EXPECT_EQ(std::stod(rows[1][0]), -0.5);
+  EXPECT_EQ(std::stod(rows[1][2]), -0.5);
+  EXPECT_EQ(std::stod(rows[2][2]), 0.5);
+  EXPECT_EQ(std::stod(rows[8][0]), 0.5);
+  std::map<std::string, int> labels;
+  for (std::size_t i = 1; i < rows.size(); ++i) ++labels[rows[i][3]];
+
+  std::ifstream j(dir / "one" / "map.json");
+  const auto record = nlohmann::json::parse(j);
+  EXPECT_EQ(record["summary"]["cells"], 8);
+  int total = 0;
+  for (const auto& [label, v] : record["summary"]["outcomes"].items()) {
+    EXPECT_EQ(v["count"].get<int>(), labels[label]) << label;
+    total += v["count"].get<int>();
+  }
+  EXPECT_EQ(total, 8);
+  EXPECT_EQ(record["base_trial"]["object"], "cylinder");
+
+  // two cells re-run through `causact trial` give the same class and score
+  for (int i : {1, 6}) {
+    const auto& f = rows[i];
+    const fs::path trial = dir / ("trial" + std::to_string(i));
+    ASSERT_EQ(causact("trial --at 0.44,0 --goal=-0.21,1.215,1.215 --duration 1 --perturb=" + f[0] +
+                      "," + f[1] + "," + f[2] + " --out " + trial.string())
+                  .code,
+              0);
+    std::ifstream t(trial / "trial.json");
+    const auto outcome = nlohmann::json::parse(t)["outcome"];
+    EXPECT_EQ(outcome["tactile"]["class"].get<std::string>(), f[4]) << i;
+    EXPECT_NEAR(outcome["tactile"]["score"].get<double>(), std::stod(f[5]), 1e-12) << i;
+  }
+
+  // bad input: exit 2, nothing written; an existing map is not overwritten
+  const fs::path bad = dir / "bad";
+  for (const std::string& args :
+       {std::string("map --goal=0,1,1 --values=a,b"), std::string("map --goal=0,1,1 --values="),
+        std::string("map --goal=0,1,1 --threads 0"), std::string("map --goal=0,1,1 --at 2,0"),
+        std::string("map --goal=9,1,1"), std::string("map --goal=0,1,1 --object banana")}) {
+    EXPECT_EQ(causact(args + " --out " + bad.string()).code, 2) << args;
+    EXPECT_FALSE(fs::exists(bad) && !fs::is_empty(bad)) << args;
+  }
+  const std::string before = slurpFile(dir / "one" / "map.csv");
+  EXPECT_EQ(causact(base + " --out " + (dir / "one").string()).code, 2);
+  EXPECT_EQ(slurpFile(dir / "one" / "map.csv"), before);
 }
 
 }  // namespace
