@@ -48,10 +48,20 @@ struct ReplayParams {
   int trialsPerUpdate = 1;
 };
 
+/// The closed-loop trial a stage runs (paper §2.2; Appendix Algorithms 1–3). The paper
+/// leaves these to the simulation; ours are its defaults (control/trial.h,
+/// control/perturbation_schedule.h).
+struct TrialParams {
+  double duration = 2.0;          ///< "maximum time" of a trial [s]
+  double removalDistance = 0.10;  ///< d: palm-centre-to-target distance that removes the last perturbation [m]
+  double reachTolerance = 0.05;   ///< joint-angle error norm at which goal + Δ1 counts as reached ("θ = θp") [rad]
+};
+
 /// Stage 1: the reach network (paper §2.3.1, Algorithm 1).
 struct ReachConfig {
   int trials = 1000;                  ///< training trials
   std::string object = "cylinder";    ///< target object name
+  TrialParams trial;                  ///< its trials (d and the tolerance are unused: no perturbation)
   int hidden = 3;                     ///< hidden units (paper: 3)
   double initRange = 0.5;             ///< initial weights uniform in ±initRange
   PerceptRanges percept;
@@ -90,6 +100,7 @@ struct CodeParams {
 struct SimpleConfig {
   int trials = 1500;                  ///< training trials (over the seen locations)
   std::string object = "cylinder";    ///< target object name
+  TrialParams trial;                  ///< its trials (the tolerance is unused: one perturbation)
   int hidden = 15;                    ///< hidden units per cascade network (paper: 15)
   double initRange = 0.5;
   CodeParams code;
@@ -123,6 +134,7 @@ struct CausativeObject {
 /// Stage 3: the causative-action and plan activation networks (paper §2.3.3, Algorithm 3).
 struct CausativeConfig {
   int trials = 1500;  ///< training trials (over seen locations × objects)
+  TrialParams trial;  ///< its trials
   std::vector<CausativeObject> objects{{"lever", CausativeAction::Bend},
                                        {"door", CausativeAction::Open},
                                        {"plates", CausativeAction::Squash}};

@@ -133,7 +133,7 @@ void runCurriculum(const CurriculumRequest& r) {
   options.trials = r.trials;
   options.seed = r.seed;
   options.threads = r.threads;
-  options.setObjects(config);
+  options.setFromConfig(config);
   std::cerr << "evaluating " << trainedStages(model).size() << " stages at " << locations.size()
             << " locations on " << r.threads << " thread(s)\n";
   Evaluation e = evaluateModel(model, locations, options);

@@ -32,9 +32,10 @@ void runEvaluate(const EvaluateRequest& req) {
   options.seed = req.seed;
   options.threads = req.threads;
   options.stages = req.stages;
-  // the objects the models were trained on, from the directory's configuration when it has one
+  // the objects and trial settings the models were trained with, from the directory's
+  // configuration when it has one
   const fs::path config = fs::path(req.models) / "config.json";
-  if (fs::exists(config)) options.setObjects(resolveLearnerConfig(config.string()));
+  if (fs::exists(config)) options.setFromConfig(resolveLearnerConfig(config.string()));
   Evaluation e = evaluateModel(model, locations, options);
   e.summary["models"] = req.models;
 

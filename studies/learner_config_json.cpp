@@ -30,6 +30,25 @@ json scheduleJson(const ReplayParams& r) {
             {"rise_trials", r.threshold.riseTrials}}}};
 }
 
+json trialJson(const TrialParams& t) {
+  return {{"duration_s", t.duration},
+          {"removal_distance_m", t.removalDistance},
+          {"reach_tolerance_rad", t.reachTolerance}};
+}
+
+/// Reads a stage's trial section; the bounds are those validateTrialSpec enforces.
+void readTrial(const json& j, TrialParams& t, const std::string& path) {
+  t.duration = j.at("duration_s").get<double>();
+  t.removalDistance = j.at("removal_distance_m").get<double>();
+  t.reachTolerance = j.at("reach_tolerance_rad").get<double>();
+  if (!(t.duration > 0 && t.duration <= 60))
+    throw BadInput("--config: '" + path + ".duration_s' must lie in (0, 60] s");
+  if (!(t.removalDistance >= 0 && t.removalDistance <= 1))
+    throw BadInput("--config: '" + path + ".removal_distance_m' must lie in [0, 1] m");
+  if (!(t.reachTolerance > 0 && t.reachTolerance <= 1))
+    throw BadInput("--config: '" + path + ".reach_tolerance_rad' must lie in (0, 1] rad");
+}
+
 json rangesJson(const std::array<double, 3>& lo, const std::array<double, 3>& hi) {
   return {{"lo", lo}, {"hi", hi}};
 }
@@ -96,6 +115,7 @@ json learnerConfigJson(const LearnerConfig& c) {
       {"reach",
        {{"trials", c.reach.trials},
         {"object", c.reach.object},
+        {"trial", trialJson(c.reach.trial)},
         {"hidden", c.reach.hidden},
         {"percept", rangesJson(c.reach.percept.lo, c.reach.percept.hi)},
         {"goal_range_rad", rangesJson(c.reach.joints.lo, c.reach.joints.hi)},
@@ -104,6 +124,7 @@ json learnerConfigJson(const LearnerConfig& c) {
       {"simple",
        {{"trials", c.simple.trials},
         {"object", c.simple.object},
+        {"trial", trialJson(c.simple.trial)},
         {"hidden", c.simple.hidden},
         {"goal_input_range_rad", rangesJson(c.simple.goalRanges.lo, c.simple.goalRanges.hi)},
         {"init_range", c.simple.initRange},
@@ -113,6 +134,7 @@ json learnerConfigJson(const LearnerConfig& c) {
         {"replay", scheduleJson(c.simple.replay)}}},
       {"causative",
        {{"trials", c.causative.trials},
+        {"trial", trialJson(c.causative.trial)},
         {"hidden", c.causative.hidden},
         {"goal_input_range_rad", rangesJson(c.causative.goalRanges.lo, c.causative.goalRanges.hi)},
         {"init_range", c.causative.initRange},
@@ -135,6 +157,7 @@ LearnerConfig applyLearnerConfigJson(LearnerConfig c, const json& overrides) {
     c.reach.trials = r.at("trials").get<int>();
     c.reach.object = r.at("object").get<std::string>();
     c.reach.hidden = r.at("hidden").get<int>();
+    readTrial(r.at("trial"), c.reach.trial, "reach.trial");
     readRanges(r.at("percept"), c.reach.percept.lo, c.reach.percept.hi, "reach.percept");
     readRanges(r.at("goal_range_rad"), c.reach.joints.lo, c.reach.joints.hi, "reach.goal_range_rad");
     c.reach.initRange = r.at("init_range").get<double>();
@@ -143,6 +166,7 @@ LearnerConfig applyLearnerConfigJson(LearnerConfig c, const json& overrides) {
     c.simple.trials = s.at("trials").get<int>();
     c.simple.object = s.at("object").get<std::string>();
     c.simple.hidden = s.at("hidden").get<int>();
+    readTrial(s.at("trial"), c.simple.trial, "simple.trial");
     readRanges(s.at("goal_input_range_rad"), c.simple.goalRanges.lo, c.simple.goalRanges.hi,
                "simple.goal_input_range_rad");
     c.simple.initRange = s.at("init_range").get<double>();
@@ -155,6 +179,7 @@ LearnerConfig applyLearnerConfigJson(LearnerConfig c, const json& overrides) {
     const json& k = merged["causative"];
     c.causative.trials = k.at("trials").get<int>();
     c.causative.hidden = k.at("hidden").get<int>();
+    readTrial(k.at("trial"), c.causative.trial, "causative.trial");
     readRanges(k.at("goal_input_range_rad"), c.causative.goalRanges.lo, c.causative.goalRanges.hi,
                "causative.goal_input_range_rad");
     c.causative.initRange = k.at("init_range").get<double>();

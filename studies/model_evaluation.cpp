@@ -167,7 +167,7 @@ Evaluation evaluateModel(const learning::ModelFile& model,
   const std::vector<Task> tasks = planTasks(stages, locations, o);
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<Row> rows(tasks.size());
-  const SimulatedWorlds worlds(o.threads);
+  const SimulatedWorlds worlds(o.threads, o.trialSettings);
   try {
     learning::runOnWorlds(tasks.size(), worlds.pointers(), [&](std::size_t i, learning::StageWorld& world) {
       const Task& t = tasks[i];

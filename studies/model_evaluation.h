@@ -11,6 +11,7 @@
 #include "learning/learner_config.h"
 #include "learning/model_file.h"
 #include "studies/locations.h"
+#include "studies/simulated_stage_world.h"
 
 namespace causact {
 
@@ -27,11 +28,15 @@ struct EvaluationOptions {
   std::vector<learning::CausativeObject> causativeObjects =
       learning::CausativeConfig{}.objects;
 
-  /// Takes the three object settings from `config`.
-  void setObjects(const learning::LearnerConfig& config) {
+  /// Each stage's trial length, d and reach tolerance, as the models were trained.
+  StageTrials trialSettings;
+
+  /// Takes the objects and the trial settings from `config`.
+  void setFromConfig(const learning::LearnerConfig& config) {
     reachObject = config.reach.object;
     simpleObject = config.simple.object;
     causativeObjects = config.causative.objects;
+    trialSettings = stageTrials(config);
   }
 };
 

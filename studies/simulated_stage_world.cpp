@@ -10,8 +10,9 @@ namespace causact {
 using learning::CausativeAction;
 using learning::SimpleProgram;
 
-SimulatedStageWorld::SimulatedStageWorld(TrialSpec trial, Camera eye, TableWorkspace workspace)
-    : trial_(std::move(trial)), retina_(eye), workspace_(workspace) {}
+SimulatedStageWorld::SimulatedStageWorld(TrialSpec trial, StageTrials stages, Camera eye,
+                                         TableWorkspace workspace)
+    : trial_(std::move(trial)), stages_(stages), retina_(eye), workspace_(workspace) {}
 
 learning::Location SimulatedStageWorld::randomReachableLocation(std::mt19937_64& rng) {
   // uniform in radius and azimuth (not by area): the nearer arcs, where the touching postures
@@ -40,11 +41,15 @@ ArmAngles SimulatedStageWorld::clampGoal(const std::array<double, 3>& goal) cons
   return g;
 }
 
-TrialRecord SimulatedStageWorld::run(const std::string& object, const learning::Location& at,
+TrialRecord SimulatedStageWorld::run(const learning::TrialParams& stage, const std::string& object,
+                                     const learning::Location& at,
                                      const std::array<double, 3>& goal,
                                      std::vector<ArmAngles> perturbations,
                                      bool stopAtFullTouch) {
   TrialSpec spec = trial_;
+  spec.duration = stage.duration;
+  spec.schedule.removalDistance = stage.removalDistance;
+  spec.schedule.reachTolerance = stage.reachTolerance;
   spec.stopAtFullTouch = stopAtFullTouch;
   spec.object = object;
   spec.at = {at.x, at.y};
@@ -59,7 +64,7 @@ TrialRecord SimulatedStageWorld::run(const std::string& object, const learning::
 learning::ReachResult SimulatedStageWorld::reach(const learning::Location& at,
                                                  const std::string& object,
                                                  const std::array<double, 3>& goal) {
-  const TrialRecord r = run(object, at, goal, {}, /*stopAtFullTouch=*/true);
+  const TrialRecord r = run(stages_.reach, object, at, goal, {}, /*stopAtFullTouch=*/true);
   learning::ReachResult out;
   out.failed = !r.outcome.failure.empty();
   out.touched = r.outcome.firstContactTime >= 0;
@@ -73,7 +78,7 @@ learning::SimpleResult SimulatedStageWorld::simpleAction(const learning::Locatio
                                                          const std::string& object,
                                                          const std::array<double, 3>& goal,
                                                          const std::array<double, 3>& delta) {
-  const TrialRecord r = run(object, at, goal, {delta});
+  const TrialRecord r = run(stages_.simple, object, at, goal, {delta});
   learning::SimpleResult out;
   out.failed = !r.outcome.failure.empty();
   out.touched = r.outcome.firstContactTime >= 0;
@@ -90,7 +95,7 @@ learning::SimpleResult SimulatedStageWorld::simpleAction(const learning::Locatio
 learning::CausativeResult SimulatedStageWorld::causativeAction(
     const learning::Location& at, const std::string& object, const std::array<double, 3>& goal,
     const std::array<double, 3>& delta1, const std::array<double, 3>& delta2) {
-  const TrialRecord r = run(object, at, goal, {delta1, delta2});
+  const TrialRecord r = run(stages_.causative, object, at, goal, {delta1, delta2});
   learning::CausativeResult out;
   out.failed = !r.outcome.failure.empty();
   if (r.outcome.event.event) {
@@ -104,9 +109,9 @@ learning::CausativeResult SimulatedStageWorld::causativeAction(
   return out;
 }
 
-SimulatedWorlds::SimulatedWorlds(int count) {
+SimulatedWorlds::SimulatedWorlds(int count, const StageTrials& stages) {
   for (int k = 0; k < count; ++k) {
-    owned_.push_back(std::make_unique<SimulatedStageWorld>(TrialSpec{}));
+    owned_.push_back(std::make_unique<SimulatedStageWorld>(TrialSpec{}, stages));
     pointers_.push_back(owned_.back().get());
   }
 }

@@ -7,17 +7,29 @@
 #include "biomech/retina/retina.h"
 #include "biomech/workspace.h"
 #include "control/trial.h"
+#include "learning/learner_config.h"
 #include "learning/stage_world.h"
 
 namespace causact {
+
+/// The trial length, removal distance d and reach tolerance of each stage's trials.
+struct StageTrials {
+  learning::TrialParams reach, simple, causative;
+};
+
+/// The three stages' trial settings of `config`.
+inline StageTrials stageTrials(const learning::LearnerConfig& config) {
+  return {config.reach.trial, config.simple.trial, config.causative.trial};
+}
 
 /// Runs the trainers' trials in the full world: the retina for percepts,
 /// runTrial() for reaches, with every physical setting taken from `trial`.
 class SimulatedStageWorld : public learning::StageWorld {
  public:
-  /// `trial` supplies duration, integrator, PID, world, tactile and event
-  /// settings and the perturbation schedule's d and reach tolerance.
-  SimulatedStageWorld(TrialSpec trial, Camera eye = {}, TableWorkspace workspace = {});
+  /// `trial` supplies integrator, PID, world, tactile and event settings; `stages`
+  /// the duration, d and reach tolerance of reach, simple and causative trials.
+  explicit SimulatedStageWorld(TrialSpec trial, StageTrials stages = {}, Camera eye = {},
+                               TableWorkspace workspace = {});
 
   /// Uniform in radius and azimuth over the workspace.
   learning::Location randomReachableLocation(std::mt19937_64& rng) override;
@@ -40,11 +52,12 @@ class SimulatedStageWorld : public learning::StageWorld {
  private:
   /// The goal clamped into the joint ranges (network outputs may stray).
   ArmAngles clampGoal(const std::array<double, 3>& goal) const;
-  TrialRecord run(const std::string& object, const learning::Location& at,
-                  const std::array<double, 3>& goal, std::vector<ArmAngles> perturbations,
-                  bool stopAtFullTouch = false);
+  TrialRecord run(const learning::TrialParams& stage, const std::string& object,
+                  const learning::Location& at, const std::array<double, 3>& goal,
+                  std::vector<ArmAngles> perturbations, bool stopAtFullTouch = false);
 
   TrialSpec trial_;
+  StageTrials stages_;
   Retina retina_;
   TableWorkspace workspace_;
   int trials_ = 0;
@@ -54,7 +67,7 @@ class SimulatedStageWorld : public learning::StageWorld {
 /// `count` default SimulatedStageWorlds, one per thread of a stage or an evaluation.
 class SimulatedWorlds {
  public:
-  explicit SimulatedWorlds(int count);
+  explicit SimulatedWorlds(int count, const StageTrials& stages = {});
   /// The worlds as the trainers and learning::runOnWorlds take them.
   const std::vector<learning::StageWorld*>& pointers() const { return pointers_; }
   int trialCount() const;    ///< trials run so far, all worlds

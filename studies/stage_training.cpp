@@ -60,7 +60,7 @@ StageRun trainStage(const std::string& stage, const learning::LearnerConfig& con
   if (stage != "reach" && seen.empty())
     throw BadInput("--locations: no location in set 'seen' to train on");
   if (threads < 1 || threads > 64) throw BadInput("--threads: must lie in [1, 64]");
-  const SimulatedWorlds simulated(threads);
+  const SimulatedWorlds simulated(threads, stageTrials(config));
   const std::vector<learning::StageWorld*>& worlds = simulated.pointers();
   StageRun run;
   run.stage = stage;

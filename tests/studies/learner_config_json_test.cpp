@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "control/perturbation_schedule.h"
+#include "control/trial.h"
 #include "studies/cli_errors.h"
 
 namespace causact {
@@ -41,6 +43,28 @@ TEST(LearnerConfigJson, UnknownKeysAndBadValuesAreRejected) {
                BadInput);
   EXPECT_THROW(applyLearnerConfigJson(base, {{"reach", {{"object", "teapot"}}}}), BadInput);
   EXPECT_THROW(applyLearnerConfigJson(base, {{"simple", {{"object", "none"}}}}), BadInput);
+}
+
+TEST(LearnerConfigJson, TrialSettingsArePerStageAndChecked) {
+  const auto base = learning::makeDefaultLearnerConfig();
+  // the defaults are the trial runner's and the schedule's own
+  EXPECT_EQ(base.causative.trial.duration, TrialSpec{}.duration);
+  EXPECT_EQ(base.simple.trial.removalDistance, PerturbationSchedule{}.removalDistance);
+  EXPECT_EQ(base.causative.trial.reachTolerance, PerturbationSchedule{}.reachTolerance);
+  const auto c = applyLearnerConfigJson(
+      base, {{"causative", {{"trial", {{"duration_s", 3.0}, {"reach_tolerance_rad", 0.1}}}}},
+             {"simple", {{"trial", {{"removal_distance_m", 0.05}}}}}});
+  EXPECT_EQ(c.causative.trial.duration, 3.0);
+  EXPECT_EQ(c.causative.trial.reachTolerance, 0.1);
+  EXPECT_EQ(c.causative.trial.removalDistance, base.causative.trial.removalDistance);
+  EXPECT_EQ(c.simple.trial.removalDistance, 0.05);
+  EXPECT_EQ(c.simple.trial.duration, base.simple.trial.duration);
+  EXPECT_EQ(c.reach.trial.duration, base.reach.trial.duration);
+  for (const nlohmann::json& bad :
+       {nlohmann::json{{"duration_s", 0.0}}, nlohmann::json{{"duration_s", 61.0}},
+        nlohmann::json{{"removal_distance_m", -0.01}}, nlohmann::json{{"reach_tolerance_rad", 0.0}},
+        nlohmann::json{{"length_s", 2.0}}})
+    EXPECT_THROW(applyLearnerConfigJson(base, {{"reach", {{"trial", bad}}}}), BadInput) << bad;
 }
 
 TEST(LearnerConfigJson, RangesAndObjectsAreConfigurable) {

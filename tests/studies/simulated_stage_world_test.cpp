@@ -62,5 +62,21 @@ TEST(SimulatedStageWorld, RandomLocationsAreUniformInRadiusAndAzimuth) {
   EXPECT_NEAR(inner / double(n), 0.1, 4 * std::sqrt(0.09 / n));
 }
 
+TEST(SimulatedStageWorld, EachStageRunsItsOwnTrialSettings) {
+  // a goal that touches the cylinder at (0.44, 0) about 0.35 s into the reach
+  const learning::Location at{"seen5", 0.44, 0.0};
+  const std::array<double, 3> goal{-0.21, 1.215, 1.215}, zero{0.0, 0.0, 0.0};
+  StageTrials stages;
+  stages.reach.duration = 0.1;  // too short to arrive
+  SimulatedStageWorld world{TrialSpec{}, stages};
+  EXPECT_FALSE(world.reach(at, "cylinder", goal).touched);
+  EXPECT_TRUE(world.simpleAction(at, "cylinder", goal, zero).touched);
+  stages.reach.duration = 2.0;
+  stages.simple.duration = 0.1;
+  SimulatedStageWorld other{TrialSpec{}, stages};
+  EXPECT_TRUE(other.reach(at, "cylinder", goal).touched);
+  EXPECT_FALSE(other.simpleAction(at, "cylinder", goal, zero).touched);
+}
+
 }  // namespace
 }  // namespace causact
