@@ -21,6 +21,7 @@ void fillCausativeOutcome(TrialRecord& r, const CausativeResult& res, CausativeA
   r.score = res.score;
   r.outcome = res.failed ? "failed" : res.event ? getName(*res.event) : "none";
   r.success = !res.failed && res.event && *res.event == affords;
+  r.perturbationsEnded = res.perturbationsEnded;
 }
 
 }  // namespace

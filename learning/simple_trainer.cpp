@@ -21,6 +21,7 @@ void fillSimpleOutcome(TrialRecord& r, const SimpleResult& res, SimpleProgram pr
   r.outcome = res.failed ? "failed" : res.richClass ? getName(*res.richClass)
                                     : res.touched ? "touch" : "none";
   r.success = !res.failed && res.richClass && *res.richClass == program;
+  r.perturbationsEnded = res.perturbationsEnded;
 }
 
 }  // namespace

@@ -53,6 +53,7 @@ struct SimpleResult {
   double score = 0;                       ///< its score [0–1]
   bool touched = false;
   bool failed = false;
+  int perturbationsEnded = 0;             ///< 1 if Δ was removed (hand within d, or Δ reached)
 };
 
 /// Outcome of a two-perturbation reach on an articulated object (stage 3).
@@ -60,6 +61,9 @@ struct CausativeResult {
   std::optional<CausativeAction> event;   ///< event recognised from the object's motion, if any
   double score = 0;                       ///< its score [0–1]
   bool failed = false;
+  /// Perturbation phases that ended: 0 (goal + Δ1 never reached), 1 (Δ2 still on at the
+  /// end), 2 (Δ2 removed, the arm went for the goal).
+  int perturbationsEnded = 0;
 };
 
 /// Runs trials; every angle is an arm joint angle (azimuth, pitch, elbow) [rad].

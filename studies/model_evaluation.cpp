@@ -122,7 +122,7 @@ std::string evaluationCsv(const std::vector<Row>& rows) {
   std::ostringstream csv;
   csv.precision(17);  // enough to re-run a trial exactly
   csv << "stage,request,location,set,x,y,success,outcome,failure,score,"
-      << learning::kGoalAndPerturbationColumns << '\n';
+      << learning::kGoalAndPerturbationColumns << ",perturbations_ended\n";
   for (const Row& r : rows) {
     csv << r.stage << ',' << r.request << ',' << r.where.at.name << ',' << r.where.set << ','
         << r.where.at.x << ',' << r.where.at.y << ',' << (r.record.success ? 1 : 0) << ','
@@ -130,7 +130,7 @@ std::string evaluationCsv(const std::vector<Row>& rows) {
         << r.record.score;
     // the goal and perturbations the networks chose, so `causact trial` can re-run it
     learning::writeGoalAndPerturbation(csv, r.record);
-    csv << '\n';
+    csv << ',' << r.record.perturbationsEnded << '\n';
   }
   return csv.str();
 }

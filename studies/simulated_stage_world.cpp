@@ -82,6 +82,7 @@ learning::SimpleResult SimulatedStageWorld::simpleAction(const learning::Locatio
   learning::SimpleResult out;
   out.failed = !r.outcome.failure.empty();
   out.touched = r.outcome.firstContactTime >= 0;
+  out.perturbationsEnded = static_cast<int>(r.outcome.switchTimes.size());
   switch (r.outcome.tactile.winner) {
     case TactileClass::Grasp: out.richClass = SimpleProgram::Grasp; break;
     case TactileClass::Slap: out.richClass = SimpleProgram::Slap; break;
@@ -98,6 +99,7 @@ learning::CausativeResult SimulatedStageWorld::causativeAction(
   const TrialRecord r = run(stages_.causative, object, at, goal, {delta1, delta2});
   learning::CausativeResult out;
   out.failed = !r.outcome.failure.empty();
+  out.perturbationsEnded = static_cast<int>(r.outcome.switchTimes.size());
   if (r.outcome.event.event) {
     switch (*r.outcome.event.event) {
       case ObjectEvent::Bend: out.event = CausativeAction::Bend; break;

@@ -35,6 +35,7 @@ TEST(LearningCurveCsv, RowsCarryGoalAndPerturbationsUnderTheirHeaders) {
   simple.perturbation = {0.5, -0.5, 0.0625};
   TrialRecord causative = simple;
   causative.perturbation = {1, 2, 3, 4, 5, 6};
+  causative.perturbationsEnded = 2;
   const auto lines = csvLines({simple, causative});
   ASSERT_EQ(lines.size(), 3u);
   const auto header = splitLine(lines[0]);
@@ -54,6 +55,8 @@ TEST(LearningCurveCsv, RowsCarryGoalAndPerturbationsUnderTheirHeaders) {
   EXPECT_EQ(a[column("delta2_az")], "");  // a simple action has one perturbation
   EXPECT_EQ(std::stod(b[column("delta2_az")]), 4.0);
   EXPECT_EQ(std::stod(b[column("delta2_elbow")]), 6.0);
+  EXPECT_EQ(a[column("perturbations_ended")], "0");
+  EXPECT_EQ(b[column("perturbations_ended")], "2");
 }
 
 }  // namespace

@@ -163,6 +163,7 @@ TEST(Cli, SmokeTrainingOfReachThenSimpleWritesSelfContainedModels) {
                            "goal_pitch,goal_elbow,delta1_az,delta1_pitch,delta1_elbow,delta2_az,",
                            0),
               0u);
+    EXPECT_EQ(header.substr(header.rfind(',') + 1), "perturbations_ended");
     int rerun = 0;
     while (std::getline(csv, line) && rerun < 2) {
       std::vector<std::string> f;

@@ -78,5 +78,20 @@ TEST(SimulatedStageWorld, EachStageRunsItsOwnTrialSettings) {
   EXPECT_FALSE(other.simpleAction(at, "cylinder", goal, zero).touched);
 }
 
+TEST(SimulatedStageWorld, ResultsCountThePerturbationPhasesThatEnded) {
+  const learning::Location at{"seen5", 0.44, 0.0};
+  const std::array<double, 3> goal{-0.21, 1.215, 1.215}, zero{0.0, 0.0, 0.0};
+  SimulatedStageWorld world{TrialSpec{}};
+  // a zero perturbation ends at once (its posture is the goal's, the arm starts far from it:
+  // the hand comes within d first), so does a zero Δ1 once the arm arrives
+  EXPECT_EQ(world.simpleAction(at, "cylinder", goal, zero).perturbationsEnded, 1);
+  EXPECT_EQ(world.causativeAction(at, "cylinder", goal, zero, zero).perturbationsEnded, 2);
+  // a trial too short for the arm to reach goal + Δ1 ends none
+  StageTrials brief;
+  brief.causative.duration = 0.1;
+  SimulatedStageWorld hurried{TrialSpec{}, brief};
+  EXPECT_EQ(hurried.causativeAction(at, "cylinder", goal, zero, zero).perturbationsEnded, 0);
+}
+
 }  // namespace
 }  // namespace causact
