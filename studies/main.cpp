@@ -231,16 +231,14 @@ int run(int argc, char** argv) {
       map.base.schedule.goal = {g[0], g[1], g[2]};
       map.values = parseNumberList(
           mapValues, 1 + std::count(mapValues.begin(), mapValues.end(), ','), "--values");
-      if (map.threads < 1) throw BadInput("--threads: must be at least 1");
       try {
-        validateTrialSpec(map.base);
+        validatePerturbationMapSpec(map);
       } catch (const std::invalid_argument& e) {
         throw BadInput(std::string("map: ") + e.what());
       }
       requireFreshDirectory(mapOut);  // before the trials run, not after
       const auto cells = runPerturbationMap(map);
-      writePerturbationMap(mapOut, map, cells);
-      const auto summary = summarizePerturbationMap(map, cells);
+      const auto summary = writePerturbationMap(mapOut, map, cells);
       std::cout << cells.size() << " perturbations:";
       for (const auto& [label, v] : summary["outcomes"].items())
         std::cout << " " << label << " " << v["count"].get<int>();

@@ -24,12 +24,16 @@ std::string cellLabel(const TrialSpec& base, const TrialOutcome& o) {
   return o.event.event ? toString(*o.event.event) : std::string("none");
 }
 
-std::vector<PerturbationMapCell> runPerturbationMap(const PerturbationMapSpec& spec) {
+void validatePerturbationMapSpec(const PerturbationMapSpec& spec) {
   if (spec.values.empty()) throw std::invalid_argument("values: need at least one Δ value");
   for (double v : spec.values)
     if (!std::isfinite(v)) throw std::invalid_argument("values: not a finite number");
   if (spec.threads < 1) throw std::invalid_argument("threads: must be ≥ 1");
   validateTrialSpec(spec.base);
+}
+
+std::vector<PerturbationMapCell> runPerturbationMap(const PerturbationMapSpec& spec) {
+  validatePerturbationMapSpec(spec);
 
   const std::size_t n = spec.values.size();
   std::vector<PerturbationMapCell> cells(n * n * n);
@@ -62,7 +66,7 @@ json summarizePerturbationMap(const PerturbationMapSpec& spec,
   return {{"cells", cells.size()}, {"outcomes", byLabel}};
 }
 
-void writePerturbationMap(const std::string& dir, const PerturbationMapSpec& spec,
+json writePerturbationMap(const std::string& dir, const PerturbationMapSpec& spec,
                           const std::vector<PerturbationMapCell>& cells) {
   namespace fs = std::filesystem;
   requireFreshDirectory(dir);
@@ -83,11 +87,13 @@ void writePerturbationMap(const std::string& dir, const PerturbationMapSpec& spe
   writeFileAtomically((fs::path(dir) / "map.csv").string(), csv.str());
   json base = trialSpecJson(spec.base);
   base.erase("perturbations_rad");
+  json summary = summarizePerturbationMap(spec, cells);
   const json record = {{"version", kVersion},
                        {"base_trial", base},
                        {"values_rad", spec.values},
-                       {"summary", summarizePerturbationMap(spec, cells)}};
+                       {"summary", summary}};
   writeFileAtomically((fs::path(dir) / "map.json").string(), record.dump(2) + "\n");
+  return summary;
 }
 
 }  // namespace causact

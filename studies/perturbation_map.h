@@ -31,9 +31,13 @@ struct PerturbationMapCell {
 /// for the cylinder (or no object), the recognised event (or "none") otherwise.
 std::string cellLabel(const TrialSpec& base, const TrialOutcome& outcome);
 
-/// Runs every cell; cell i is Δ = (v[i / n²], v[(i / n) % n], v[i % n]) for n values.
+/// Checks a spec before anything runs.
 /// @throws std::invalid_argument if the values are empty or not finite, threads < 1,
 ///         or the base trial is invalid (validateTrialSpec).
+void validatePerturbationMapSpec(const PerturbationMapSpec& spec);
+
+/// Runs every cell; cell i is Δ = (v[i / n²], v[(i / n) % n], v[i % n]) for n values.
+/// @throws std::invalid_argument as validatePerturbationMapSpec.
 std::vector<PerturbationMapCell> runPerturbationMap(const PerturbationMapSpec& spec);
 
 /// Counts of each label, and the share of the grid [0, 1].
@@ -43,8 +47,9 @@ nlohmann::json summarizePerturbationMap(const PerturbationMapSpec& spec,
 /// Writes `dir`/map.csv (one row per cell: d_az, d_pitch, d_elbow, label, tactile class
 /// and score, grasp/slap/punch scores, event and score, failure) and `dir`/map.json
 /// (version, base trial spec, values, counts and shares). `dir` must be fresh.
+/// Returns the summary it wrote (summarizePerturbationMap).
 /// @throws BadInput if `dir` holds files already.
-void writePerturbationMap(const std::string& dir, const PerturbationMapSpec& spec,
+nlohmann::json writePerturbationMap(const std::string& dir, const PerturbationMapSpec& spec,
                           const std::vector<PerturbationMapCell>& cells);
 
 }  // namespace causact
