@@ -186,6 +186,8 @@ TactileOutcome classifyTactile(const std::vector<SkinRegion>& regions,
   }
   closeEpisode(frames.back().t);
 
+  out.graspHold = bestRun;
+  out.graspSqueeze = bestSqueeze;
   if (bestRun >= p.graspHoldTime)
     out.richScores[0] = 0.5 * saturate(bestRun / (2.0 * p.graspHoldTime)) +
                         0.5 * saturate(bestSqueeze / p.graspForceScale);

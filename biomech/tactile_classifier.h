@@ -62,6 +62,11 @@ struct TactileOutcome {
   double firstContactTime = -1.0;            ///< first sample with any contact [s], −1 if none
   /// Score of every rich class that occurred (0 if it did not): grasp, slap, punch.
   std::array<double, 3> richScores{0.0, 0.0, 0.0};
+  /// Longest continuous thumb–finger opposition, whether or not it lasted graspHoldTime,
+  /// so a near-grasp shows how short it fell [s].
+  double graspHold = 0.0;
+  /// Mean squeeze over that longest opposition, 0 if there was none [N].
+  double graspSqueeze = 0.0;
 };
 
 /// Touch score of one sample: max over regions of weight × min(1, F / scale).

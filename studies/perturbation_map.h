@@ -45,7 +45,8 @@ nlohmann::json summarizePerturbationMap(const PerturbationMapSpec& spec,
                                         const std::vector<PerturbationMapCell>& cells);
 
 /// Writes `dir`/map.csv (one row per cell: d_az, d_pitch, d_elbow, label, tactile class
-/// and score, grasp/slap/punch scores, event and score, failure) and `dir`/map.json
+/// and score, grasp/slap/punch scores, event and score, failure, then the longest
+/// thumb–finger opposition and its mean squeeze, grasp or not) and `dir`/map.json
 /// (version, base trial spec, values, counts and shares). `dir` must be fresh.
 /// Returns the summary it wrote (summarizePerturbationMap).
 /// @throws BadInput if `dir` holds files already.

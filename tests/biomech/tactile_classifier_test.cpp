@@ -278,6 +278,29 @@ TEST(TactileClassifierTest, TwoShortPinchesDoNotAddUpToAGrasp) {
   EXPECT_EQ(o.richScores[0], 0.0);
 }
 
+TEST(TactileClassifierTest, ANearGraspReportsHowLongItsOppositionLastedAndItsSqueeze) {
+  // a pinch too short to be a grasp still reports its hold and squeeze, and two short
+  // pinches report the longer one, not their sum
+  const double force = 2.0 * P.graspMinForce;
+  const double first = 0.3 * P.graspHoldTime, second = 0.6 * P.graspHoldTime;
+  const auto frames = trial(0.1 + first + second + 0.05 + 0.1,
+                            both(opposedPinch(0.05, first, force, {0, 0, -1}),
+                                 opposedPinch(0.05 + first + 0.05, second, force, {0, 0, -1})));
+  const TactileOutcome o = classifyTactile(regions(), frames, P);
+  EXPECT_NE(o.winner, TactileClass::Grasp);
+  EXPECT_NEAR(o.graspHold, second, 1.01 * kDt);
+  EXPECT_NEAR(o.graspSqueeze, force, 1e-12);
+}
+
+TEST(TactileClassifierTest, NoOppositionMeansNoGraspHold) {
+  const auto frames = trial(0.3, [&](TactileFrame& f) {
+    if (during(f.t, 0.05, 0.2)) press(f, "thumb_pad", 1.0, {0, 0, 1});
+  });
+  const TactileOutcome o = classifyTactile(regions(), frames, P);
+  EXPECT_EQ(o.graspHold, 0.0);
+  EXPECT_EQ(o.graspSqueeze, 0.0);
+}
+
 TEST(TactileClassifierTest, SamePushDirectionIsNotGrasp) {
   const double force = 2.0 * P.graspMinForce;
   const double start = 0.05, hold = P.graspHoldTime + 10 * kDt;

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "biomech/retina/png_writer.h"
+#include "biomech/tactile_classifier.h"
 #include "learning/model_file.h"
 
 namespace {
@@ -326,6 +327,9 @@ TEST(Cli, PerturbationMapRunsTheTrialOfEveryCell) {
   const auto rows = readCsvRows(dir / "one" / "map.csv");
   ASSERT_EQ(rows.size(), 9u);  // header + 2³ cells, az slowest
   EXPECT_EQ(rows[0][0], "d_az");
+  ASSERT_EQ(rows[0].size(), 14u);
+  EXPECT_EQ(rows[0][12], "grasp_hold_s");
+  EXPECT_EQ(rows[0][13], "grasp_squeeze_n");
   EXPECT_EQ(std::stod(rows[1][0]), -0.5);
   EXPECT_EQ(std::stod(rows[1][2]), -0.5);
   EXPECT_EQ(std::stod(rows[2][2]), 0.5);
@@ -356,7 +360,13 @@ TEST(Cli, PerturbationMapRunsTheTrialOfEveryCell) {
     const auto outcome = nlohmann::json::parse(t)["outcome"];
     EXPECT_EQ(outcome["tactile"]["class"].get<std::string>(), f[4]) << i;
     EXPECT_NEAR(outcome["tactile"]["score"].get<double>(), std::stod(f[5]), 1e-12) << i;
+    EXPECT_NEAR(outcome["tactile"]["grasp_hold_s"].get<double>(), std::stod(f[12]), 1e-12) << i;
+    EXPECT_NEAR(outcome["tactile"]["grasp_squeeze_n"].get<double>(), std::stod(f[13]), 1e-12) << i;
   }
+  // a cell scores as a grasp exactly when its opposition lasted graspHoldTime
+  for (std::size_t i = 1; i < rows.size(); ++i)
+    EXPECT_EQ(std::stod(rows[i][12]) >= causact::TactileParameters{}.graspHoldTime,
+              std::stod(rows[i][6]) > 0.0) << i;
 
   // bad input: exit 2, nothing written; an existing map is not overwritten
   const fs::path bad = dir / "bad";
