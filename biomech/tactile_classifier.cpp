@@ -186,11 +186,12 @@ TactileOutcome classifyTactile(const std::vector<SkinRegion>& regions,
   }
   closeEpisode(frames.back().t);
 
+  // the grasp score is a function of the reported hold and squeeze alone
   out.graspHold = bestRun;
   out.graspSqueeze = bestSqueeze;
-  if (bestRun >= p.graspHoldTime)
-    out.richScores[0] = 0.5 * saturate(bestRun / (2.0 * p.graspHoldTime)) +
-                        0.5 * saturate(bestSqueeze / p.graspForceScale);
+  if (out.graspHold >= p.graspHoldTime)
+    out.richScores[0] = 0.5 * saturate(out.graspHold / (2.0 * p.graspHoldTime)) +
+                        0.5 * saturate(out.graspSqueeze / p.graspForceScale);
   out.richScores[1] = slapScore;
   if (punchPeak >= p.punchMinForce) out.richScores[2] = saturate(punchPeak / p.punchForceScale);
 
