@@ -50,7 +50,10 @@ struct TrialSample {
   /// The passive hand: wrist flexion and deviation, then each digit's base and distal
   /// flexion in HandParameters::digits order [rad].
   std::vector<double> handAngles;
-  std::vector<double> regionForce;    ///< skin force per region, any contact [N]
+  std::vector<double> regionForce;    ///< skin force per region, any contact (object, table, self) [N]
+  /// Skin force per region from contacts with the target object only: what the tactile
+  /// classes and the touch score read; all zero with no object [N].
+  std::vector<double> objectRegionForce;
   double objectDisplacement = 0;      ///< [rad] or [m] (SceneObject::displacement)
 };
 

@@ -148,6 +148,7 @@ TrialRecord runTrial(const TrialSpec& spec) {
     }
     auto [skin, touch] = world.taxels().readAllAndTouching(s, targetBodies);
     x.regionForce = std::move(skin.regionForce);
+    x.objectRegionForce = touch.regionForce;
     x.objectDisplacement = object ? object->displacement(s) : 0.0;
     record.samples.push_back(std::move(x));
     touchFrames.push_back(std::move(touch));

@@ -82,7 +82,9 @@ void writeTrialCsv(std::ostream& out, const TrialRecord& r, const HandParameters
   out << ",hand_x,hand_y,hand_z,object_hx,object_hy,object_hz,wrist_flexion,wrist_deviation";
   for (const DigitParameters& d : hand.digits) out << ',' << d.name << "_base," << d.name << "_distal";
   for (const std::string& name : r.regionNames) out << ",force_" << name;
-  out << ",object_displacement\n";
+  out << ",object_displacement";
+  for (const std::string& name : r.regionNames) out << ",object_force_" << name;
+  out << '\n';
   out << std::setprecision(9);
   for (const TrialSample& s : r.samples) {
     out << s.t << ',' << s.phase;
@@ -93,7 +95,9 @@ void writeTrialCsv(std::ostream& out, const TrialRecord& r, const HandParameters
     for (double x : s.objectInHand) out << ',' << x;
     for (double x : s.handAngles) out << ',' << x;
     for (double x : s.regionForce) out << ',' << x;
-    out << ',' << s.objectDisplacement << '\n';
+    out << ',' << s.objectDisplacement;
+    for (double x : s.objectRegionForce) out << ',' << x;
+    out << '\n';
   }
 }
 

@@ -19,7 +19,10 @@ nlohmann::json trialOutcomeJson(const TrialOutcome& outcome);
 /// tau_pid1..3, tau_gravity1..3, tau_coriolis1..3, hand_x/y/z (palm centre, W),
 /// object_hx/hy/hz (the object's reference point in the hand frame H),
 /// wrist_flexion, wrist_deviation, <digit>_base and <digit>_distal for each digit of
-/// `hand`, one force column per skin region (force_<region>), object_displacement.
+/// `hand`, one force column per skin region from any contact (force_<region>),
+/// object_displacement, then one per region from the target object alone
+/// (object_force_<region>: what the tactile classes read; table contacts show in
+/// force_<region> only).
 /// Lengths in m, angles in rad, torques in N·m, forces in N.
 void writeTrialCsv(std::ostream& out, const TrialRecord& record, const HandParameters& hand);
 

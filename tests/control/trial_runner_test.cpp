@@ -1,6 +1,6 @@
 // The trial runner: perturbation switches where the schedule defines them,
 // recorded phases and goals, determinism, input validation, and a gentle
-// reach that is classified as touch.
+// reach that is classified as touch, and the skin forces from the target alone.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +8,7 @@
 #include <string>
 
 #include "biomech/arm_kinematics.h"
+#include "biomech/taxel_layout.h"
 #include "control/trial.h"
 #include "objects/cylinder.h"
 
@@ -304,6 +305,50 @@ TEST(TrialRunner, GentleSideReachIsATouch) {
   for (std::size_t k = 4; k < first.size(); ++k)
     moved = std::max(moved, std::abs(r.samples.back().handAngles[k] - first[k]));
   EXPECT_GT(moved, 0.01);
+}
+
+TEST(TrialRunner, ObjectForcesAreTheTargetsShareOfTheSkinForce) {
+  // The per-region forces from the target alone are what the tactile classes read:
+  // never more than the force from all contacts, and the best touch score recomputed
+  // from them is the outcome's.
+  const TrialSpec spec = reachToCylinder();
+  const TrialRecord r = runTrial(spec);
+  ASSERT_EQ(r.outcome.failure, "") << r.outcome.failureMessage;
+  const std::vector<SkinRegion> regions = makeTaxelLayout(spec.world.hand).regions;
+  double best = 0.0, mostOnObject = 0.0;
+  for (const TrialSample& x : r.samples) {
+    ASSERT_EQ(x.objectRegionForce.size(), r.regionNames.size());
+    ASSERT_EQ(x.regionForce.size(), r.regionNames.size());
+    for (std::size_t k = 0; k < x.regionForce.size(); ++k) {
+      EXPECT_GE(x.objectRegionForce[k], 0.0);
+      EXPECT_LE(x.objectRegionForce[k], x.regionForce[k] + 1e-12) << r.regionNames[k] << " at " << x.t;
+      mostOnObject = std::max(mostOnObject, x.objectRegionForce[k]);
+    }
+    TactileFrame f;
+    f.t = x.t;
+    f.regionForce = x.objectRegionForce;
+    f.regionPush.assign(regions.size(), {0.0, 0.0, 0.0});
+    best = std::max(best, touchScore(regions, f, spec.tactile));
+  }
+  EXPECT_GT(mostOnObject, 0.3) << "the reach presses the cylinder";
+  EXPECT_DOUBLE_EQ(best, r.outcome.tactile.touchScore);
+
+  // With no object, nothing is on the target, while the hand pressed onto the table
+  // still feels it in the any-contact forces.
+  TrialSpec table = spec;
+  table.object = "none";
+  const auto low = solvePalmCentre(table.world.arm, table.world.hand, {0.34, -0.02, 0.02});
+  ASSERT_TRUE(low.has_value());
+  table.schedule.goal = *low;
+  const TrialRecord t = runTrial(table);
+  ASSERT_EQ(t.outcome.failure, "") << t.outcome.failureMessage;
+  double onTable = 0.0;
+  for (const TrialSample& x : t.samples) {
+    for (double f : x.objectRegionForce) ASSERT_EQ(f, 0.0);
+    for (double f : x.regionForce) onTable = std::max(onTable, f);
+  }
+  EXPECT_GT(onTable, 0.3) << "a palm centre 2 cm above the table presses the hand's edge on it";
+  EXPECT_EQ(t.outcome.tactile.winner, TactileClass::None);
 }
 
 TEST(TrialRunner, EvaluationBudgetEndsAStalledTrialAsAnIntegratorFailure) {

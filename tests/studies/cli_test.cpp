@@ -183,6 +183,18 @@ TEST(Cli, SmokeTrainingOfReachThenSimpleWritesSelfContainedModels) {
       const std::string cls = outcome["tactile"]["class"];
       EXPECT_EQ(cls, f[7]) << line;
       EXPECT_NEAR(outcome["tactile"]["score"].get<double>(), std::stod(f[9]), 1e-9) << line;
+      // the time series names each region twice: any contact, then the target alone
+      std::ifstream ts(trial / "timeseries.csv");
+      std::string tsHeader;
+      std::getline(ts, tsHeader);
+      std::vector<std::string> any, onObject;
+      std::stringstream hs(tsHeader);
+      for (std::string c; std::getline(hs, c, ',');) {
+        if (c.rfind("force_", 0) == 0) any.push_back(c.substr(6));
+        if (c.rfind("object_force_", 0) == 0) onObject.push_back(c.substr(13));
+      }
+      EXPECT_FALSE(any.empty());
+      EXPECT_EQ(any, onObject);
     }
     EXPECT_EQ(rerun, 2);
   }
