@@ -22,7 +22,9 @@ namespace causact {
 ///   2  hand contact by HandContactForce instead of Simbody's tracker: the same force
 ///      law, but Simbody's dissipated-energy state no longer grows in contact, so the
 ///      integrator takes other steps and trials end slightly differently
-inline constexpr int kWorldRevision = 2;
+///   3  the PID's integral band widened from 0.30 to 0.60 rad (PidGains): the arm no
+///      longer arrives sagging under gravity
+inline constexpr int kWorldRevision = 3;
 
 /// Physical settings of the world.
 struct WorldParameters {

@@ -80,7 +80,9 @@ TEST(SimulatedStageWorld, EachStageRunsItsOwnTrialSettings) {
 
 TEST(SimulatedStageWorld, ResultsCountThePerturbationPhasesThatEnded) {
   const learning::Location at{"seen5", 0.44, 0.0};
-  const std::array<double, 3> goal{-0.21, 1.215, 1.215}, zero{0.0, 0.0, 0.0};
+  // a goal 0.14 rad to the right of the touch posture at seen5, so that the cylinder does not
+  // stop the arm short of it (a touch goal leans into the object and is not reached)
+  const std::array<double, 3> goal{-0.35, 1.215, 1.215}, zero{0.0, 0.0, 0.0};
   SimulatedStageWorld world{TrialSpec{}};
   // a zero perturbation ends at once (its posture is the goal's, the arm starts far from it:
   // the hand comes within d first), so does a zero Δ1 once the arm arrives
