@@ -27,11 +27,12 @@ struct PidGains {
   /// nor while the hand is blocked far from its goal). kp·band exceeds the
   /// largest gravity torque on each joint (shoulder ~10 N·m, elbow ~2.5 N·m),
   /// so the proportional term alone always brings a sagging joint into it.
-  /// 0.60 rather than 0.30: with 0.30 the integral started only in the last part of
-  /// the approach, the arm arrived sagging under gravity (elbow ~0.1 rad, the hand on
-  /// the table) and rose to its goal over the next second, so a plain reach to a
-  /// touch posture pressed in past it and grasped at 5 of 46 locations (DESIGN: plain
-  /// reaches must almost never grasp); with 0.60 none of the 46 does.
+  /// 0.60 rather than 0.30: with 0.30 the integral started only in the last part
+  /// of the approach, the arm arrived sagging under gravity (pitch and elbow
+  /// 0.04–0.08 rad off, the hand on the table) and rose to its goal over the next
+  /// second, so a plain reach to a touch posture pressed in past it and grasped at
+  /// 5 of 46 locations (plain reaches should almost never grasp, slap or punch);
+  /// with 0.60 none of the 46 does.
   double integralBand = 0.60;
 };
 
