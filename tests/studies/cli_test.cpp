@@ -21,6 +21,20 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// The cells of every line of a CSV file, header first.
+std::vector<std::vector<std::string>> readCsvRows(const fs::path& p) {
+  std::ifstream f(p);
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(f, line);) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.push_back("");
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
 struct CommandResult {
   int code;
   std::string out;
@@ -184,12 +198,10 @@ TEST(Cli, SmokeTrainingOfReachThenSimpleWritesSelfContainedModels) {
       EXPECT_EQ(cls, f[7]) << line;
       EXPECT_NEAR(outcome["tactile"]["score"].get<double>(), std::stod(f[9]), 1e-9) << line;
       // the time series names each region twice: any contact, then the target alone
-      std::ifstream ts(trial / "timeseries.csv");
-      std::string tsHeader;
-      std::getline(ts, tsHeader);
+      const auto series = readCsvRows(trial / "timeseries.csv");
+      ASSERT_FALSE(series.empty());
       std::vector<std::string> any, onObject;
-      std::stringstream hs(tsHeader);
-      for (std::string c; std::getline(hs, c, ',');) {
+      for (const std::string& c : series.front()) {
         if (c.rfind("force_", 0) == 0) any.push_back(c.substr(6));
         if (c.rfind("object_force_", 0) == 0) onObject.push_back(c.substr(13));
       }
@@ -315,18 +327,6 @@ TEST(Cli, TrainRejectsBadInputWithoutWriting) {
 }
 
 
-std::vector<std::vector<std::string>> readCsvRows(const fs::path& p) {
-  std::ifstream f(p);
-  std::vector<std::vector<std::string>> rows;
-  for (std::string line; std::getline(f, line);) {
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
-    if (!line.empty() && line.back() == ',') cells.push_back("");
-    rows.push_back(cells);
-  }
-  return rows;
-}
 
 TEST(Cli, PerturbationMapRunsTheTrialOfEveryCell) {
   const fs::path dir = freshDir("map");
