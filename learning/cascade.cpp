@@ -64,7 +64,7 @@ CascadeSelection Cascade::select(const Eigen::VectorXd& context, double noise,
       v = reflectIntoRange(v + drawUniform(*rng, -half, half), lo, hi);
       fed = code.encode(v);
     } else {
-      fed = code.keepWinner(out);
+      fed = code.encodeWinner(out);
     }
     Eigen::VectorXd next(input.size() + fed.size());
     next << input, fed;

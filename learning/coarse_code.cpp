@@ -52,11 +52,8 @@ double CoarseCode::decode(const Eigen::VectorXd& a) const {
   return std::clamp(v, p_.lo, p_.hi);
 }
 
-Eigen::VectorXd CoarseCode::keepWinner(const Eigen::VectorXd& a) const {
-  const int i = calcWinner(a);
-  Eigen::VectorXd k = Eigen::VectorXd::Zero(p_.buckets);
-  for (int j = std::max(0, i - 1); j <= std::min(p_.buckets - 1, i + 1); ++j) k[j] = a[j];
-  return k;
+Eigen::VectorXd CoarseCode::encodeWinner(const Eigen::VectorXd& a) const {
+  return encode(getMidpoint(calcWinner(a)));
 }
 
 bool CoarseCode::operator==(const CoarseCode& o) const {

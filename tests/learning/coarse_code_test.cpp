@@ -45,19 +45,25 @@ TEST(CoarseCode, DecodeIsWeightedAverageOfWinnerAndFlanks) {
   EXPECT_NEAR(c.decode(a), expect, 1e-12);
 }
 
-TEST(CoarseCode, KeepWinnerZeroesTheRest) {
+TEST(CoarseCode, EncodeWinnerIsTheWinnersCodeWithTheRestZeroed) {
   const CoarseCode c({0.0, 1.0});
   Eigen::VectorXd a(10);
   a << 0.1, 0.2, 0.3, 0.9, 0.6, 0.2, 0.1, 0.4, 0.8, 0.05;
-  const Eigen::VectorXd k = c.keepWinner(a);
-  for (int i = 0; i < 10; ++i) EXPECT_DOUBLE_EQ(k[i], (i >= 2 && i <= 4) ? a[i] : 0.0);
-  EXPECT_DOUBLE_EQ(c.decode(k), c.decode(a));
+  const Eigen::VectorXd k = c.encodeWinner(a);
+  for (int i = 0; i < 10; ++i) EXPECT_DOUBLE_EQ(k[i], i == 3 ? 1.0 : (i == 2 || i == 4) ? 0.5 : 0.0);
+  EXPECT_EQ(c.calcWinner(k), c.calcWinner(a));
+  // at the end of the range the one flank is kept; the far unit 0 is zeroed
   Eigen::VectorXd end = Eigen::VectorXd::Zero(10);
   end[9] = 1, end[8] = 0.4, end[0] = 0.7;
-  const Eigen::VectorXd ke = c.keepWinner(end);
+  const Eigen::VectorXd ke = c.encodeWinner(end);
   EXPECT_DOUBLE_EQ(ke[0], 0.0);
   EXPECT_DOUBLE_EQ(ke[9], 1.0);
-  EXPECT_DOUBLE_EQ(ke[8], 0.4);
+  EXPECT_DOUBLE_EQ(ke[8], 0.5);
+  EXPECT_DOUBLE_EQ(ke.sum(), 1.5);
+  // a tie goes to the lower unit, also when its decoded value lies on the bucket's edge
+  Eigen::VectorXd tie = Eigen::VectorXd::Zero(10);
+  tie[4] = 0.8, tie[5] = 0.8;
+  EXPECT_EQ(c.encodeWinner(tie), c.encode(c.getMidpoint(4)));
 }
 
 TEST(CoarseCode, RejectsBadParameters) {
