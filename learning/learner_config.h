@@ -1,5 +1,11 @@
 // Every parameter of the learner's three stages (paper Appendix, Algorithms 1–3), with defaults
 // and units, and a tiny `smoke` preset for tests and CI.
+//
+// The rates quoted below compare settings at the seen locations and at validation locations
+// (drawn as scripts/draw-validation-locations.py draws them), never at the unseen ones.
+// Those of the simple and causative stages were measured while the noise-free cascade still
+// fed raw activations from one network to the next (cascade.h): they rank settings under
+// that evaluation, and the rates themselves are lower than today's.
 #pragma once
 
 #include <array>
