@@ -47,10 +47,9 @@ class CoarseCode {
   double decode(const Eigen::VectorXd& a) const;
   /// Index of the most active neuron (lowest on a tie).
   int calcWinner(const Eigen::VectorXd& a) const;
-  /// What feeds the next network (paper §2.3.2): `a` reduced to its winner, every other unit
-  /// zeroed and the winner and its flanks at the code's own levels (peak, flank), i.e. the
-  /// code of the winner's mid-point. Not the raw activations: the next network is trained on
-  /// codes (teacher forcing), and raw levels it never saw moved its choice (see cascade.h).
+  /// What feeds the next network (paper §2.3.2): the code of the winner's mid-point, i.e.
+  /// every other unit zeroed and the winner and its flanks at the code's levels (peak,
+  /// flank), not at their raw activations (why: cascade.h).
   Eigen::VectorXd encodeWinner(const Eigen::VectorXd& a) const;
 
   bool operator==(const CoarseCode& o) const;

@@ -2,28 +2,36 @@
 """Draws the validation locations used to choose learner settings (learning/learner_config.h).
 
 40 cylinder locations uniform in radius 0.30-0.47 m and azimuth -0.5...0.5 rad from the
-shoulder (frame W, metres), each at least 3 cm from every unseen location of the built-in
-locations (studies/locations.cpp), so that settings are never chosen on the evaluation's
-unseen locations. Prints a locations CSV (name,x,y,set) for `causact evaluate --locations`.
+shoulder (frame W, metres), each at least 3 cm from every `unseen` location of LOCATIONS.csv
+(the locations CSV a `causact train` or `curriculum` run writes, name,x,y,set), so that
+settings are never chosen on the evaluation's unseen locations. Prints a locations CSV for
+`causact evaluate --locations`.
 
-    /usr/bin/python3 scripts/draw-validation-locations.py > validation.csv
+    /usr/bin/python3 scripts/draw-validation-locations.py OUT/locations.csv > validation.csv
 """
+import csv
 import math
 import random
+import sys
 
 SEED = 20261215
 COUNT = 40
 MIN_GAP_M = 0.03
-UNSEEN = [(r * math.cos(a), r * math.sin(a)) for r in (0.31, 0.39, 0.47) for a in (-0.22, 0.22)]
 
 
 def main():
+    if len(sys.argv) != 2:
+        sys.exit("usage: draw-validation-locations.py LOCATIONS.csv")
+    with open(sys.argv[1], newline="") as f:
+        unseen = [(float(r["x"]), float(r["y"])) for r in csv.DictReader(f) if r["set"] == "unseen"]
+    if not unseen:
+        sys.exit(f"{sys.argv[1]}: no unseen locations")
     rng = random.Random(SEED)
     chosen = []
     while len(chosen) < COUNT:
         r, a = rng.uniform(0.30, 0.47), rng.uniform(-0.5, 0.5)
         x, y = r * math.cos(a), r * math.sin(a)
-        if all(math.hypot(x - ux, y - uy) >= MIN_GAP_M for ux, uy in UNSEEN):
+        if all(math.hypot(x - ux, y - uy) >= MIN_GAP_M for ux, uy in unseen):
             chosen.append((x, y))
     print("name,x,y,set")
     for i, (x, y) in enumerate(chosen, 1):

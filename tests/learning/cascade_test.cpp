@@ -37,8 +37,7 @@ TEST(Cascade, SizesFollowFigure5) {
   ASSERT_EQ(s.values.size(), 3u);
   for (int k = 0; k < 3; ++k) {
     // the winner's code, as the next network was trained on (teacher forcing), not raw levels
-    EXPECT_EQ(s.fed[k], c.getCode(k).encode(c.getCode(k).getMidpoint(
-                            c.getCode(k).calcWinner(s.outputs[k]))));
+    EXPECT_EQ(s.fed[k], c.getCode(k).encodeWinner(s.outputs[k]));
     EXPECT_DOUBLE_EQ(s.values[k], c.getCode(k).decode(s.outputs[k]));
   }
 }
