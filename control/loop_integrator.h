@@ -52,7 +52,10 @@ struct AdvanceResult {
 /// advanceTo(t) stops at t, or earlier at the witness's crossing (localized to
 /// the integrator's accuracy). state() is then the state at that time; a
 /// caller may change discrete variables through updState() and must then call
-/// reinitialize() before the next advanceTo().
+/// reinitialize() before the next advanceTo(). After a crossing updState() is
+/// the state at the crossing; after reaching t it is CVODE's state at t, but
+/// Simbody's integrators' advanced state, at t or up to one step past it
+/// (they interpolate the report at t).
 class LoopIntegrator {
  public:
   virtual ~LoopIntegrator() = default;

@@ -24,11 +24,22 @@ namespace causact {
 /// acts as a via point instead of holding the hand away for the whole trial
 /// (the paper is silent on this case; without the rule most perturbations of
 /// ±0.8 rad never reach the object).
+///
+/// With `settleSpeed` > 0, every perturbation phase also ends once the arm has
+/// come to rest short of its posture: joint speed ‖q̇‖ below `settleSpeed` at
+/// every sample for `settleTime` (the trial runner checks at its samples). An
+/// object or a joint limit in the way otherwise holds Δ1 for the whole trial,
+/// and Δ2 never runs (the paper, whose arm reaches θp, is silent on this; in
+/// seed-1 causative training Δ1 never ended in 200 of 511 door trials, and 188
+/// of those failed). Off by default: measured over three seeds it helps the
+/// door and costs the plates about as much (learner_config.h TrialParams).
 struct PerturbationSchedule {
   ArmAngles goal{};                       ///< θg [rad]
   std::vector<ArmAngles> perturbations;   ///< Δ1 [, Δ2] [rad]
   double removalDistance = 0.10;          ///< d: palm centre to target point [m]
   double reachTolerance = 0.05;           ///< ‖q − (θg + Δ1)‖ that counts as reached [rad]
+  double settleSpeed = 0.0;               ///< ‖q̇‖ below which the arm is at rest; 0: never [rad/s]
+  double settleTime = 0.1;                ///< how long at rest ends a phase [s]
 
   int phaseCount() const { return static_cast<int>(perturbations.size()) + 1; }
   bool isFinal(int phase) const { return phase >= static_cast<int>(perturbations.size()); }
@@ -45,16 +56,27 @@ struct PerturbationSchedule {
     return g;
   }
 
+  /// Whether the arm's posture (true) or the hand's distance (false) ends `phase`
+  /// when witness() crosses zero there.
+  bool endedByPosture(int phase, const ArmAngles& q, double handToTarget) const {
+    return endsOnReach(phase) || postureTerm(phase, q) <= handToTarget - removalDistance;
+  }
+
   /// Witness for leaving `phase`: positive while it holds, ≤ 0 once it ends.
   /// `q` are the arm angles, `handToTarget` the palm–target distance [m].
   double witness(int phase, const ArmAngles& q, double handToTarget) const {
     if (isFinal(phase)) return 1.0;
+    const double reached = postureTerm(phase, q);
+    if (endsOnReach(phase)) return reached;
+    return std::min(handToTarget - removalDistance, reached);
+  }
+
+  /// ‖q − activeGoal(phase)‖ − reachTolerance [rad].
+  double postureTerm(int phase, const ArmAngles& q) const {
     const ArmAngles g = activeGoal(phase);
     double e2 = 0;
     for (int j = 0; j < 3; ++j) e2 += (q[j] - g[j]) * (q[j] - g[j]);
-    const double reached = std::sqrt(e2) - reachTolerance;
-    if (endsOnReach(phase)) return reached;
-    return std::min(handToTarget - removalDistance, reached);
+    return std::sqrt(e2) - reachTolerance;
   }
 };
 

@@ -62,6 +62,13 @@ struct TrialFailure {
   static constexpr const char* kIntegrator = "integrator";
 };
 
+/// What ended a perturbation phase (PerturbationSchedule).
+struct PhaseEnd {
+  static constexpr const char* kPosture = "posture";    ///< its posture reached
+  static constexpr const char* kDistance = "distance";  ///< the hand within d of the target
+  static constexpr const char* kSettled = "settled";    ///< the arm at rest short of its posture
+};
+
 /// What happened in a trial.
 struct TrialOutcome {
   TactileOutcome tactile;            ///< from contacts with the target object only
@@ -70,6 +77,7 @@ struct TrialOutcome {
   std::vector<double> switchTimes;   ///< when each perturbation phase ended [s]
   std::vector<double> switchDistances;  ///< palm–target distance at each switch [m]
   std::vector<ArmAngles> switchAngles;  ///< arm angles at each switch [rad]
+  std::vector<std::string> switchCauses;  ///< PhaseEnd label of each switch
   std::string failure;               ///< TrialFailure label, "" if none
   std::string failureMessage;        ///< the integrator's words
   double endTime = 0;                ///< [s]

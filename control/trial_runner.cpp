@@ -66,6 +66,10 @@ void validateTrialSpec(const TrialSpec& spec) {
     throw std::invalid_argument("removal distance: must be ≥ 0");
   if (!(spec.schedule.reachTolerance > 0))
     throw std::invalid_argument("reach tolerance: must be > 0");
+  if (!(spec.schedule.settleSpeed >= 0))
+    throw std::invalid_argument("settle speed: must be ≥ 0");
+  if (!(spec.schedule.settleTime > 0))
+    throw std::invalid_argument("settle time: must be > 0");
   if (!(spec.integrator.accuracy > 0 && spec.integrator.accuracy <= 0.1))
     throw std::invalid_argument("accuracy: must lie in (0, 0.1], got " + fmt(spec.integrator.accuracy));
 }
@@ -101,23 +105,41 @@ TrialRecord runTrial(const TrialSpec& spec) {
   TrialOutcome& out = record.outcome;
   for (const SkinRegion& r : body.taxels().regions) record.regionNames.push_back(r.name);
 
-  // Leaves the current phase (forced, after a crossing), then any phases whose
-  // end condition already holds.
-  auto switchPhase = [&](State& s, bool forced) {
+  // Leaves the current phase (forced: after a witness crossing, or settled),
+  // then any phases whose end condition already holds.
+  double restSince = -1;  // first sample of the current run at rest in this phase [s], −1: moving
+  auto switchPhase = [&](State& s, bool forced, bool settled) {
     system.realize(s, Stage::Position);
     while (!schedule.isFinal(phase) && (forced || slot->value(s) <= 0)) {
+      const ArmAngles q = body.armAngles(s);
+      const double distance = handToTarget(s);
       out.switchTimes.push_back(s.getTime());
-      out.switchDistances.push_back(handToTarget(s));
-      out.switchAngles.push_back(body.armAngles(s));
+      out.switchDistances.push_back(distance);
+      out.switchAngles.push_back(q);
+      out.switchCauses.push_back(settled ? PhaseEnd::kSettled
+                                 : schedule.endedByPosture(phase, q, distance) ? PhaseEnd::kPosture
+                                                                               : PhaseEnd::kDistance);
       ++phase;
       pid->setGoal(s, schedule.activeGoal(phase));
       system.realize(s, Stage::Position);
-      forced = false;
+      forced = settled = false;
+      restSince = -1;
     }
+  };
+  // Whether the arm, at a sample, has been at rest for the schedule's settle time.
+  auto settledAt = [&](const TrialSample& x) {
+    if (schedule.isFinal(phase)) return false;
+    const double speed = std::sqrt(x.u[0] * x.u[0] + x.u[1] * x.u[1] + x.u[2] * x.u[2]);
+    if (speed >= schedule.settleSpeed) {
+      restSince = -1;
+      return false;
+    }
+    if (restSince < 0) restSince = x.t;
+    return x.t - restSince >= schedule.settleTime - 1e-9;
   };
 
   pid->setGoal(state, schedule.activeGoal(0));
-  switchPhase(state, false);
+  switchPhase(state, false, false);
   system.realize(state, Stage::Acceleration);
 
   const std::vector<MobilizedBodyIndex> targetBodies =
@@ -170,11 +192,15 @@ TrialRecord runTrial(const TrialSpec& spec) {
         break;
       }
       if (r.kind == AdvanceResult::WitnessCrossed) {
-        switchPhase(integ->updState(), true);
+        switchPhase(integ->updState(), true, false);
         integ->reinitialize();
         continue;
       }
       recordSample(integ->state());
+      if (settledAt(record.samples.back())) {
+        switchPhase(integ->updState(), true, true);
+        integ->reinitialize();
+      }
       break;
     }
     if (spec.stopAtFullTouch && out.failure.empty() &&

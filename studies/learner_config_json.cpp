@@ -33,7 +33,9 @@ json scheduleJson(const ReplayParams& r) {
 json trialJson(const TrialParams& t) {
   return {{"duration_s", t.duration},
           {"removal_distance_m", t.removalDistance},
-          {"reach_tolerance_rad", t.reachTolerance}};
+          {"reach_tolerance_rad", t.reachTolerance},
+          {"settle_speed_rad_s", t.settleSpeed},
+          {"settle_time_s", t.settleTime}};
 }
 
 /// Reads a stage's trial section; the bounds are those validateTrialSpec enforces.
@@ -41,12 +43,18 @@ void readTrial(const json& j, TrialParams& t, const std::string& path) {
   t.duration = j.at("duration_s").get<double>();
   t.removalDistance = j.at("removal_distance_m").get<double>();
   t.reachTolerance = j.at("reach_tolerance_rad").get<double>();
+  t.settleSpeed = j.at("settle_speed_rad_s").get<double>();
+  t.settleTime = j.at("settle_time_s").get<double>();
   if (!(t.duration > 0 && t.duration <= 60))
     throw BadInput("--config: '" + path + ".duration_s' must lie in (0, 60] s");
   if (!(t.removalDistance >= 0 && t.removalDistance <= 1))
     throw BadInput("--config: '" + path + ".removal_distance_m' must lie in [0, 1] m");
   if (!(t.reachTolerance > 0 && t.reachTolerance <= 1))
     throw BadInput("--config: '" + path + ".reach_tolerance_rad' must lie in (0, 1] rad");
+  if (!(t.settleSpeed >= 0 && t.settleSpeed <= 10))
+    throw BadInput("--config: '" + path + ".settle_speed_rad_s' must lie in [0, 10] rad/s");
+  if (!(t.settleTime > 0 && t.settleTime <= 60))
+    throw BadInput("--config: '" + path + ".settle_time_s' must lie in (0, 60] s");
 }
 
 json rangesJson(const std::array<double, 3>& lo, const std::array<double, 3>& hi) {

@@ -66,6 +66,15 @@ int run(int argc, char** argv) {
   trialCmd->add_option("--removal-distance", trial.schedule.removalDistance,
                        "Hand-to-target distance d that removes the last perturbation [m]")
       ->capture_default_str();
+  trialCmd->add_option("--reach-tolerance", trial.schedule.reachTolerance,
+                       "Joint-angle error at which a perturbed posture counts as reached [rad]")
+      ->capture_default_str();
+  trialCmd->add_option("--settle-speed", trial.schedule.settleSpeed,
+                       "Joint speed below which the arm is at rest [rad/s]")
+      ->capture_default_str();
+  trialCmd->add_option("--settle-time", trial.schedule.settleTime,
+                       "Time at rest that ends a perturbation short of its posture [s]")
+      ->capture_default_str();
   trialCmd->add_option("--out", trialOut, "Directory to create (must not hold files)")->required();
 
   PerturbationMapSpec map;

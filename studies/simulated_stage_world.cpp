@@ -50,6 +50,8 @@ TrialRecord SimulatedStageWorld::run(const learning::TrialParams& stage, const s
   spec.duration = stage.duration;
   spec.schedule.removalDistance = stage.removalDistance;
   spec.schedule.reachTolerance = stage.reachTolerance;
+  spec.schedule.settleSpeed = stage.settleSpeed;
+  spec.schedule.settleTime = stage.settleTime;
   spec.stopAtFullTouch = stopAtFullTouch;
   spec.object = object;
   spec.at = {at.x, at.y};

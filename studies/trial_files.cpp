@@ -32,6 +32,8 @@ json trialSpecJson(const TrialSpec& s) {
       {"perturbations_rad", perturb},
       {"removal_distance_m", s.schedule.removalDistance},
       {"reach_tolerance_rad", s.schedule.reachTolerance},
+      {"settle_speed_rad_s", s.schedule.settleSpeed},
+      {"settle_time_s", s.schedule.settleTime},
       {"duration_s", s.duration},
       {"sample_interval_s", s.sampleInterval},
       {"integrator",
@@ -49,6 +51,7 @@ json trialOutcomeJson(const TrialOutcome& o) {
   json switches = json::array();
   for (std::size_t i = 0; i < o.switchTimes.size(); ++i)
     switches.push_back({{"t_s", o.switchTimes[i]},
+                        {"cause", o.switchCauses[i]},
                         {"hand_to_target_m", o.switchDistances[i]},
                         {"arm_rad", angles(o.switchAngles[i])}});
   const TactileOutcome& t = o.tactile;

@@ -113,6 +113,7 @@ TEST(TrialRunner, PerturbationThatKeepsTheHandAwayIsRemovedOnceReached) {
   ASSERT_EQ(r.outcome.switchTimes.size(), 1u);
   EXPECT_NEAR(angleNorm(r.outcome.switchAngles[0], perturbed), tol, 1e-4);
   EXPECT_GT(r.outcome.switchDistances[0], d);
+  EXPECT_EQ(r.outcome.switchCauses[0], PhaseEnd::kPosture);
   EXPECT_GE(r.outcome.firstContactTime, r.outcome.switchTimes[0]);  // then it goes to the goal
 }
 
@@ -133,6 +134,7 @@ TEST(TrialRunner, TwoPerturbationsSwitchOnReachThenOnDistance) {
   EXPECT_NEAR(angleNorm(r.outcome.switchAngles[0], g1), tol, 1e-4);
   EXPECT_GT(r.outcome.switchDistances[0], d + 0.05);  // far from the target at the first switch
   EXPECT_NEAR(r.outcome.switchDistances[1], d, 1e-4);
+  EXPECT_EQ(r.outcome.switchCauses, (std::vector<std::string>{PhaseEnd::kPosture, PhaseEnd::kDistance}));
   EXPECT_LT(r.outcome.switchTimes[0], r.outcome.switchTimes[1]);
   EXPECT_NEAR(sampledDistanceAt(r, r.outcome.switchTimes[1]), d, 5e-4);
 
@@ -147,6 +149,75 @@ TEST(TrialRunner, TwoPerturbationsSwitchOnReachThenOnDistance) {
       EXPECT_GT(distance(x.hand, cylinderCentre()), d) << "t " << x.t;
     }
   }
+}
+
+double speed(const TrialSample& x) {
+  return std::sqrt(x.u[0] * x.u[0] + x.u[1] * x.u[1] + x.u[2] * x.u[2]);
+}
+
+/// Δ1 asks the shoulder pitch for 0.3 rad past its stop at 2.0 rad: the arm cannot reach
+/// goal + Δ1.
+TrialSpec pitchPastItsStop() {
+  TrialSpec spec = reachToCylinder();
+  spec.object = "none";
+  const ArmAngles g = spec.schedule.goal;
+  spec.schedule.perturbations = {{0.0, spec.world.arm.range[1].high + 0.3 - g[1], 0.0},
+                                 {0.0, -0.2, 0.0}};
+  spec.duration = 2.0;
+  spec.schedule.settleSpeed = 0.15;  // on (off by default), and not the default time
+  spec.schedule.settleTime = 0.08;
+  return spec;
+}
+
+TEST(TrialRunner, PerturbationStoppedShortOfItsPostureEndsOnceTheArmIsAtRest) {
+  const TrialSpec spec = pitchPastItsStop();
+  const PerturbationSchedule& ps = spec.schedule;
+  const ArmAngles g1 = ps.activeGoal(0), g2 = ps.activeGoal(1);
+  const TrialRecord r = runTrial(spec);
+  ASSERT_EQ(r.outcome.failure, "") << r.outcome.failureMessage;
+  ASSERT_GE(r.outcome.switchTimes.size(), 1u);
+  EXPECT_EQ(r.outcome.switchCauses[0], PhaseEnd::kSettled);
+  EXPECT_GT(angleNorm(r.outcome.switchAngles[0], g1), 0.25);  // held at the stop, short of g1
+  EXPECT_GT(r.outcome.switchDistances[0], 2 * spec.schedule.removalDistance);
+
+  // From the samples alone: the first at which every Δ1 sample of the last settleTime
+  // was slower than settleSpeed; and the arm had moved fast before.
+  double restStart = -1, expected = NAN, fastest = 0;
+  for (const TrialSample& x : r.samples) {
+    ASSERT_EQ(x.phase, 0) << "t " << x.t;
+    fastest = std::max(fastest, speed(x));
+    if (speed(x) >= ps.settleSpeed) {
+      restStart = -1;
+      continue;
+    }
+    if (restStart < 0) restStart = x.t;
+    if (x.t - restStart >= ps.settleTime - 1e-9) {
+      expected = x.t;
+      break;
+    }
+  }
+  EXPECT_GT(fastest, 1.0);
+  EXPECT_DOUBLE_EQ(r.outcome.switchTimes[0], expected);
+  EXPECT_LT(expected, 1.5);
+
+  // then Δ2 holds, from the next sample on
+  int delta2Samples = 0;
+  for (const TrialSample& x : r.samples)
+    if (x.t > expected && x.phase == 1) {
+      ++delta2Samples;
+      EXPECT_EQ(x.goal, g2) << "t " << x.t;
+    }
+  EXPECT_GT(delta2Samples, 10);
+}
+
+TEST(TrialRunner, SettleSpeedZeroKeepsAStoppedPerturbationToTheEnd) {
+  TrialSpec spec = pitchPastItsStop();
+  spec.schedule.settleSpeed = 0;  // the rule off (the default)
+  const TrialRecord r = runTrial(spec);
+  ASSERT_EQ(r.outcome.failure, "") << r.outcome.failureMessage;
+  EXPECT_TRUE(r.outcome.switchTimes.empty());
+  for (const TrialSample& x : r.samples) EXPECT_EQ(x.phase, 0) << "t " << x.t;
+  EXPECT_LT(speed(r.samples.back()), 0.15);  // at rest long before the end
 }
 
 void expectSameSamples(const TrialSample& a, const TrialSample& b) {

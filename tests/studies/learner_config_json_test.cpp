@@ -51,11 +51,17 @@ TEST(LearnerConfigJson, TrialSettingsArePerStageAndChecked) {
   EXPECT_EQ(base.causative.trial.duration, TrialSpec{}.duration);
   EXPECT_EQ(base.simple.trial.removalDistance, PerturbationSchedule{}.removalDistance);
   EXPECT_EQ(base.causative.trial.reachTolerance, PerturbationSchedule{}.reachTolerance);
+  EXPECT_EQ(base.causative.trial.settleSpeed, PerturbationSchedule{}.settleSpeed);
+  EXPECT_EQ(base.causative.trial.settleTime, PerturbationSchedule{}.settleTime);
   const auto c = applyLearnerConfigJson(
-      base, {{"causative", {{"trial", {{"duration_s", 3.0}, {"reach_tolerance_rad", 0.1}}}}},
+      base, {{"causative", {{"trial", {{"duration_s", 3.0}, {"reach_tolerance_rad", 0.1},
+                                       {"settle_speed_rad_s", 0.0}, {"settle_time_s", 0.2}}}}},
              {"simple", {{"trial", {{"removal_distance_m", 0.05}}}}}});
   EXPECT_EQ(c.causative.trial.duration, 3.0);
   EXPECT_EQ(c.causative.trial.reachTolerance, 0.1);
+  EXPECT_EQ(c.causative.trial.settleSpeed, 0.0);
+  EXPECT_EQ(c.causative.trial.settleTime, 0.2);
+  EXPECT_EQ(c.simple.trial.settleSpeed, base.simple.trial.settleSpeed);
   EXPECT_EQ(c.causative.trial.removalDistance, base.causative.trial.removalDistance);
   EXPECT_EQ(c.simple.trial.removalDistance, 0.05);
   EXPECT_EQ(c.simple.trial.duration, base.simple.trial.duration);
@@ -63,6 +69,7 @@ TEST(LearnerConfigJson, TrialSettingsArePerStageAndChecked) {
   for (const nlohmann::json& bad :
        {nlohmann::json{{"duration_s", 0.0}}, nlohmann::json{{"duration_s", 61.0}},
         nlohmann::json{{"removal_distance_m", -0.01}}, nlohmann::json{{"reach_tolerance_rad", 0.0}},
+        nlohmann::json{{"settle_speed_rad_s", -0.1}}, nlohmann::json{{"settle_time_s", 0.0}},
         nlohmann::json{{"length_s", 2.0}}})
     EXPECT_THROW(applyLearnerConfigJson(base, {{"reach", {{"trial", bad}}}}), BadInput) << bad;
 }
