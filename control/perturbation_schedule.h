@@ -40,6 +40,9 @@ struct PerturbationSchedule {
   double reachTolerance = 0.05;           ///< ‖q − (θg + Δ1)‖ that counts as reached [rad]
   double settleSpeed = 0.0;               ///< ‖q̇‖ below which the arm is at rest; 0: never [rad/s]
   double settleTime = 0.1;                ///< how long at rest ends a phase [s]
+  /// Whether the rest rule also ends the last perturbation (the simple stage's only one,
+  /// Algorithm 3's Δ2), or only a Δ1 that Δ2 follows.
+  bool settleEndsLast = true;
 
   int phaseCount() const { return static_cast<int>(perturbations.size()) + 1; }
   bool isFinal(int phase) const { return phase >= static_cast<int>(perturbations.size()); }

@@ -72,6 +72,7 @@ struct TrialParams {
   /// the rule cuts it short. No gain at the validation locations: the default stays the paper's.
   double settleSpeed = 0.0;       ///< 0: never at rest [rad/s]
   double settleTime = 0.1;        ///< [s]
+  bool settleEndsLast = true;     ///< the rule also ends the last perturbation, not only a Δ1
 };
 
 /// Stage 1: the reach network (paper §2.3.1, Algorithm 1).

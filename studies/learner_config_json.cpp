@@ -35,7 +35,8 @@ json trialJson(const TrialParams& t) {
           {"removal_distance_m", t.removalDistance},
           {"reach_tolerance_rad", t.reachTolerance},
           {"settle_speed_rad_s", t.settleSpeed},
-          {"settle_time_s", t.settleTime}};
+          {"settle_time_s", t.settleTime},
+          {"settle_ends_last", t.settleEndsLast}};
 }
 
 /// Reads a stage's trial section; the bounds are those validateTrialSpec enforces.
@@ -45,6 +46,9 @@ void readTrial(const json& j, TrialParams& t, const std::string& path) {
   t.reachTolerance = j.at("reach_tolerance_rad").get<double>();
   t.settleSpeed = j.at("settle_speed_rad_s").get<double>();
   t.settleTime = j.at("settle_time_s").get<double>();
+  if (!j.at("settle_ends_last").is_boolean())
+    throw BadInput("--config: '" + path + ".settle_ends_last' must be true or false");
+  t.settleEndsLast = j.at("settle_ends_last").get<bool>();
   if (!(t.duration > 0 && t.duration <= 60))
     throw BadInput("--config: '" + path + ".duration_s' must lie in (0, 60] s");
   if (!(t.removalDistance >= 0 && t.removalDistance <= 1))

@@ -72,6 +72,9 @@ int run(int argc, char** argv) {
   trialCmd->add_option("--settle-speed", trial.schedule.settleSpeed,
                        "Joint speed below which the arm is at rest [rad/s]")
       ->capture_default_str();
+  trialCmd->add_option("--settle-ends-last", trial.schedule.settleEndsLast,
+                       "Whether rest also ends the last perturbation, not only a Δ1 before Δ2")
+      ->capture_default_str();
   trialCmd->add_option("--settle-time", trial.schedule.settleTime,
                        "Time at rest that ends a perturbation short of its posture [s]")
       ->capture_default_str();

@@ -52,6 +52,7 @@ TrialRecord SimulatedStageWorld::run(const learning::TrialParams& stage, const s
   spec.schedule.reachTolerance = stage.reachTolerance;
   spec.schedule.settleSpeed = stage.settleSpeed;
   spec.schedule.settleTime = stage.settleTime;
+  spec.schedule.settleEndsLast = stage.settleEndsLast;
   spec.stopAtFullTouch = stopAtFullTouch;
   spec.object = object;
   spec.at = {at.x, at.y};

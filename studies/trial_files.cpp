@@ -34,6 +34,7 @@ json trialSpecJson(const TrialSpec& s) {
       {"reach_tolerance_rad", s.schedule.reachTolerance},
       {"settle_speed_rad_s", s.schedule.settleSpeed},
       {"settle_time_s", s.schedule.settleTime},
+      {"settle_ends_last", s.schedule.settleEndsLast},
       {"duration_s", s.duration},
       {"sample_interval_s", s.sampleInterval},
       {"integrator",

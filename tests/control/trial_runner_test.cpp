@@ -166,6 +166,7 @@ TrialSpec pitchPastItsStop() {
   spec.duration = 2.0;
   spec.schedule.settleSpeed = 0.15;  // on (off by default), and not the default time
   spec.schedule.settleTime = 0.08;
+  spec.schedule.settleEndsLast = false;  // not the default: only Δ1 may end at rest
   return spec;
 }
 
@@ -208,6 +209,25 @@ TEST(TrialRunner, PerturbationStoppedShortOfItsPostureEndsOnceTheArmIsAtRest) {
       EXPECT_EQ(x.goal, g2) << "t " << x.t;
     }
   EXPECT_GT(delta2Samples, 10);
+}
+
+TEST(TrialRunner, TheRestRuleEndsTheLastPerturbationOnlyIfAskedTo) {
+  TrialSpec spec = pitchPastItsStop();
+  spec.schedule.perturbations.resize(1);  // Δ1 alone: the last perturbation
+  const double d = spec.schedule.removalDistance;
+  spec.schedule.settleEndsLast = true;
+  {
+    const TrialRecord r = runTrial(spec);
+    ASSERT_EQ(r.outcome.failure, "") << r.outcome.failureMessage;
+    ASSERT_EQ(r.outcome.switchTimes.size(), 1u);
+    EXPECT_EQ(r.outcome.switchCauses[0], PhaseEnd::kSettled);
+    EXPECT_GT(r.outcome.switchDistances[0], 2 * d);
+  }
+  spec.schedule.settleEndsLast = false;
+  const TrialRecord r = runTrial(spec);
+  ASSERT_EQ(r.outcome.failure, "") << r.outcome.failureMessage;
+  EXPECT_TRUE(r.outcome.switchTimes.empty());
+  EXPECT_LT(speed(r.samples.back()), spec.schedule.settleSpeed);  // at rest, and held there
 }
 
 TEST(TrialRunner, SettleSpeedZeroKeepsAStoppedPerturbationToTheEnd) {

@@ -2,7 +2,11 @@
 // corrupt or truncated files.
 #include "learning/model_file.h"
 
+#include <unistd.h>
+
+#include <cstdio>
 #include <sstream>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -144,8 +148,10 @@ TEST(ModelFile, CorruptFileThrowsNamingTheProblem) {
 
 TEST(ModelFile, SaveAndLoadFiles) {
   const ModelFile m = trainedModel();
-  const std::string path = ::testing::TempDir() + "/causact_model_test.txt";
+  const std::string path =
+      ::testing::TempDir() + "/causact_model_test_" + std::to_string(getpid()) + ".txt";
   saveModelFile(path, m);
   EXPECT_TRUE(loadModelFile(path) == m);
   EXPECT_THROW(loadModelFile(path + ".missing"), std::runtime_error);
+  std::remove(path.c_str());
 }

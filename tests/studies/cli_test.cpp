@@ -1,5 +1,6 @@
 // The causact command line: describe's contract, scene output, bad input → exit 2.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -53,10 +54,20 @@ CommandResult causact(const std::string& args, bool withStderr = false) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
 
+/// A new empty directory under the system's temporary directory, named for the test and
+/// this process, so two runs of the suite at once do not share it; removed at exit.
 fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("causact_cli_test_" + name);
+  static std::vector<fs::path> made;
+  if (made.empty())
+    std::atexit([] {
+      std::error_code ignored;
+      for (const fs::path& d : made) fs::remove_all(d, ignored);
+    });
+  const fs::path dir = fs::temp_directory_path() /
+                       ("causact_cli_test_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
+  made.push_back(dir);
   return dir;
 }
 

@@ -55,12 +55,15 @@ TEST(LearnerConfigJson, TrialSettingsArePerStageAndChecked) {
   EXPECT_EQ(base.causative.trial.settleTime, PerturbationSchedule{}.settleTime);
   const auto c = applyLearnerConfigJson(
       base, {{"causative", {{"trial", {{"duration_s", 3.0}, {"reach_tolerance_rad", 0.1},
-                                       {"settle_speed_rad_s", 0.0}, {"settle_time_s", 0.2}}}}},
+                                       {"settle_speed_rad_s", 0.0}, {"settle_time_s", 0.2},
+                                       {"settle_ends_last", false}}}}},
              {"simple", {{"trial", {{"removal_distance_m", 0.05}}}}}});
   EXPECT_EQ(c.causative.trial.duration, 3.0);
   EXPECT_EQ(c.causative.trial.reachTolerance, 0.1);
   EXPECT_EQ(c.causative.trial.settleSpeed, 0.0);
   EXPECT_EQ(c.causative.trial.settleTime, 0.2);
+  EXPECT_FALSE(c.causative.trial.settleEndsLast);
+  EXPECT_TRUE(base.causative.trial.settleEndsLast);
   EXPECT_EQ(c.simple.trial.settleSpeed, base.simple.trial.settleSpeed);
   EXPECT_EQ(c.causative.trial.removalDistance, base.causative.trial.removalDistance);
   EXPECT_EQ(c.simple.trial.removalDistance, 0.05);
@@ -70,6 +73,7 @@ TEST(LearnerConfigJson, TrialSettingsArePerStageAndChecked) {
        {nlohmann::json{{"duration_s", 0.0}}, nlohmann::json{{"duration_s", 61.0}},
         nlohmann::json{{"removal_distance_m", -0.01}}, nlohmann::json{{"reach_tolerance_rad", 0.0}},
         nlohmann::json{{"settle_speed_rad_s", -0.1}}, nlohmann::json{{"settle_time_s", 0.0}},
+        nlohmann::json{{"settle_ends_last", 1}},
         nlohmann::json{{"length_s", 2.0}}})
     EXPECT_THROW(applyLearnerConfigJson(base, {{"reach", {{"trial", bad}}}}), BadInput) << bad;
 }

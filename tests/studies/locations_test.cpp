@@ -1,6 +1,7 @@
 // Locations files: what locationsCsv writes, readLocationsCsv reads back exactly, so a
 // model directory's locations.csv gives the same trials as the locations it was made with.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -14,9 +15,11 @@ namespace {
 TEST(Locations, CsvRoundTripIsExact) {
   std::vector<NamedLocation> all = defaultLocations();
   all.push_back({{"odd", 0.1 + 0.2 + 0.0612345678901234, -1.0 / 7.0}, "validation"});
-  const std::filesystem::path p = std::filesystem::temp_directory_path() / "causact_locations_test.csv";
+  const std::filesystem::path p = std::filesystem::temp_directory_path() /
+                                  ("causact_locations_test_" + std::to_string(getpid()) + ".csv");
   std::ofstream(p) << locationsCsv(all);
   const std::vector<NamedLocation> back = readLocationsCsv(p.string());
+  std::filesystem::remove(p);
   ASSERT_EQ(back.size(), all.size());
   for (std::size_t i = 0; i < all.size(); ++i) {
     EXPECT_EQ(back[i].at.name, all[i].at.name);
