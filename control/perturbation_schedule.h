@@ -25,7 +25,8 @@ namespace causact {
 /// (the paper is silent on this case; without the rule most perturbations of
 /// ±0.8 rad never reach the object).
 ///
-/// With `settleSpeed` > 0, every perturbation phase also ends once the arm has
+/// With `settleSpeed` > 0, a perturbation phase (each one, or with
+/// `settleEndsLast` false only a Δ1 that Δ2 follows) also ends once the arm has
 /// come to rest short of its posture: joint speed ‖q̇‖ below `settleSpeed` at
 /// every sample for `settleTime` (the trial runner checks at its samples). An
 /// object or a joint limit in the way otherwise holds Δ1 for the whole trial,

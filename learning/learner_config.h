@@ -67,9 +67,9 @@ struct TrialParams {
   /// Causative stage from one simple model, seeds 1–3, seen (5 per cell) / 40 validation
   /// locations: off 93.3/84.2, 82.2/73.3, 82.2/66.7 %; 0.2 rad/s for 0.1 s 87.8/73.3,
   /// 98.9/78.3, 90.0/75.0 % (means 85.9/74.7 → 92.2/75.6 %). The door gains (validation
-  /// 47.5 → 63.3 %), the plates lose (93.3 → 80.8 %), probably because a Δ1 held against the
-  /// plates, creeping below 0.2 rad/s as the PID's integral builds, is what squashes them and
-  /// the rule cuts it short. No gain at the validation locations: the default stays the paper's.
+  /// 47.5 → 63.3 %), the plates lose (93.3 → 80.8 %), probably because a perturbation held against
+  /// the plates, creeping below 0.2 rad/s as the PID's integral builds, is what squashes them
+  /// and the rule cuts it short (settleEndsLast false spares Δ2; not yet measured). No gain at the validation locations: the default stays the paper's.
   double settleSpeed = 0.0;       ///< 0: never at rest [rad/s]
   double settleTime = 0.1;        ///< [s]
   bool settleEndsLast = true;     ///< the rule also ends the last perturbation, not only a Δ1
