@@ -52,6 +52,13 @@ struct PerturbationSchedule {
     return phase + 1 < static_cast<int>(perturbations.size());
   }
 
+  /// Whether the rest rule (`settleSpeed`, `settleTime`) may end `phase`: a
+  /// perturbation phase, with the rule on, and unless `settleEndsLast` is false
+  /// not the last perturbation.
+  bool mayEndAtRest(int phase) const {
+    return settleSpeed > 0 && !isFinal(phase) && (settleEndsLast || endsOnReach(phase));
+  }
+
   /// The goal the controller pursues in `phase` [rad].
   ArmAngles activeGoal(int phase) const {
     ArmAngles g = goal;

@@ -128,8 +128,7 @@ TrialRecord runTrial(const TrialSpec& spec) {
   };
   // Whether the arm, at a sample, has been at rest for the schedule's settle time.
   auto settledAt = [&](const TrialSample& x) {
-    if (schedule.isFinal(phase) || (!schedule.settleEndsLast && !schedule.endsOnReach(phase)))
-      return false;
+    if (!schedule.mayEndAtRest(phase)) return false;
     const double speed = std::sqrt(x.u[0] * x.u[0] + x.u[1] * x.u[1] + x.u[2] * x.u[2]);
     if (speed >= schedule.settleSpeed) {
       restSince = -1;

@@ -10,3 +10,5 @@ causact_add_test(control_trial_runner_test SOURCES trial_runner_test.cpp
   LIBS causact_control causact_objects)
 causact_add_test(control_hand_contact_force_test SOURCES hand_contact_force_test.cpp
   LIBS causact_control causact_objects)
+causact_add_test(control_perturbation_schedule_test SOURCES perturbation_schedule_test.cpp
+  LIBS causact_control)
