@@ -25,25 +25,29 @@ namespace causact {
 /// (the paper is silent on this case; without the rule most perturbations of
 /// ±0.8 rad never reach the object).
 ///
-/// With `settleSpeed` > 0, a perturbation phase (each one, or with
-/// `settleEndsLast` false only a Δ1 that Δ2 follows) also ends once the arm has
-/// come to rest short of its posture: joint speed ‖q̇‖ below `settleSpeed` at
+/// With `settleSpeed` > 0, a perturbation phase (with `settleEndsLast` false, the
+/// default, only a Δ1 that Δ2 follows; with true, each one) also ends once the arm
+/// has come to rest short of its posture: joint speed ‖q̇‖ below `settleSpeed` at
 /// every sample for `settleTime` (the trial runner checks at its samples). An
 /// object or a joint limit in the way otherwise holds Δ1 for the whole trial,
 /// and Δ2 never runs (the paper, whose arm reaches θp, is silent on this; in
-/// seed-1 causative training Δ1 never ended in 200 of 511 door trials, and 188
-/// of those failed). Off by default: measured over three seeds it helps the
-/// door and costs the plates about as much (learner_config.h TrialParams).
+/// seed-1 causative training without the rule Δ1 never ended in 200 of 511 door
+/// trials, and 188 of those failed). The defaults are the learner's
+/// (learner_config.h TrialParams, with the measurements that chose them); they
+/// leave a schedule of one perturbation (the simple stage's) as the paper's.
+/// A trial starts from the rest posture, far from every goal: the arm is past
+/// 0.2 rad/s at its first sample (2.1 rad/s in a door trial at 0.34, 0), so the
+/// rule does not fire before the arm has moved.
 struct PerturbationSchedule {
   ArmAngles goal{};                       ///< θg [rad]
   std::vector<ArmAngles> perturbations;   ///< Δ1 [, Δ2] [rad]
   double removalDistance = 0.10;          ///< d: palm centre to target point [m]
   double reachTolerance = 0.05;           ///< ‖q − (θg + Δ1)‖ that counts as reached [rad]
-  double settleSpeed = 0.0;               ///< ‖q̇‖ below which the arm is at rest; 0: never [rad/s]
+  double settleSpeed = 0.2;               ///< ‖q̇‖ below which the arm is at rest; 0: never [rad/s]
   double settleTime = 0.1;                ///< how long at rest ends a phase [s]
   /// Whether the rest rule also ends the last perturbation (the simple stage's only one,
   /// Algorithm 3's Δ2), or only a Δ1 that Δ2 follows.
-  bool settleEndsLast = true;
+  bool settleEndsLast = false;
 
   int phaseCount() const { return static_cast<int>(perturbations.size()) + 1; }
   bool isFinal(int phase) const { return phase >= static_cast<int>(perturbations.size()); }

@@ -24,7 +24,10 @@ namespace causact {
 ///      integrator takes other steps and trials end slightly differently
 ///   3  the PID's integral band widened from 0.30 to 0.60 rad (PidGains): the arm no
 ///      longer arrives sagging under gravity
-inline constexpr int kWorldRevision = 3;
+///   4  a Δ1 that Δ2 follows also ends once the arm is at rest short of its posture
+///      (PerturbationSchedule's settle rule, now on by default for Δ1): causative trials
+///      whose Δ1 an object or a joint limit stops go on to Δ2
+inline constexpr int kWorldRevision = 4;
 
 /// Physical settings of the world.
 struct WorldParameters {

@@ -61,18 +61,21 @@ struct TrialParams {
   double duration = 2.0;          ///< "maximum time" of a trial [s]
   double removalDistance = 0.10;  ///< d: palm-centre-to-target distance that removes the last perturbation [m]
   double reachTolerance = 0.05;   ///< joint-angle error norm at which goal + Δ1 counts as reached ("θ = θp") [rad]
-  /// With settleSpeed > 0 a perturbation also ends when the arm has been at rest short of
-  /// its posture, joint speed below settleSpeed for settleTime (an object or a joint limit
-  /// in the way; PerturbationSchedule). Off by default, as in the paper's Algorithm 3.
-  /// Causative stage from one simple model, seeds 1–3, seen (5 per cell) / 40 validation
-  /// locations: off 93.3/84.2, 82.2/73.3, 82.2/66.7 %; 0.2 rad/s for 0.1 s 87.8/73.3,
-  /// 98.9/78.3, 90.0/75.0 % (means 85.9/74.7 → 92.2/75.6 %). The door gains (validation
-  /// 47.5 → 63.3 %), the plates lose (93.3 → 80.8 %), probably because a perturbation held against
-  /// the plates, creeping below 0.2 rad/s as the PID's integral builds, is what squashes them
-  /// and the rule cuts it short (settleEndsLast false spares Δ2; not yet measured). No gain at the validation locations: the default stays the paper's.
-  double settleSpeed = 0.0;       ///< 0: never at rest [rad/s]
+  /// A perturbation that Δ2 follows (Algorithm 3's Δ1) also ends once the arm has been at
+  /// rest short of its posture, joint speed below settleSpeed for settleTime: an object or a
+  /// joint limit in the way (PerturbationSchedule; the paper, whose arm reaches θp, is silent
+  /// on this). With settleEndsLast the rule also ends the last perturbation. Causative stage
+  /// from one simple model, seeds 1–3, seen (5 per cell) / 40 validation locations [%]:
+  ///   rule off (the paper)        93.3/84.2  82.2/73.3  82.2/66.7   mean 85.9/74.7
+  ///   0.2 rad/s, 0.1 s, every Δ   87.8/73.3  98.9/78.3  90.0/75.0   mean 92.2/75.6
+  ///   0.2 rad/s, 0.1 s, Δ1 only   93.3/76.7  98.9/75.0  90.0/83.3   mean 94.1/78.3
+  /// Ending every Δ helps the door and costs the plates (validation 93.3 → 80.8 %), whose
+  /// squash seems to come from a held, creeping Δ2 push; Δ1 only keeps most of the door's
+  /// gain (validation 47.5 → 59.2 %) and the plates (90.8 %). Reach and simple trials have no
+  /// perturbation that another follows, so the default leaves them as the paper's.
+  double settleSpeed = 0.2;       ///< 0: never at rest [rad/s]
   double settleTime = 0.1;        ///< [s]
-  bool settleEndsLast = true;     ///< the rule also ends the last perturbation, not only a Δ1
+  bool settleEndsLast = false;    ///< the rule also ends the last perturbation, not only a Δ1
 };
 
 /// Stage 1: the reach network (paper §2.3.1, Algorithm 1).

@@ -49,19 +49,21 @@ TEST(PerturbationSchedule, LastPerturbationEndsAtDistanceDOrOnReachingItsPosture
 }
 
 TEST(PerturbationSchedule, RestRuleEndsOnlyThePhasesItIsAllowedTo) {
-  PerturbationSchedule s = twoPerturbations();
-  EXPECT_FALSE(s.mayEndAtRest(0));  // off by default
-  s.settleSpeed = 0.2;
-  EXPECT_TRUE(s.mayEndAtRest(0));
-  EXPECT_TRUE(s.mayEndAtRest(1));
-  EXPECT_FALSE(s.mayEndAtRest(2));  // the goal itself
-  s.settleEndsLast = false;
+  PerturbationSchedule s = twoPerturbations();  // the defaults: Δ1 only
   EXPECT_TRUE(s.mayEndAtRest(0));   // Δ1, which Δ2 follows
   EXPECT_FALSE(s.mayEndAtRest(1));  // Δ2, the last
-  s.perturbations.resize(1);        // a simple action's single perturbation is the last
-  EXPECT_FALSE(s.mayEndAtRest(0));
+  EXPECT_FALSE(s.mayEndAtRest(2));  // the goal itself
   s.settleEndsLast = true;
   EXPECT_TRUE(s.mayEndAtRest(0));
+  EXPECT_TRUE(s.mayEndAtRest(1));
+  EXPECT_FALSE(s.mayEndAtRest(2));
+  s.perturbations.resize(1);        // a simple action's single perturbation is the last
+  EXPECT_TRUE(s.mayEndAtRest(0));
+  s.settleEndsLast = false;
+  EXPECT_FALSE(s.mayEndAtRest(0));  // the default leaves the simple stage as the paper's
+  s.settleEndsLast = true;
+  s.settleSpeed = 0;                // the rule off
+  EXPECT_FALSE(s.mayEndAtRest(0));
 }
 
 }  // namespace

@@ -164,9 +164,9 @@ TrialSpec pitchPastItsStop() {
   spec.schedule.perturbations = {{0.0, spec.world.arm.range[1].high + 0.3 - g[1], 0.0},
                                  {0.0, -0.2, 0.0}};
   spec.duration = 2.0;
-  spec.schedule.settleSpeed = 0.15;  // on (off by default), and not the default time
+  spec.schedule.settleSpeed = 0.15;  // not the default speed (0.2) or time (0.1 s)
   spec.schedule.settleTime = 0.08;
-  spec.schedule.settleEndsLast = false;  // not the default: only Δ1 may end at rest
+  spec.schedule.settleEndsLast = false;  // only Δ1 may end at rest (the default)
   return spec;
 }
 
@@ -232,7 +232,7 @@ TEST(TrialRunner, TheRestRuleEndsTheLastPerturbationOnlyIfAskedTo) {
 
 TEST(TrialRunner, SettleSpeedZeroKeepsAStoppedPerturbationToTheEnd) {
   TrialSpec spec = pitchPastItsStop();
-  spec.schedule.settleSpeed = 0;  // the rule off (the default)
+  spec.schedule.settleSpeed = 0;  // the rule off (the paper's Algorithm 3)
   const TrialRecord r = runTrial(spec);
   ASSERT_EQ(r.outcome.failure, "") << r.outcome.failureMessage;
   EXPECT_TRUE(r.outcome.switchTimes.empty());

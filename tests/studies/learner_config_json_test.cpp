@@ -56,14 +56,16 @@ TEST(LearnerConfigJson, TrialSettingsArePerStageAndChecked) {
   const auto c = applyLearnerConfigJson(
       base, {{"causative", {{"trial", {{"duration_s", 3.0}, {"reach_tolerance_rad", 0.1},
                                        {"settle_speed_rad_s", 0.0}, {"settle_time_s", 0.2},
-                                       {"settle_ends_last", false}}}}},
+                                       {"settle_ends_last", true}}}}},
              {"simple", {{"trial", {{"removal_distance_m", 0.05}}}}}});
   EXPECT_EQ(c.causative.trial.duration, 3.0);
   EXPECT_EQ(c.causative.trial.reachTolerance, 0.1);
   EXPECT_EQ(c.causative.trial.settleSpeed, 0.0);
   EXPECT_EQ(c.causative.trial.settleTime, 0.2);
-  EXPECT_FALSE(c.causative.trial.settleEndsLast);
-  EXPECT_TRUE(base.causative.trial.settleEndsLast);
+  EXPECT_TRUE(c.causative.trial.settleEndsLast);
+  EXPECT_EQ(base.causative.trial.settleEndsLast, PerturbationSchedule{}.settleEndsLast);
+  EXPECT_GT(base.causative.trial.settleSpeed, 0.0);  // the learner's default: on, for Δ1
+  EXPECT_FALSE(base.causative.trial.settleEndsLast);
   EXPECT_EQ(c.simple.trial.settleSpeed, base.simple.trial.settleSpeed);
   EXPECT_EQ(c.causative.trial.removalDistance, base.causative.trial.removalDistance);
   EXPECT_EQ(c.simple.trial.removalDistance, 0.05);
