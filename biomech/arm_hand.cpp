@@ -218,6 +218,27 @@ void ArmHand::setArmAngles(State& state, const ArmAngles& q) const {
   forearm_.setOneQ(state, 0, q[2]);
 }
 
+std::vector<double> ArmHand::handAngles(const State& state) const {
+  std::vector<double> a{palm_.getOneQ(state, 0), palm_.getOneQ(state, 1)};
+  for (std::size_t d = 0; d < proximal_.size(); ++d) {
+    a.push_back(proximal_[d].getOneQ(state, 0));
+    a.push_back(distal_[d].getOneQ(state, 0));
+  }
+  return a;
+}
+
+void ArmHand::setHandAngles(State& state, const std::vector<double>& a) const {
+  if (static_cast<int>(a.size()) != passiveDofs())
+    throw std::invalid_argument("hand angles: expected " + std::to_string(passiveDofs()) +
+                                ", got " + std::to_string(a.size()));
+  palm_.setOneQ(state, 0, a[0]);
+  palm_.setOneQ(state, 1, a[1]);
+  for (std::size_t d = 0; d < proximal_.size(); ++d) {
+    proximal_[d].setOneQ(state, 0, a[2 + 2 * d]);
+    distal_[d].setOneQ(state, 0, a[3 + 2 * d]);
+  }
+}
+
 std::array<UIndex, 3> ArmHand::armUIndices(const State& state) const {
   const UIndex u0 = upperArm_.getFirstUIndex(state);
   return {u0, UIndex(u0 + 1), forearm_.getFirstUIndex(state)};

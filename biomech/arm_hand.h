@@ -73,6 +73,11 @@ class ArmHand {
   ArmAngles armAngles(const SimTK::State& state) const;  ///< q (3) [rad]
   ArmAngles armRates(const SimTK::State& state) const;   ///< qdot (3) [rad/s]
   void setArmAngles(SimTK::State& state, const ArmAngles& q) const;
+  /// The passive hand's angles [rad]: wrist flexion and deviation, then each digit's base
+  /// and distal flexion (HandParameters::digits order); passiveDofs() of them.
+  std::vector<double> handAngles(const SimTK::State& state) const;
+  /// Sets them. @throws std::invalid_argument if there are not passiveDofs() of them.
+  void setHandAngles(SimTK::State& state, const std::vector<double>& angles) const;
   /// Indices of the three arm mobilities in the system's u vector.
   std::array<SimTK::UIndex, 3> armUIndices(const SimTK::State& state) const;
 

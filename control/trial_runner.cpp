@@ -159,11 +159,7 @@ TrialRecord runTrial(const TrialSpec& spec) {
     x.torques.coriolis = calcCoriolisTorque(world.matter(), body, s);
     const Vec3 hand = body.palmCentre(s);
     x.hand = {hand[0], hand[1], hand[2]};
-    x.handAngles = {body.palm().getOneQ(s, 0), body.palm().getOneQ(s, 1)};
-    for (int d = 0; d < static_cast<int>(body.hand().digits.size()); ++d) {
-      x.handAngles.push_back(body.proximal(d).getOneQ(s, 0));
-      x.handAngles.push_back(body.distal(d).getOneQ(s, 0));
-    }
+    x.handAngles = body.handAngles(s);
     if (object) {
       const Vec3 p_H = ~body.palm().getBodyTransform(s) * object->referencePoint(s);
       x.objectInHand = {p_H[0], p_H[1], p_H[2]};

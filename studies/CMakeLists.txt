@@ -12,6 +12,7 @@ add_library(causact_studies
   output_files.cpp
   perturbation_map.cpp
   scene_command.cpp
+  trial_frame.cpp
   simulated_stage_world.cpp
   stage_training.cpp
   statistics.cpp

@@ -43,10 +43,15 @@ int run(int argc, char** argv) {
   sceneCmd->add_option("--object", scene.object, "cylinder, lever, door, plates or none")
       ->capture_default_str();
   sceneCmd->add_option("--at", at, "Object location X,Y on the table [m] (default 0.35,0)");
-  sceneCmd->add_option("--view", scene.view, "eye (the retina's viewpoint) or side")
+  sceneCmd->add_option("--view", scene.view,
+                       "eye (the retina's viewpoint), side, or top (above the object)")
       ->capture_default_str();
   sceneCmd->add_option("--arm", arm, "Arm angles Q1,Q2,Q3 [rad] (default: rest posture)");
   sceneCmd->add_option("--size", size, "Image size W,H [px] (default 800,600)");
+  sceneCmd->add_option("--trial", scene.trial,
+                       "Directory written by `causact trial`: draw its object, arm and hand as recorded");
+  sceneCmd->add_option("--time", scene.time,
+                       "With --trial: time of the sample to draw [s] (default: the last)");
   sceneCmd->add_flag("--overwrite", scene.overwrite, "Replace an existing output file");
 
   TrialSpec trial;
@@ -187,6 +192,8 @@ int run(int argc, char** argv) {
       return kExitOk;
     }
     if (*sceneCmd) {
+      if (!scene.trial.empty() && (sceneCmd->count("--object") > 0 || !at.empty()))
+        throw BadInput("--trial: the object and its placement come from the record; drop --object and --at");
       if (!at.empty()) {
         const auto v = parseNumberList(at, 2, "--at");
         scene.x = v[0];

@@ -12,6 +12,7 @@
 #include "objects/object_catalog.h"
 #include "studies/cli_errors.h"
 #include "studies/output_files.h"
+#include "studies/trial_frame.h"
 
 namespace causact {
 
@@ -28,6 +29,17 @@ Camera sideCamera() {
   return c;
 }
 
+/// A camera above the object looking straight down, image up = forward (W +x): the
+/// hand around the object.
+Camera topCamera(double x, double y) {
+  Camera c;
+  c.eye = SimTK::Vec3(x, y, 0.85);
+  c.target = SimTK::Vec3(x, y, 0.07);
+  c.up = SimTK::Vec3(1, 0, 0);
+  c.fovYDeg = 30.0;
+  return c;
+}
+
 void validate(const SceneRequest& r) {
   try {
     validateObjectName(r.object);
@@ -35,8 +47,8 @@ void validate(const SceneRequest& r) {
   } catch (const std::invalid_argument& e) {
     throw BadInput(std::string("--") + e.what());
   }
-  if (r.view != "eye" && r.view != "side")
-    throw BadInput("--view: expected 'eye' or 'side', got '" + r.view + "'");
+  if (r.view != "eye" && r.view != "side" && r.view != "top")
+    throw BadInput("--view: expected 'eye', 'side' or 'top', got '" + r.view + "'");
   if (r.width < 16 || r.width > 4096 || r.height < 16 || r.height > 4096)
     throw BadInput("--size: width and height must lie in [16, 4096] px");
   if (r.arm) {
@@ -59,15 +71,37 @@ void validate(const SceneRequest& r) {
 
 }  // namespace
 
-void runScene(const SceneRequest& r) {
-  validate(r);
+void runScene(const SceneRequest& request) {
+  SceneRequest r = request;
   WorldParameters params;
+  std::optional<TrialFrame> frame;
+  if (!r.trial.empty()) {
+    if (r.arm) throw BadInput("--arm: a --trial picture takes the posture from the record");
+    frame = readTrialFrame(r.trial, r.time, params.hand);
+    r.object = frame->object;
+    r.x = frame->x;
+    r.y = frame->y;
+  } else if (r.time) {
+    throw BadInput("--time: needs --trial");
+  }
+  validate(r);
   World world(params, r.object == "none" ? nullptr : makeObject(r.object), {r.x, r.y});
   SimTK::State state = world.restState();
-  if (r.arm) world.body().setArmAngles(state, *r.arm);
+  if (frame) {
+    world.body().setArmAngles(state, frame->arm);
+    try {
+      world.body().setHandAngles(state, frame->hand);
+    } catch (const std::invalid_argument& e) {
+      throw BadInput(std::string("--trial: ") + e.what());
+    }
+  } else if (r.arm) {
+    world.body().setArmAngles(state, *r.arm);
+  }
   world.system().realize(state, SimTK::Stage::Position);
 
-  Camera camera = r.view == "eye" ? Camera{} : sideCamera();
+  Camera camera = r.view == "eye"    ? Camera{}
+                  : r.view == "side" ? sideCamera()
+                                     : topCamera(r.x, r.y);
   camera.width = r.width;
   camera.height = r.height;
   OffscreenRenderer renderer;
@@ -77,7 +111,7 @@ void runScene(const SceneRequest& r) {
   const std::string tmpPng = r.out + ".partial";
   writePng(tmpPng, image);
   const ArmAngles q = world.body().armAngles(state);
-  const nlohmann::json sidecar = {
+  nlohmann::json sidecar = {
       {"version", kVersion},
       {"command", "scene"},
       {"object", r.object},
@@ -89,6 +123,14 @@ void runScene(const SceneRequest& r) {
                   {"target", {camera.target[0], camera.target[1], camera.target[2]}},
                   {"fov_y_deg", camera.fovYDeg}}},
   };
+  if (frame) {
+    sidecar["trial"] = r.trial;
+    sidecar["time_s"] = frame->t;
+    sidecar["hand_rad"] = frame->hand;
+    sidecar["object_displacement"] = frame->objectDisplacement;
+    // only the cylinder (displacement always 0) and no object are drawn as they were
+    sidecar["object_drawn_at_rest"] = r.object != "cylinder" && r.object != "none";
+  }
   writeFileAtomically(r.out + ".json", sidecar.dump(2) + "\n");
   fs::rename(tmpPng, r.out);
 }

@@ -14,15 +14,21 @@ struct SceneRequest {
   std::string object = "cylinder";  ///< an object name, or "none"
   double x = 0.35;                  ///< object placement, W x [m]
   double y = 0.0;                   ///< object placement, W y [m]
-  std::string view = "eye";         ///< "eye" (the retina's viewpoint) or "side"
+  std::string view = "eye";         ///< "eye" (the retina's viewpoint), "side" or "top"
   int width = 800;                  ///< [px]
   int height = 600;                 ///< [px]
   std::optional<ArmAngles> arm;     ///< arm posture [rad]; rest posture if absent
+  /// A `causact trial` output directory: draw its object at its placement, and the arm and
+  /// hand as recorded at `time` (the last sample if absent); then object, x, y, arm are unused.
+  std::string trial;
+  std::optional<double> time;       ///< [s]
   bool overwrite = false;
 };
 
 /// Validates the request, renders and writes the PNG plus a JSON sidecar
-/// (`<out>.json`: parameters and version).
+/// (`<out>.json`: parameters and version). A recorded trial's articulated object is
+/// drawn at rest (the record holds its displacement, not its pose); the sidecar then
+/// says so and gives the displacement.
 /// @throws BadInput naming the offending argument; nothing is written then.
 void runScene(const SceneRequest& request);
 

@@ -21,6 +21,25 @@ WorldParameters passiveOnly() {
   return p;
 }
 
+TEST(ArmHand, HandAnglesSetAndReadBackInTheRecordedOrder) {
+  World world(passiveOnly(), nullptr, {});
+  const ArmHand& body = world.body();
+  State s = world.restState();
+  ASSERT_EQ(static_cast<int>(body.handAngles(s).size()), body.passiveDofs());
+  std::vector<double> a;
+  for (int k = 0; k < body.passiveDofs(); ++k) a.push_back(0.01 * (k + 1));
+  body.setHandAngles(s, a);
+  EXPECT_EQ(body.handAngles(s), a);
+  // the order: wrist flexion and deviation, then base and distal per digit
+  EXPECT_EQ(body.palm().getOneQ(s, 0), a[0]);
+  EXPECT_EQ(body.palm().getOneQ(s, 1), a[1]);
+  const int last = static_cast<int>(body.hand().digits.size()) - 1;
+  EXPECT_EQ(body.proximal(0).getOneQ(s, 0), a[2]);
+  EXPECT_EQ(body.distal(last).getOneQ(s, 0), a.back());
+  a.pop_back();
+  EXPECT_THROW(body.setHandAngles(s, a), std::invalid_argument);
+}
+
 TEST(ArmHand, StraightArmPointsForwardAndAnglesMoveItAsDocumented) {
   World world(passiveOnly(), nullptr, {});
   const ArmHand& body = world.body();

@@ -117,12 +117,50 @@ TEST(Cli, SceneWritesAPictureAndSidecar) {
   EXPECT_EQ(causact("scene --out " + png.string() + " --overwrite --size 64,48").code, 0);
 }
 
+TEST(Cli, SceneDrawsARecordedTrialAtTheSampleAsked) {
+  const fs::path dir = freshDir("scene_trial");
+  const fs::path trial = dir / "trial";
+  ASSERT_EQ(causact("trial --at 0.34,0 --goal=-0.255,1.5,1.43 --duration 0.3 --out " + trial.string()).code, 0);
+  // the record's row nearest 0.101 s: t = 0.1
+  std::ifstream csv(trial / "timeseries.csv");
+  std::string header, line, row;
+  std::getline(csv, header);
+  while (std::getline(csv, line))
+    if (line.rfind("0.1,", 0) == 0) row = line;
+  ASSERT_FALSE(row.empty());
+  std::vector<double> cells;
+  std::stringstream ss(row);
+  for (std::string c; std::getline(ss, c, ',');) cells.push_back(std::stod(c));
+  const fs::path png = dir / "top.png";
+  const CommandResult r = causact("scene --trial " + trial.string() + " --time 0.101 --view top --size 120,90 --out " + png.string());
+  ASSERT_EQ(r.code, 0);
+  EXPECT_EQ(causact::readPng(png.string()).width, 120);
+  std::ifstream side(png.string() + ".json");
+  const auto j = nlohmann::json::parse(side);
+  EXPECT_EQ(j["object"], "cylinder");
+  EXPECT_DOUBLE_EQ(j["time_s"].get<double>(), 0.1);
+  EXPECT_DOUBLE_EQ(j["at_m"][0].get<double>(), 0.34);
+  // arm (columns q1..q3 after t, phase) and hand (wrist_flexion onward) as recorded
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(j["arm_rad"][k].get<double>(), cells[2 + k], 1e-12);
+  const std::size_t wrist = 26;  // t, phase, 6 × 3 joint columns, hand_xyz, object_hxyz
+  ASSERT_EQ(j["hand_rad"].size(), 10u);
+  for (std::size_t k = 0; k < 10; ++k) EXPECT_NEAR(j["hand_rad"][k].get<double>(), cells[wrist + k], 1e-12);
+  EXPECT_FALSE(j["object_drawn_at_rest"].get<bool>());
+  // the posture comes from the record, not from flags; times outside it are refused
+  const std::string base = "scene --trial " + trial.string() + " --out " + (dir / "x.png").string();
+  EXPECT_EQ(causact(base + " --arm 0,1,1").code, 2);
+  EXPECT_EQ(causact(base + " --object door").code, 2);
+  EXPECT_EQ(causact(base + " --time 5").code, 2);
+  EXPECT_FALSE(fs::exists(dir / "x.png"));
+}
+
 TEST(Cli, BadInputExitsTwoAndWritesNothing) {
   const fs::path dir = freshDir("bad");
   const std::string out = (dir / "x.png").string();
   for (const std::string& args : std::vector<std::string>{"scene --out " + out + " --object banana", "scene --out " + out + " --at 2,0",
         "scene --out " + out + " --at 0.3", "scene --out " + out + " --at 0.3,abc",
-        "scene --out " + out + " --view top", "scene --out " + out + " --arm 9,0,0",
+        "scene --out " + out + " --view under", "scene --out " + out + " --arm 9,0,0",
+        "scene --out " + out + " --time 0.5", "scene --out " + out + " --trial " + (dir / "nowhere").string(),
         "scene --out " + (dir / "missing" / "x.png").string(), "scene", "describe --bogus",
         "frobnicate", "bench --training-trials 1 --models " + (dir / "nowhere").string()}) {
     EXPECT_EQ(causact(args).code, 2) << args;

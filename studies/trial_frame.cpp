@@ -1,0 +1,115 @@
+#include "studies/trial_frame.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "studies/cli_errors.h"
+
+namespace causact {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<std::string> splitCsvLine(std::string line) {
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) out.push_back(cell);
+  return out;
+}
+
+double parseCell(const std::string& cell, const std::string& where) {
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(cell, &used);
+    if (used == cell.size() && std::isfinite(v)) return v;
+  } catch (const std::exception&) {
+  }
+  throw BadInput("--trial: " + where + ": '" + cell + "' is not a number");
+}
+
+}  // namespace
+
+TrialFrame readTrialFrame(const std::string& dir, std::optional<double> time,
+                          const HandParameters& hand) {
+  const fs::path specPath = fs::path(dir) / "trial.json";
+  const fs::path csvPath = fs::path(dir) / "timeseries.csv";
+  TrialFrame f;
+  {
+    std::ifstream in(specPath);
+    if (!in) throw BadInput("--trial: cannot read '" + specPath.string() + "'");
+    try {
+      const nlohmann::json j = nlohmann::json::parse(in);
+      const nlohmann::json& spec = j.at("spec");
+      f.object = spec.at("object").get<std::string>();
+      f.x = spec.at("at_m").at(0).get<double>();
+      f.y = spec.at("at_m").at(1).get<double>();
+    } catch (const nlohmann::json::exception& e) {
+      throw BadInput("--trial: " + specPath.string() + ": " + e.what());
+    }
+  }
+
+  std::ifstream in(csvPath);
+  if (!in) throw BadInput("--trial: cannot read '" + csvPath.string() + "'");
+  std::string line;
+  if (!std::getline(in, line)) throw BadInput("--trial: '" + csvPath.string() + "' is empty");
+  const std::vector<std::string> header = splitCsvLine(line);
+  std::map<std::string, std::size_t> column;
+  for (std::size_t k = 0; k < header.size(); ++k) column[header[k]] = k;
+  std::vector<std::string> wanted{"t", "q1", "q2", "q3", "wrist_flexion", "wrist_deviation"};
+  for (const DigitParameters& d : hand.digits) {
+    wanted.push_back(d.name + "_base");
+    wanted.push_back(d.name + "_distal");
+  }
+  wanted.push_back("object_displacement");
+  std::vector<std::size_t> index;
+  for (const std::string& name : wanted) {
+    const auto it = column.find(name);
+    if (it == column.end())
+      throw BadInput("--trial: " + csvPath.string() + ": no column '" + name + "'");
+    index.push_back(it->second);
+  }
+
+  // the sample nearest the time asked for (ties: the earlier), or the last
+  std::vector<double> best;
+  double bestGap = std::numeric_limits<double>::infinity(), first = NAN, last = NAN;
+  int lineNo = 1;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    if (line.empty()) continue;
+    const std::vector<std::string> cells = splitCsvLine(line);
+    const std::string where = csvPath.string() + ":" + std::to_string(lineNo);
+    if (cells.size() != header.size())
+      throw BadInput("--trial: " + where + ": " + std::to_string(cells.size()) + " cells, the header has " +
+                     std::to_string(header.size()));
+    std::vector<double> row;
+    for (std::size_t k : index) row.push_back(parseCell(cells[k], where));
+    if (std::isnan(first)) first = row[0];
+    last = row[0];
+    const double gap = time ? std::abs(row[0] - *time) : 0.0;
+    if (!time || gap < bestGap) {
+      bestGap = gap;
+      best = row;
+    }
+  }
+  if (best.empty()) throw BadInput("--trial: '" + csvPath.string() + "' has no samples");
+  const double spacing = 0.5 * (last - first) / std::max(1, lineNo - 2);
+  if (time && (*time < first - spacing || *time > last + spacing))
+    throw BadInput("--time: " + std::to_string(*time) + " s lies outside the record, [" +
+                   std::to_string(first) + ", " + std::to_string(last) + "] s");
+  f.t = best[0];
+  f.arm = {best[1], best[2], best[3]};
+  f.hand.assign(best.begin() + 4, best.end() - 1);
+  f.objectDisplacement = best.back();
+  return f;
+}
+
+}  // namespace causact
