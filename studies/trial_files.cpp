@@ -79,12 +79,21 @@ json trialOutcomeJson(const TrialOutcome& o) {
   };
 }
 
+std::vector<std::string> handAngleColumns(const HandParameters& hand) {
+  std::vector<std::string> names{"wrist_flexion", "wrist_deviation"};
+  for (const DigitParameters& d : hand.digits) {
+    names.push_back(d.name + "_base");
+    names.push_back(d.name + "_distal");
+  }
+  return names;
+}
+
 void writeTrialCsv(std::ostream& out, const TrialRecord& r, const HandParameters& hand) {
   out << "t,phase";
   for (const char* group : {"q", "u", "goal", "tau_pid", "tau_gravity", "tau_coriolis"})
     for (int j = 1; j <= 3; ++j) out << ',' << group << j;
-  out << ",hand_x,hand_y,hand_z,object_hx,object_hy,object_hz,wrist_flexion,wrist_deviation";
-  for (const DigitParameters& d : hand.digits) out << ',' << d.name << "_base," << d.name << "_distal";
+  out << ",hand_x,hand_y,hand_z,object_hx,object_hy,object_hz";
+  for (const std::string& name : handAngleColumns(hand)) out << ',' << name;
   for (const std::string& name : r.regionNames) out << ",force_" << name;
   out << ",object_displacement";
   for (const std::string& name : r.regionNames) out << ",object_force_" << name;

@@ -3,6 +3,7 @@
 
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -25,6 +26,9 @@ nlohmann::json trialOutcomeJson(const TrialOutcome& outcome);
 /// force_<region> only).
 /// Lengths in m, angles in rad, torques in N·m, forces in N.
 void writeTrialCsv(std::ostream& out, const TrialRecord& record, const HandParameters& hand);
+/// The time series' hand-angle columns, in TrialSample::handAngles order: wrist_flexion,
+/// wrist_deviation, then <digit>_base and <digit>_distal for each digit of `hand`.
+std::vector<std::string> handAngleColumns(const HandParameters& hand);
 
 /// Writes `dir`/timeseries.csv and `dir`/trial.json (spec, outcome, version).
 /// `dir` must not exist yet or be empty; files appear only when complete.

@@ -6,43 +6,23 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "studies/cli_errors.h"
+#include "studies/trial_files.h"
 
 namespace causact {
 
 namespace fs = std::filesystem;
-
-namespace {
-
-std::vector<std::string> splitCsvLine(std::string line) {
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) out.push_back(cell);
-  return out;
-}
-
-double parseCell(const std::string& cell, const std::string& where) {
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(cell, &used);
-    if (used == cell.size() && std::isfinite(v)) return v;
-  } catch (const std::exception&) {
-  }
-  throw BadInput("--trial: " + where + ": '" + cell + "' is not a number");
-}
-
-}  // namespace
 
 TrialFrame readTrialFrame(const std::string& dir, std::optional<double> time,
                           const HandParameters& hand) {
   const fs::path specPath = fs::path(dir) / "trial.json";
   const fs::path csvPath = fs::path(dir) / "timeseries.csv";
   TrialFrame f;
+  double sampleInterval = 0;  // [s]
   {
     std::ifstream in(specPath);
     if (!in) throw BadInput("--trial: cannot read '" + specPath.string() + "'");
@@ -52,6 +32,7 @@ TrialFrame readTrialFrame(const std::string& dir, std::optional<double> time,
       f.object = spec.at("object").get<std::string>();
       f.x = spec.at("at_m").at(0).get<double>();
       f.y = spec.at("at_m").at(1).get<double>();
+      sampleInterval = spec.at("sample_interval_s").get<double>();
     } catch (const nlohmann::json::exception& e) {
       throw BadInput("--trial: " + specPath.string() + ": " + e.what());
     }
@@ -61,14 +42,15 @@ TrialFrame readTrialFrame(const std::string& dir, std::optional<double> time,
   if (!in) throw BadInput("--trial: cannot read '" + csvPath.string() + "'");
   std::string line;
   if (!std::getline(in, line)) throw BadInput("--trial: '" + csvPath.string() + "' is empty");
-  const std::vector<std::string> header = splitCsvLine(line);
+  if (!line.empty() && line.back() == '\r') line.pop_back();
   std::map<std::string, std::size_t> column;
-  for (std::size_t k = 0; k < header.size(); ++k) column[header[k]] = k;
-  std::vector<std::string> wanted{"t", "q1", "q2", "q3", "wrist_flexion", "wrist_deviation"};
-  for (const DigitParameters& d : hand.digits) {
-    wanted.push_back(d.name + "_base");
-    wanted.push_back(d.name + "_distal");
+  std::size_t width = 0;  // cells per row
+  {
+    std::stringstream ss(line);
+    for (std::string name; std::getline(ss, name, ',');) column[name] = width++;
   }
+  std::vector<std::string> wanted{"t", "q1", "q2", "q3"};
+  for (const std::string& name : handAngleColumns(hand)) wanted.push_back(name);
   wanted.push_back("object_displacement");
   std::vector<std::size_t> index;
   for (const std::string& name : wanted) {
@@ -85,13 +67,10 @@ TrialFrame readTrialFrame(const std::string& dir, std::optional<double> time,
   while (std::getline(in, line)) {
     ++lineNo;
     if (line.empty()) continue;
-    const std::vector<std::string> cells = splitCsvLine(line);
-    const std::string where = csvPath.string() + ":" + std::to_string(lineNo);
-    if (cells.size() != header.size())
-      throw BadInput("--trial: " + where + ": " + std::to_string(cells.size()) + " cells, the header has " +
-                     std::to_string(header.size()));
+    const std::vector<double> cells =
+        parseNumberList(line, width, "--trial: " + csvPath.string() + ":" + std::to_string(lineNo));
     std::vector<double> row;
-    for (std::size_t k : index) row.push_back(parseCell(cells[k], where));
+    for (std::size_t k : index) row.push_back(cells[k]);
     if (std::isnan(first)) first = row[0];
     last = row[0];
     const double gap = time ? std::abs(row[0] - *time) : 0.0;
@@ -101,8 +80,8 @@ TrialFrame readTrialFrame(const std::string& dir, std::optional<double> time,
     }
   }
   if (best.empty()) throw BadInput("--trial: '" + csvPath.string() + "' has no samples");
-  const double spacing = 0.5 * (last - first) / std::max(1, lineNo - 2);
-  if (time && (*time < first - spacing || *time > last + spacing))
+  const double halfSample = 0.5 * sampleInterval;
+  if (time && (*time < first - halfSample || *time > last + halfSample))
     throw BadInput("--time: " + std::to_string(*time) + " s lies outside the record, [" +
                    std::to_string(first) + ", " + std::to_string(last) + "] s");
   f.t = best[0];

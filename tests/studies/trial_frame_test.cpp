@@ -25,7 +25,8 @@ class TrialFrameFiles : public ::testing::Test {
     hand_.digits.resize(2);
     hand_.digits[0].name = "thumb";
     hand_.digits[1].name = "index";
-    std::ofstream(dir_ / "trial.json") << R"({"spec": {"object": "door", "at_m": [0.35, -0.05]}})";
+    std::ofstream(dir_ / "trial.json")
+        << R"({"spec": {"object": "door", "at_m": [0.35, -0.05], "sample_interval_s": 0.005}})";
   }
   void TearDown() override { fs::remove_all(dir_); }
   void writeCsv(const std::string& text) { std::ofstream(dir_ / "timeseries.csv") << text; }
