@@ -133,9 +133,10 @@ struct SimpleConfig {
   double placementJitter = 0.01;
   /// As for the reach stage, noise and threshold reach their end at the last trial; 20
   /// passes per retrain (the reach network under-fitted with 5; not measured separately here).
-  /// Two trials per update, so two worlds run them at once (half the stage's wall time); the
-  /// reach stage keeps the paper's one (validation touch rate, seeds 1 and 2: 99 %, 96 % with
-  /// one; 93 %, 96 % with two).
+  /// Two trials per update, so two worlds run them at once; a batch waits for its slower
+  /// trial, and trial times are skewed, so two threads take 1.35 × less time, not 2 × (120
+  /// trials, seed 1: 38.3 s on one thread, 28.4 s on two). The reach stage keeps the paper's
+  /// one (validation touch rate, seeds 1 and 2: 99 %, 96 % with one; 93 %, 96 % with two).
   /// Learning rate 0.1: with 0.3 every retrain (20 passes, items in random order) moved the
   /// network so far that its choice at a goal could flip between the modes its items hold
   /// (seed 1: seen5 punch Δ pitch 0.25 in its last trials, 0.70 after the last retrains).
