@@ -180,8 +180,10 @@ TEST(Cli, SceneOfATrialPosesTheRecordedObject) {
   rows.back()[qColumn] = "0.5";
   {
     std::ofstream out(trial / "timeseries.csv");
-    for (const std::vector<std::string>& cells : rows)
-      for (std::size_t k = 0; k < cells.size(); ++k) out << (k ? "," : "") << cells[k] << (k + 1 == cells.size() ? "\n" : "");
+    for (const std::vector<std::string>& cells : rows) {
+      for (std::size_t k = 0; k < cells.size(); ++k) out << (k ? "," : "") << cells[k];
+      out << '\n';
+    }
   }
   const auto [bent, bentSide] = draw("bent.png");
   EXPECT_DOUBLE_EQ(bentSide["object_q"].get<double>(), 0.5);
