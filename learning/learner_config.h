@@ -164,9 +164,8 @@ struct CausativeConfig {
   /// simple network and no number here. From the seed-1 curriculum's simple model, seeds
   /// 1–3, seen (5 per cell) / 40 validation locations [%]: 15 gave 93.3/76.7, 98.9/75.0,
   /// 90.0/83.3 (mean 94.1/78.3); 30 gave 88.9/83.3, 98.9/86.7, 91.1/87.5 (mean 93.0/85.8;
-  /// door validation 55.0, 55.0, 67.5 → 62.5, 70.0, 80.0); 8 gave 77.8/79.2 (seed 1). 30
-  /// awaits the whole curriculum over seeds before it becomes the default.
-  int hidden = 15;
+  /// door validation 55.0, 55.0, 67.5 → 62.5, 70.0, 80.0); 8 gave 77.8/79.2 (seed 1).
+  int hidden = 30;
   double initRange = 0.5;
   CodeParams code;
   PerturbationRanges delta1;          ///< range of Δ1

@@ -22,6 +22,10 @@ namespace {
 ModelFile trainedModel() {
   LearnerConfig c = makeSmokeLearnerConfig();
   c.reach.trials = 60;
+  // Noise over most of each run, so that the stores fill whatever the networks' first draws.
+  c.simple.replay.noise.annealSteps = 60;
+  c.causative.replay.noise.annealSteps = 100;
+  c.causative.replay.threshold = {0.0, 0.2, 100};
   FakeWorld world;
   ModelFile m;
   m.reach = makeReachTrainerState(c.reach, 1);
@@ -65,7 +69,8 @@ TEST(ModelFile, SmokeConfigRunsEveryStage) {
 
 TEST(ModelFile, RoundTripIsExact) {
   const ModelFile m = trainedModel();
-  ASSERT_GT(m.simple->store.size() + m.causative->store.size(), 0u);
+  ASSERT_GT(m.simple->store.size(), 0u);
+  ASSERT_GT(m.causative->store.size(), 0u);
   const std::string text = toText(m);
   EXPECT_EQ(text.rfind("causact-model 1\n", 0), 0u);
   const ModelFile back = fromText(text);
