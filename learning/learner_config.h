@@ -165,6 +165,8 @@ struct CausativeConfig {
   /// 1–3, seen (5 per cell) / 40 validation locations [%]: 15 gave 93.3/76.7, 98.9/75.0,
   /// 90.0/83.3 (mean 94.1/78.3); 30 gave 88.9/83.3, 98.9/86.7, 91.1/87.5 (mean 93.0/85.8;
   /// door validation 55.0, 55.0, 67.5 → 62.5, 70.0, 80.0); 8 gave 77.8/79.2 (seed 1).
+  /// The whole curriculum, seeds 1–3, at the paper's unseen locations: 67.8 → 68.9 %
+  /// (door 41.1 → 34.4, lever 73.3 → 81.1, plates 88.9 → 91.1 %; README).
   int hidden = 30;
   double initRange = 0.5;
   CodeParams code;
