@@ -91,8 +91,18 @@ struct HandParameters {
   /// Fingertip impacts are strongly damped (restitution ~0.3 at 0.3 m/s;
   /// Hunt–Crossley e ≈ 1 − c·v gives c ≈ 2 s/m).
   double skinDissipation = 2.0;      ///< [s/m]
-  double skinStaticFriction = 1.0;   ///< [-]
-  double skinDynamicFriction = 0.8;  ///< [-]
+  /// Skin friction (against object surfaces of 0.6 / 0.5 it combines to 0.48 / 0.375,
+  /// WorldParameters; skin friction varies widely with moisture and surface, and these are
+  /// not measured values). 0.4 / 0.3 since world revision 5, 1.0 / 0.8 before: with the
+  /// higher friction the cylinder caught on the fingertips instead of sliding along the pads
+  /// into the C, and grasp was a needle in the space of perturbations. `causact map`
+  /// (Δ −0.6 … 0.6 rad in steps of 0.3, 125 cells at each seen location, seed-1 goals):
+  /// 8 grasps in 750 cells with 1.0 / 0.8, 13 with 0.4 / 0.3. Reach and simple stage,
+  /// seeds 1–3, seen (5 trials per cell) / 40 validation locations (3 per cell), grasp
+  /// rate in brackets [%]: 78.9 (40.0) / 61.1 (19.2), 61.1 (3.3) / 58.6 (9.2) with
+  /// 1.0 / 0.8; 83.3 (83.3) / 81.1 (85.0), 78.9 (46.7) / 64.7 (33.3) with 0.4 / 0.3.
+  double skinStaticFriction = 0.4;   ///< [-]
+  double skinDynamicFriction = 0.3;  ///< [-]
 
   double mass() const {
     double m = palmMass;

@@ -27,7 +27,9 @@ namespace causact {
 ///   4  a Δ1 that Δ2 follows also ends once the arm is at rest short of its posture
 ///      (PerturbationSchedule's settle rule, now on by default for Δ1): causative trials
 ///      whose Δ1 an object or a joint limit stops go on to Δ2
-inline constexpr int kWorldRevision = 4;
+///   5  skin friction 0.4 / 0.3 instead of 1.0 / 0.8 (HandParameters): the cylinder slides
+///      along the pads into the C of the hand, and grasp becomes learnable
+inline constexpr int kWorldRevision = 5;
 
 /// Physical settings of the world.
 struct WorldParameters {
