@@ -99,8 +99,11 @@ struct HandParameters {
   /// (Δ −0.6 … 0.6 rad in steps of 0.3, 125 cells at each seen location, seed-1 goals):
   /// 8 grasps in 750 cells with 1.0 / 0.8, 13 with 0.4 / 0.3. Reach and simple stage,
   /// seeds 1–3, seen (5 trials per cell) / 40 validation locations (3 per cell), grasp
-  /// rate in brackets [%]: 78.9 (40.0) / 61.1 (19.2), 61.1 (3.3) / 58.6 (9.2) with
-  /// 1.0 / 0.8; 83.3 (83.3) / 81.1 (85.0), 78.9 (46.7) / 64.7 (33.3) with 0.4 / 0.3.
+  /// rate in brackets [%]: 78.9 (40.0) / 61.1 (19.2), 61.1 (3.3) / 58.6 (9.2), 63.3 (13.3)
+  /// / 49.2 (5.8) with 1.0 / 0.8 (means 67.8 / 56.3, grasp 18.9 / 11.4); 83.3 (83.3) / 81.1
+  /// (85.0), 78.9 (46.7) / 64.7 (33.3), 85.6 (56.7) / 58.9 (36.7) with 0.4 / 0.3 (means
+  /// 82.6 / 68.2, grasp 62.2 / 51.7). Plain reaches to the new reach goals still only
+  /// touch (40 of 40 validation locations, seeds 1–3).
   double skinStaticFriction = 0.4;   ///< [-]
   double skinDynamicFriction = 0.3;  ///< [-]
 
