@@ -2,6 +2,7 @@
 // integrator. Simbody is the right-hand side: Y = [q; u; z], ẏ from
 // realize(Acceleration). This is the only translation unit that sees CVODE.
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -82,15 +83,16 @@ class CvodeLoopIntegrator : public LoopIntegrator {
     }
     while (t_ < tOut) {
       if (steps_ >= settings_.maxSteps)
-        return {AdvanceResult::Failed, "CVODE exceeded " + std::to_string(settings_.maxSteps) + " steps"};
+        return {AdvanceResult::Failed,
+                "CVODE exceeded " + std::to_string(settings_.maxSteps) + " steps" + statistics()};
       realtype tReached = t_;
       const int flag = CVode(mem_, tOut, y_, &tReached, CV_ONE_STEP);
       if (flag < 0 && rhsCalls_ > settings_.maxRhsEvaluations)  // rhs refused to go on
         return {AdvanceResult::Failed, "CVODE exceeded " + std::to_string(settings_.maxRhsEvaluations) +
-                                           " equations-of-motion evaluations"};
+                                           " equations-of-motion evaluations" + statistics()};
       if (flag < 0)
         return {AdvanceResult::Failed, std::string("CVODE: ") + CVodeGetReturnFlagName(flag) +
-                                           (lastError_.empty() ? "" : ": " + lastError_)};
+                                           (lastError_.empty() ? "" : ": " + lastError_) + statistics()};
       ++steps_;
       t_ = tReached;
       // Keep the integrator's state at the accepted step and let Simbody's
@@ -130,6 +132,23 @@ class CvodeLoopIntegrator : public LoopIntegrator {
   std::int64_t rhsCount() const override { return rhsCalls_; }
 
  private:
+  /// Why a trial stalled: CVODE's counters since initialize, for the failure message.
+  std::string statistics() const {
+    long steps = 0, errorTestFails = 0, newtonFails = 0, setups = 0, jacobians = 0;
+    realtype lastStep = 0;
+    CVodeGetNumSteps(mem_, &steps);
+    CVodeGetNumErrTestFails(mem_, &errorTestFails);
+    CVodeGetNumNonlinSolvConvFails(mem_, &newtonFails);
+    CVodeGetNumLinSolvSetups(mem_, &setups);
+    CVodeGetNumJacEvals(mem_, &jacobians);
+    CVodeGetLastStep(mem_, &lastStep);
+    return " at t = " + std::to_string(t_) + " s (since the last restart: " + std::to_string(steps) +
+           " steps, " + std::to_string(errorTestFails) + " error-test failures, " +
+           std::to_string(newtonFails) + " Newton convergence failures, " + std::to_string(setups) +
+           " Newton-matrix setups, " + std::to_string(jacobians) + " Jacobians; last step " +
+           [&] { char b[32]; std::snprintf(b, sizeof b, "%.3g", lastStep); return std::string(b); }() + " s)";
+  }
+
   static void keepError(int, const char* module, const char* function, char* msg, void* user) {
     static_cast<CvodeLoopIntegrator*>(user)->lastError_ =
         std::string(module) + " " + function + ": " + msg;

@@ -29,7 +29,12 @@ namespace causact {
 ///      whose Δ1 an object or a joint limit stops go on to Δ2
 ///   5  skin friction 0.4 / 0.3 instead of 1.0 / 0.8 (HandParameters): the cylinder slides
 ///      along the pads into the C of the hand, and grasp becomes learnable
-inline constexpr int kWorldRevision = 5;
+///   6  the curvature of object fillets (edges, corners, the cylinder's rim) ramps in from
+///      their tangent lines instead of stepping there (objects/primitive_contact.h): the
+///      normal force no longer jumps as a sphere slides from a face onto an edge, on which
+///      CVODE stalled (43 of the 44 causative training trials of the revision-5 seed-1
+///      curriculum that failed run to the end)
+inline constexpr int kWorldRevision = 6;
 
 /// Physical settings of the world.
 struct WorldParameters {

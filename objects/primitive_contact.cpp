@@ -14,25 +14,51 @@ namespace {
 
 constexpr double kRho = kPrimitiveEdgeRadius;
 
+/// 0 → 1 on x ∈ [0, 1], quintic with zero first and second derivatives at both ends.
+double smoothStep5(double x) {
+  x = std::clamp(x, 0.0, 1.0);
+  const double x3 = x * x * x;
+  return x3 * (10 + x * (6 * x - 15));
+}
+
+/// Curvature of a fillet of radius ρ at a point whose normal has component `across`
+/// (≥ 0) across it (kFilletBlend) [1/m].
+double filletCurvature(double across) { return smoothStep5(across / kFilletBlend) / kRho; }
+
 /// From the closest point q on a core shape (the primitive shrunk by ρ) and
-/// the sphere centre c outside it: the rounded surface's contact geometry.
-PrimitiveContactGeometry fromCore(const Vec3& q, const Vec3& c, double r, int clamped,
-                                  double coreRadius) {
+/// the sphere centre c outside it: the rounded surface's point, normal and depth.
+PrimitiveContactGeometry fromCore(const Vec3& q, const Vec3& c, double r) {
   PrimitiveContactGeometry g;
   const Vec3 d = c - q;
   const double dist = d.norm();
   g.normal = UnitVec3(d / dist, true);
   g.point = q + kRho * Vec3(g.normal);
   g.depth = r - (dist - kRho);
-  // clamped: how many coordinates the core projection clamped (1 face, 2 edge, 3 corner)
-  if (clamped <= 1) {
-    g.surfaceRadius = coreRadius;  // flat face (Infinity) or cylinder side (R)
-    g.singlyCurved = std::isfinite(coreRadius);
-  } else {
-    g.surfaceRadius = kRho;
-    g.singlyCurved = clamped == 2;
-  }
   return g;
+}
+
+/// The rounded box's curvatures from the normal alone. With its components' magnitudes
+/// sorted a ≥ b ≥ c: on a face b = c = 0, on an edge c = 0 and b is the component across
+/// the edge, at a corner both b and c bend the surface; b → 0 is the edge meeting a face,
+/// c → 0 the corner meeting an edge.
+void setBrickCurvatures(PrimitiveContactGeometry& g) {
+  Vec3 m(std::abs(g.normal[0]), std::abs(g.normal[1]), std::abs(g.normal[2]));
+  std::sort(&m[0], &m[0] + 3);
+  g.curvature1 = filletCurvature(m[1]);
+  g.curvature2 = filletCurvature(m[0]);
+}
+
+/// The capped cylinder's curvatures from its normal and point:
+/// around the axis n_r / (distance of the point from the axis), exact for a surface of
+/// revolution (1/R on the side, 0 on the cap); across the rim's fillet, which meets the
+/// side where n_z → 0 and the cap where n_r → 0.
+void setCylinderCurvatures(PrimitiveContactGeometry& g) {
+  const double nr = std::hypot(g.normal[0], g.normal[1]);
+  const double nz = std::abs(g.normal[2]);
+  const double around = nr > 0 ? nr / std::hypot(g.point[0], g.point[1]) : 0.0;
+  const double across = filletCurvature(std::min(nr, nz));
+  g.curvature1 = std::max(around, across);
+  g.curvature2 = std::min(around, across);
 }
 
 }  // namespace
@@ -45,7 +71,11 @@ PrimitiveContactGeometry calcSphereBrickContact(const Vec3& h, const Vec3& c, do
     q[i] = std::clamp(c[i], -core[i], core[i]);
     if (q[i] != c[i]) ++clamped;
   }
-  if (clamped > 0) return fromCore(q, c, r, clamped, Infinity);
+  if (clamped > 0) {
+    PrimitiveContactGeometry g = fromCore(q, c, r);
+    setBrickCurvatures(g);
+    return g;
+  }
   // centre inside the core box: push out through the nearest face
   int axis = 0;
   double best = Infinity;
@@ -63,7 +93,7 @@ PrimitiveContactGeometry calcSphereBrickContact(const Vec3& h, const Vec3& c, do
   g.point = c;
   g.point[axis] = n[axis] * h[axis];
   g.depth = r + best;
-  return g;
+  return g;  // a face: flat
 }
 
 PrimitiveContactGeometry calcSphereCylinderContact(double R, const Vec3& c, double r) {
@@ -71,36 +101,34 @@ PrimitiveContactGeometry calcSphereCylinderContact(double R, const Vec3& c, doub
   const double topZ = -kRho;  // core's cap
   const double radial = std::hypot(c[0], c[1]);
   const Vec3 radialDir = radial > 0 ? Vec3(c[0] / radial, c[1] / radial, 0) : Vec3(1, 0, 0);
+  PrimitiveContactGeometry g;
   if (c[2] > topZ) {
     // above the core's cap: the cap face or the rim
-    if (radial <= coreR) return fromCore(Vec3(c[0], c[1], topZ), c, r, 1, Infinity);
-    return fromCore(coreR * radialDir + Vec3(0, 0, topZ), c, r, 2, Infinity);
-  }
-  if (radial > coreR) return fromCore(coreR * radialDir + Vec3(0, 0, c[2]), c, r, 1, R);
-  // centre inside the core: nearest of side and cap
-  PrimitiveContactGeometry g;
-  const double sideGap = R - radial, capGap = -c[2];
-  if (sideGap < capGap) {
-    g.normal = UnitVec3(radialDir, true);
-    g.point = R * radialDir + Vec3(0, 0, c[2]);
-    g.depth = r + sideGap;
-    g.surfaceRadius = R;
-    g.singlyCurved = true;
+    g = radial <= coreR ? fromCore(Vec3(c[0], c[1], topZ), c, r)
+                        : fromCore(coreR * radialDir + Vec3(0, 0, topZ), c, r);
+  } else if (radial > coreR) {
+    g = fromCore(coreR * radialDir + Vec3(0, 0, c[2]), c, r);  // the side
   } else {
-    g.normal = UnitVec3(Vec3(0, 0, 1), true);
-    g.point = Vec3(c[0], c[1], 0);
-    g.depth = r + capGap;
+    // centre inside the core: nearest of side and cap
+    const double sideGap = R - radial, capGap = -c[2];
+    if (sideGap < capGap) {
+      g.normal = UnitVec3(radialDir, true);
+      g.point = R * radialDir + Vec3(0, 0, c[2]);
+      g.depth = r + sideGap;
+    } else {
+      g.normal = UnitVec3(Vec3(0, 0, 1), true);
+      g.point = Vec3(c[0], c[1], 0);
+      g.depth = r + capGap;
+    }
   }
+  setCylinderCurvatures(g);
   return g;
 }
 
 double calcEffectiveRadius(const PrimitiveContactGeometry& g, double r) {
-  if (!std::isfinite(g.surfaceRadius)) return r;  // sphere on a plane
-  const double curved = 1.0 / (1.0 / r + 1.0 / g.surfaceRadius);
-  // singly curved surface: principal relative radii `curved` and r; Hertz
-  // equivalent radius is their geometric mean (exact for the load–approach
-  // law to within a few per cent at these ratios)
-  return g.singlyCurved ? std::sqrt(curved * r) : curved;
+  const double R1 = 1.0 / (1.0 / r + g.curvature1);
+  const double R2 = 1.0 / (1.0 / r + g.curvature2);
+  return std::sqrt(R1 * R2);
 }
 
 namespace {
@@ -131,7 +159,8 @@ bool trackPrimitiveSphere(const Contact& prior, const Transform& X_GP, const Tra
   }
   // patch origin halfway between the two undeformed surfaces' contact points
   const Vec3 origin = g.point - 0.5 * g.depth * Vec3(g.normal);
-  current = CircularPointContact(prior.getSurface1(), g.surfaceRadius, prior.getSurface2(), r,
+  const double surfaceRadius = g.curvature1 > 0 ? 1.0 / g.curvature1 : Infinity;
+  current = CircularPointContact(prior.getSurface1(), surfaceRadius, prior.getSurface2(), r,
                                  X_PS, calcEffectiveRadius(g, r), g.depth, origin, g.normal);
   return true;
 }

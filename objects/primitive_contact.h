@@ -27,14 +27,20 @@ struct PrimitiveContactGeometry {
   SimTK::Vec3 point;          ///< closest point on the primitive's surface [m]
   SimTK::UnitVec3 normal;     ///< outward surface normal there (toward the sphere)
   double depth = 0;           ///< penetration (> 0) or separation (< 0) [m]
-  /// Hertz equivalent radius of the primitive's surface at the point [m]:
-  /// Infinity on faces and caps, kPrimitiveEdgeRadius on edges, corners and rims,
-  /// the cylinder radius on its side.
-  double surfaceRadius = SimTK::Infinity;
-  /// Whether the surface is curved in one direction only there (edges, the
-  /// cylinder side); the equivalent radius then uses the geometric mean.
-  bool singlyCurved = false;
+  /// Principal curvatures of the primitive's surface at the point, larger first [1/m]:
+  /// 0, 0 on faces and caps; 1/R, 0 on the cylinder's side; up to 1/kPrimitiveEdgeRadius
+  /// across edges, rims and corners (see kFilletBlend).
+  double curvature1 = 0;
+  double curvature2 = 0;
 };
+
+/// A fillet's curvature ramps in over the first part of its arc: from 0 where it meets a
+/// face (the normal's component across the fillet, sin of the arc angle, is 0) to 1/ρ
+/// where that component reaches kFilletBlend (30°), smoothly (quintic step). A Hertz patch
+/// near the tangent line bears on face and fillet at once; the exact rounded box steps its
+/// curvature there, which made the normal force of a 10-mm palm sphere jump by 36 % as it
+/// slid from a face onto a 2-mm edge, and CVODE stall on the jump.
+constexpr double kFilletBlend = 0.5;
 
 /// Sphere (centre c_S, radius r) against the rounded box of half-lengths h.
 PrimitiveContactGeometry calcSphereBrickContact(const SimTK::Vec3& h, const SimTK::Vec3& c_S,
@@ -42,7 +48,10 @@ PrimitiveContactGeometry calcSphereBrickContact(const SimTK::Vec3& h, const SimT
 /// Sphere (centre c_S, radius r) against the capped cylinder of radius R.
 PrimitiveContactGeometry calcSphereCylinderContact(double R, const SimTK::Vec3& c_S, double r);
 
-/// Effective Hertz radius of a sphere of radius r on the surface at g [m].
+/// Effective Hertz radius of a sphere of radius r on the surface at g [m]: the geometric
+/// mean of the principal relative radii 1/(1/r + κ1) and 1/(1/r + κ2) (exact for a sphere
+/// on a plane or on a sphere; within a few per cent for the load–approach law of a sphere
+/// on a cylinder at these ratios).
 double calcEffectiveRadius(const PrimitiveContactGeometry& g, double r);
 
 struct ObjectContext;

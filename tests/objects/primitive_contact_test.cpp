@@ -17,7 +17,8 @@ TEST(PrimitiveContact, BrickFaceIsAFlatPlane) {
   const auto g = calcSphereBrickContact(h, Vec3(h[0] + kR - depth, 0.3 * h[1], -0.2 * h[2]), kR);
   EXPECT_NEAR(g.depth, depth, 1e-15);
   EXPECT_NEAR((Vec3(g.normal) - Vec3(1, 0, 0)).norm(), 0.0, 1e-15);
-  EXPECT_FALSE(std::isfinite(g.surfaceRadius));
+  EXPECT_EQ(g.curvature1, 0.0);
+  EXPECT_EQ(g.curvature2, 0.0);
   EXPECT_EQ(calcEffectiveRadius(g, kR), kR);
   EXPECT_NEAR(g.point[0], h[0], 1e-15);
 }
@@ -31,7 +32,8 @@ TEST(PrimitiveContact, BrickCornerIsRoundedWithTheEdgeRadius) {
   const auto g = calcSphereBrickContact(h, c, kR);
   EXPECT_NEAR(g.depth, -gap, 1e-14);
   EXPECT_NEAR((Vec3(g.normal) - Vec3(diag)).norm(), 0.0, 1e-14);
-  EXPECT_EQ(g.surfaceRadius, kRho);
+  EXPECT_NEAR(g.curvature1, 1 / kRho, 1e-9);
+  EXPECT_NEAR(g.curvature2, 1 / kRho, 1e-9);
   EXPECT_NEAR(calcEffectiveRadius(g, kR), kR * kRho / (kR + kRho), 1e-15);
 }
 
@@ -50,22 +52,26 @@ TEST(PrimitiveContact, CylinderSideCapAndRim) {
   auto g = calcSphereCylinderContact(R, side, kR);
   EXPECT_NEAR(g.depth, depth, 1e-15);
   EXPECT_NEAR((Vec3(g.normal) - Vec3(std::cos(a), std::sin(a), 0)).norm(), 0.0, 1e-14);
-  EXPECT_EQ(g.surfaceRadius, R);
-  EXPECT_TRUE(g.singlyCurved);
+  EXPECT_NEAR(g.curvature1, 1 / R, 1e-12);
+  EXPECT_EQ(g.curvature2, 0.0);
   const double Rp = 1 / (1 / kR + 1 / R);
   EXPECT_NEAR(calcEffectiveRadius(g, kR), std::sqrt(Rp * kR), 1e-15);
   // cap: flat, normal up
   g = calcSphereCylinderContact(R, Vec3(0.01, -0.005, kR - depth), kR);
   EXPECT_NEAR(g.depth, depth, 1e-15);
   EXPECT_NEAR((Vec3(g.normal) - Vec3(0, 0, 1)).norm(), 0.0, 1e-15);
-  EXPECT_FALSE(std::isfinite(g.surfaceRadius));
+  EXPECT_EQ(g.curvature1, 0.0);
+  EXPECT_EQ(g.curvature2, 0.0);
   // rim: 45° above the edge
   const UnitVec3 out(1, 0, 1);
   const Vec3 rimCore(R - kRho, 0, -kRho);
   g = calcSphereCylinderContact(R, rimCore + (kRho + kR - depth) * Vec3(out), kR);
   EXPECT_NEAR(g.depth, depth, 1e-14);
   EXPECT_NEAR((Vec3(g.normal) - Vec3(out)).norm(), 0.0, 1e-14);
-  EXPECT_EQ(g.surfaceRadius, kRho);
+  // across the fillet 1/ρ; around the axis, a torus's parallel: sin 45° over the
+  // point's distance from the axis
+  EXPECT_NEAR(g.curvature1, 1 / kRho, 1e-9);
+  EXPECT_NEAR(g.curvature2, std::sqrt(0.5) / (R - kRho + kRho * std::sqrt(0.5)), 1e-9);
 }
 
 TEST(PrimitiveContact, DepthIsContinuousAcrossFaceEdgeAndCornerRegions) {
@@ -80,6 +86,67 @@ TEST(PrimitiveContact, DepthIsContinuousAcrossFaceEdgeAndCornerRegions) {
     }
     last = d;
   }
+}
+
+/// Hertz normal force ∝ √R_eff · depth^1.5 [relative units].
+double hertzLoad(const PrimitiveContactGeometry& g, double r) {
+  return std::sqrt(calcEffectiveRadius(g, r)) * std::pow(std::max(g.depth, 0.0), 1.5);
+}
+
+/// A palm-sized sphere pressed at a constant depth and slid in small steps over face →
+/// edge → face, and over an edge → corner → face: the load changes by little per step, with no jump at a
+/// tangent line (the exact rounded box would step √R_eff by 36 % there), and reaches the
+/// fillet's full curvature inside each region.
+TEST(PrimitiveContact, LoadIsContinuousAcrossTangentLinesOfABrick) {
+  const Vec3 h(0.005, 0.06, 0.07);  // the door panel's half-lengths
+  const double r = 0.010, depth = 0.001, step = 2e-6;
+  // the centre's path: around the panel's top edge (x–z plane) at y = 0
+  const Vec3 core = h - Vec3(kRho);
+  const double out = kRho + r - depth;  // centre distance from the core
+  double last = -1, maxJump = 0, maxCurvature = 0;
+  auto visit = [&](const Vec3& c) {
+    const auto g = calcSphereBrickContact(h, c, r);
+    EXPECT_NEAR(g.depth, depth, 1e-12);
+    const double load = hertzLoad(g, r);
+    if (last >= 0) maxJump = std::max(maxJump, std::abs(load - last) / last);
+    last = load;
+    maxCurvature = std::max(maxCurvature, g.curvature1);
+  };
+  for (double a = -0.3; a <= Pi / 2 + 0.3; a += step / out) {  // face x → top face z
+    const double t = std::clamp(a, 0.0, Pi / 2);
+    const double slide = (a - t) * out;  // on a face beyond the fillet
+    visit(Vec3(core[0] + out * std::cos(t) - (a > t ? slide : 0.0), 0.0,
+               core[2] + out * std::sin(t) + (a < t ? slide : 0.0)));
+  }
+  // along the top edge's 45° line into the corner, then round it onto the end face
+  const double s2 = std::sqrt(0.5);
+  last = -1;
+  for (double a = -0.3; a <= Pi / 2; a += step / out) {
+    const double t = std::max(a, 0.0);
+    visit(Vec3(core[0] + out * std::cos(t) * s2, core[1] + out * std::sin(t) + std::min(a, 0.0) * out,
+               core[2] + out * std::cos(t) * s2));
+  }
+  EXPECT_LT(maxJump, 2e-3);
+  EXPECT_NEAR(maxCurvature, 1 / kRho, 1e-9);
+}
+
+/// The same over a capped cylinder's side → rim → cap.
+TEST(PrimitiveContact, LoadIsContinuousAcrossTheRimOfACylinder) {
+  const double R = 0.03, r = 0.010, depth = 0.001, step = 2e-6;
+  const double out = kRho + r - depth;
+  double last = -1, maxJump = 0;
+  for (double a = -0.3; a <= Pi / 2 + 0.3; a += step / out) {
+    const double t = std::clamp(a, 0.0, Pi / 2);
+    const double slide = (a - t) * out;
+    const Vec3 c(R - kRho + out * std::cos(t) - (a > t ? slide : 0.0), 0.0,
+                 -kRho + out * std::sin(t) + (a < t ? slide : 0.0));
+    const auto g = calcSphereCylinderContact(R, c, r);
+    EXPECT_NEAR(g.depth, depth, 1e-12);
+    const double load = hertzLoad(g, r);
+    if (last >= 0) maxJump = std::max(maxJump, std::abs(load - last) / last);
+    last = load;
+  }
+  EXPECT_LT(maxJump, 2e-3);
 }
 
 /// The Hertz force on a brick face equals Simbody's own half-space–sphere
