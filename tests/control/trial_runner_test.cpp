@@ -451,6 +451,12 @@ TEST(TrialRunner, EvaluationBudgetEndsAStalledTrialAsAnIntegratorFailure) {
     EXPECT_EQ(r.outcome.failure, TrialFailure::kIntegrator) << toString(kind);
     EXPECT_LT(r.outcome.endTime, spec.duration) << toString(kind);
     EXPECT_LE(r.outcome.rhsEvaluations, 300 + 200) << toString(kind);  // stops soon after
+    if (kind == IntegratorKind::Cvode) {  // the message says why it stalled
+      EXPECT_NE(r.outcome.failureMessage.find("equations-of-motion evaluations at t = "),
+                std::string::npos) << r.outcome.failureMessage;
+      EXPECT_NE(r.outcome.failureMessage.find(" Newton convergence failures, "), std::string::npos)
+          << r.outcome.failureMessage;
+    }
   }
 }
 
