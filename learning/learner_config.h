@@ -122,7 +122,11 @@ struct SimpleConfig {
   int trials = 1500;                  ///< training trials (over the seen locations)
   std::string object = "cylinder";    ///< target object name
   TrialParams trial;                  ///< its trials (the tolerance is unused: one perturbation)
-  int hidden = 15;                    ///< hidden units per cascade network (paper: 15)
+  /// Hidden units per cascade network (paper: 15). From the world-revision-6 curricula's
+  /// reach models, seeds 1–3, seen (5 trials per cell) / 40 validation locations (3 per
+  /// cell) [%]: 15 gave 70.0/54.2, 93.3/77.5, 83.3/64.4 (mean 82.2/65.4); 30 gave 76.7/59.2,
+  /// 82.2/73.1, 80.0/56.9 (mean 79.6/63.1), unlike the causative networks (below).
+  int hidden = 15;
   double initRange = 0.5;
   CodeParams code;
   PerturbationRanges perturbation;    ///< range of Δ
@@ -142,7 +146,10 @@ struct SimpleConfig {
   /// (seed 1: seen5 punch Δ pitch 0.25 in its last trials, 0.70 after the last retrains).
   /// Simple stage from one reach model, seeds 1–3, seen (5 trials per cell) / 40 validation
   /// locations: 0.3 gave 41.1/35.0, 52.2/40.0, 54.4/49.2 %; 0.1 gave 51.1/47.5, 52.2/40.8,
-  /// 53.3/47.5 % (the causative stage keeps 0.3, below).
+  /// 53.3/47.5 % (the causative stage keeps 0.3, below). 5 passes instead of 20, so that
+  /// the networks saturate less and interpolate between seen locations, did not carry over
+  /// better (revision 6, seeds 1–3 as for `hidden`): 66.7/55.0, 80.0/65.8, 77.8/68.9 %
+  /// (mean 74.8/63.2 against 82.2/65.4).
   ReplayParams replay{200, 0.1, 20, {1.0, 1500, AnnealShape::Linear, 3.0, AnnealClock::Trial},
                       {0.0, 0.3, 1500}, 2};
 };
