@@ -162,7 +162,11 @@ struct CausativeObject {
 
 /// Stage 3: the causative-action and plan activation networks (paper §2.3.3, Algorithm 3).
 struct CausativeConfig {
-  int trials = 1500;  ///< training trials (over seen locations × objects)
+  /// Training trials (over seen locations × objects). 2500, with noise and threshold
+  /// stretched to match, did worse from the revision-6 curricula's models, seeds 1 and 2,
+  /// seen (5 per cell) / 40 validation locations (1 per cell): 87.8/78.3 and 86.7/74.2 %
+  /// against 93.3/83.3 and 94.4/78.3 % with 1500.
+  int trials = 1500;
   TrialParams trial;  ///< its trials
   std::vector<CausativeObject> objects{{"lever", CausativeAction::Bend},
                                        {"door", CausativeAction::Open},
@@ -180,7 +184,9 @@ struct CausativeConfig {
   PerturbationRanges delta1;          ///< range of Δ1
   PerturbationRanges delta2;          ///< range of Δ2
   JointRanges goalRanges;             ///< goal input scaled from these to [−1, 1]
-  double placementJitter = 0.01;      ///< as SimpleConfig::placementJitter [m]
+  /// As SimpleConfig::placementJitter [m]. 0.02, same seeds and measure as `trials`:
+  /// 82.2/84.2 and 85.6/80.8 % (door at validation 82.5 and 50.0 against 67.5 and 50.0 %).
+  double placementJitter = 0.01;
   /// Two trials per update, as for the simple stage. Learning rate 0.3: 0.1 (seeds 1, 2,
   /// from one simple model) fitted the seen locations better, 84.4 and 78.9 % against 58.9
   /// and 74.4 %, but carried over worse to the 40 validation locations, 53.3 and 67.5 %
