@@ -184,8 +184,9 @@ struct CausativeConfig {
   PerturbationRanges delta1;          ///< range of Δ1
   PerturbationRanges delta2;          ///< range of Δ2
   JointRanges goalRanges;             ///< goal input scaled from these to [−1, 1]
-  /// As SimpleConfig::placementJitter [m]. 0.02, same seeds and measure as `trials`:
-  /// 82.2/84.2 and 85.6/80.8 % (door at validation 82.5 and 50.0 against 67.5 and 50.0 %).
+  /// As SimpleConfig::placementJitter [m]. 0.02, measured as `trials`, seeds 1–3: 82.2/84.2,
+  /// 85.6/80.8, 76.7/80.0 % against 93.3/83.3, 94.4/78.3, 94.4/82.5 % (means 81.5/81.7
+  /// against 94.0/81.4; door at validation 82.5, 50.0, 50.0 against 67.5, 50.0, 75.0 %).
   double placementJitter = 0.01;
   /// Two trials per update, as for the simple stage. Learning rate 0.3: 0.1 (seeds 1, 2,
   /// from one simple model) fitted the seen locations better, 84.4 and 78.9 % against 58.9
