@@ -6,18 +6,13 @@
 #include <string>
 
 #include "objects/primitive_contact.h"
+#include "objects/smooth_step.h"
 
 namespace causact {
 
 using namespace SimTK;
 
 namespace {
-
-/// 0 → 1 on x ∈ [0, 1], quintic with zero first and second derivatives at both ends.
-double smoothStep5(double x) {
-  const double x3 = x * x * x;
-  return x3 * (10 + x * (6 * x - 15));
-}
 
 /// Friction coefficient at slip speed v (in multiples of the transition
 /// velocity): rises smoothly from 0 to us by v = 1, falls to ud by v = 3

@@ -2,6 +2,7 @@
 
 #include "objects/contact_mesh.h"
 #include "objects/scene_object.h"
+#include "objects/smooth_step.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,13 +14,6 @@ using namespace SimTK;
 namespace {
 
 constexpr double kRho = kPrimitiveEdgeRadius;
-
-/// 0 → 1 on x ∈ [0, 1], quintic with zero first and second derivatives at both ends.
-double smoothStep5(double x) {
-  x = std::clamp(x, 0.0, 1.0);
-  const double x3 = x * x * x;
-  return x3 * (10 + x * (6 * x - 15));
-}
 
 /// Curvature of a fillet of radius ρ at a point whose normal has component `across`
 /// (≥ 0) across it (kFilletBlend) [1/m].

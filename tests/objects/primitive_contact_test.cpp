@@ -1,6 +1,8 @@
 // Analytic Hertz contact with rounded bricks and capped cylinders.
 #include "objects/primitive_contact.h"
 
+#include <functional>
+
 #include <gtest/gtest.h>
 
 namespace causact {
@@ -93,39 +95,56 @@ double hertzLoad(const PrimitiveContactGeometry& g, double r) {
   return std::sqrt(calcEffectiveRadius(g, r)) * std::pow(std::max(g.depth, 0.0), 1.5);
 }
 
+/// The largest relative change of the load between successive points of a path.
+struct LoadSteps {
+  double last = -1, maxJump = 0;
+  void add(double load) {
+    if (last >= 0) maxJump = std::max(maxJump, std::abs(load - last) / last);
+    last = load;
+  }
+};
+
+/// A sphere centre at distance `out` from a core edge, at path parameter a: for a < 0 on
+/// the first face (its normal u), for 0 ≤ a ≤ π/2 round the fillet, for a > π/2 on the
+/// second face (normal w); the (u, w) offset from the core edge [m].
+Vec2 overTheFillet(double a, double out) {
+  const double t = std::clamp(a, 0.0, Pi / 2);
+  const double slide = (a - t) * out;  // on a face beyond the fillet
+  return {out * std::cos(t) - (a > t ? slide : 0.0), out * std::sin(t) + (a < t ? slide : 0.0)};
+}
+
 /// A palm-sized sphere pressed at a constant depth and slid in small steps over face →
-/// edge → face, and over an edge → corner → face: the load changes by little per step, with no jump at a
-/// tangent line (the exact rounded box would step √R_eff by 36 % there), and reaches the
-/// fillet's full curvature inside each region.
+/// edge → face, and over an edge → corner → face: the load changes by little per step, with
+/// no jump at a tangent line (the exact rounded box would step √R_eff by 36 % there), and
+/// reaches the fillet's full curvature inside each region.
 TEST(PrimitiveContact, LoadIsContinuousAcrossTangentLinesOfABrick) {
   const Vec3 h(0.005, 0.06, 0.07);  // the door panel's half-lengths
   const double r = 0.010, depth = 0.001, step = 2e-6;
-  // the centre's path: around the panel's top edge (x–z plane) at y = 0
   const Vec3 core = h - Vec3(kRho);
   const double out = kRho + r - depth;  // centre distance from the core
-  double last = -1, maxJump = 0, maxCurvature = 0;
-  auto visit = [&](const Vec3& c) {
-    const auto g = calcSphereBrickContact(h, c, r);
-    EXPECT_NEAR(g.depth, depth, 1e-12);
-    const double load = hertzLoad(g, r);
-    if (last >= 0) maxJump = std::max(maxJump, std::abs(load - last) / last);
-    last = load;
-    maxCurvature = std::max(maxCurvature, g.curvature1);
+  double maxJump = 0, maxCurvature = 0;
+  auto walk = [&](const std::function<Vec3(double)>& path, double from, double to) {
+    LoadSteps steps;
+    for (double a = from; a <= to; a += step / out) {
+      const auto g = calcSphereBrickContact(h, path(a), r);
+      EXPECT_NEAR(g.depth, depth, 1e-12);
+      steps.add(hertzLoad(g, r));
+      maxCurvature = std::max(maxCurvature, g.curvature1);
+    }
+    maxJump = std::max(maxJump, steps.maxJump);
   };
-  for (double a = -0.3; a <= Pi / 2 + 0.3; a += step / out) {  // face x → top face z
-    const double t = std::clamp(a, 0.0, Pi / 2);
-    const double slide = (a - t) * out;  // on a face beyond the fillet
-    visit(Vec3(core[0] + out * std::cos(t) - (a > t ? slide : 0.0), 0.0,
-               core[2] + out * std::sin(t) + (a < t ? slide : 0.0)));
-  }
+  // around the panel's top edge (x–z plane) at y = 0: face x → top face z
+  walk([&](double a) {
+    const Vec2 uw = overTheFillet(a, out);
+    return Vec3(core[0] + uw[0], 0.0, core[2] + uw[1]);
+  }, -0.3, Pi / 2 + 0.3);
   // along the top edge's 45° line into the corner, then round it onto the end face
   const double s2 = std::sqrt(0.5);
-  last = -1;
-  for (double a = -0.3; a <= Pi / 2; a += step / out) {
+  walk([&](double a) {
     const double t = std::max(a, 0.0);
-    visit(Vec3(core[0] + out * std::cos(t) * s2, core[1] + out * std::sin(t) + std::min(a, 0.0) * out,
-               core[2] + out * std::cos(t) * s2));
-  }
+    return Vec3(core[0] + out * std::cos(t) * s2, core[1] + out * std::sin(t) + std::min(a, 0.0) * out,
+                core[2] + out * std::cos(t) * s2);
+  }, -0.3, Pi / 2);
   EXPECT_LT(maxJump, 2e-3);
   EXPECT_NEAR(maxCurvature, 1 / kRho, 1e-9);
 }
@@ -134,19 +153,14 @@ TEST(PrimitiveContact, LoadIsContinuousAcrossTangentLinesOfABrick) {
 TEST(PrimitiveContact, LoadIsContinuousAcrossTheRimOfACylinder) {
   const double R = 0.03, r = 0.010, depth = 0.001, step = 2e-6;
   const double out = kRho + r - depth;
-  double last = -1, maxJump = 0;
+  LoadSteps steps;
   for (double a = -0.3; a <= Pi / 2 + 0.3; a += step / out) {
-    const double t = std::clamp(a, 0.0, Pi / 2);
-    const double slide = (a - t) * out;
-    const Vec3 c(R - kRho + out * std::cos(t) - (a > t ? slide : 0.0), 0.0,
-                 -kRho + out * std::sin(t) + (a < t ? slide : 0.0));
-    const auto g = calcSphereCylinderContact(R, c, r);
+    const Vec2 uw = overTheFillet(a, out);
+    const auto g = calcSphereCylinderContact(R, Vec3(R - kRho + uw[0], 0.0, -kRho + uw[1]), r);
     EXPECT_NEAR(g.depth, depth, 1e-12);
-    const double load = hertzLoad(g, r);
-    if (last >= 0) maxJump = std::max(maxJump, std::abs(load - last) / last);
-    last = load;
+    steps.add(hertzLoad(g, r));
   }
-  EXPECT_LT(maxJump, 2e-3);
+  EXPECT_LT(steps.maxJump, 2e-3);
 }
 
 /// The Hertz force on a brick face equals Simbody's own half-space–sphere
