@@ -46,11 +46,24 @@ struct TactileParameters {
   // brief and strong, with the knuckles silent during the episode.
   double slapMinPalmForce = 1.5;   ///< peak palm force [N]
   double slapMaxDuration = 0.12;   ///< longest episode that is still transitory [s]
-  double slapForceScale = 6.0;     ///< peak at which the score saturates [N]
+  /// Peak at which the score saturates [N]. The arm strikes hard: 25 slaps logged in the
+  /// last 600 trials of a simple stage (world revision 6, seed 1), replayed with `causact
+  /// trial`, peaked at 3–574 N on the palm (median 124 N). At the earlier 6 N every slap
+  /// scored 1, so the score ranked nothing and the rising logging threshold refused none
+  /// (see punchForceScale).
+  double slapForceScale = 200.0;
 
   // Punch: forceful knuckle contact.
   double punchMinForce = 4.0;      ///< peak knuckle force [N]
-  double punchForceScale = 12.0;   ///< peak at which the score saturates [N]
+  /// Peak at which the score saturates [N]. 25 logged punches replayed as for
+  /// slapForceScale peaked at 6–165 N on the knuckles (median 35 N). At the earlier 12 N
+  /// slaps and punches scored 1 and grasps 0.6–0.7, and they filled the simple stage's
+  /// 200-item store: it held 7 grasps at the end of that stage (seed 1), none at four of the
+  /// six seen locations, though grasps had been found there. With 200 and 80 N, from the
+  /// revision-6 reach models, seeds 1–3, seen (5 trials per cell) / 40 validation locations
+  /// (3 per cell) [%]: 70.0/54.2, 93.3/77.5, 83.3/64.4 → 80.0/69.4, 86.7/82.2, 84.4/78.9
+  /// (means 82.2/65.4 → 83.7/76.8; grasp at validation 30.3 → 50.8).
+  double punchForceScale = 80.0;
 };
 
 /// Result of classifying one trial.

@@ -34,7 +34,10 @@ namespace causact {
 ///      normal force no longer jumps as a sphere slides from a face onto an edge, on which
 ///      CVODE stalled (43 of the 44 causative training trials of the revision-5 seed-1
 ///      curriculum that failed run to the end)
-inline constexpr int kWorldRevision = 6;
+///   7  slap and punch scores saturate at 200 and 80 N of palm and knuckle force instead of
+///      6 and 12 N (TactileParameters): the arm strikes at tens to hundreds of newtons, so
+///      every slap and punch scored 1, and the simple stage's store filled with them
+inline constexpr int kWorldRevision = 7;
 
 /// Physical settings of the world.
 struct WorldParameters {
