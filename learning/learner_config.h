@@ -149,7 +149,9 @@ struct SimpleConfig {
   /// 53.3/47.5 % (the causative stage keeps 0.3, below). 5 passes instead of 20, so that
   /// the networks saturate less and interpolate between seen locations, did not carry over
   /// better (revision 6, seeds 1–3 as for `hidden`): 66.7/55.0, 80.0/65.8, 77.8/68.9 %
-  /// (mean 74.8/63.2 against 82.2/65.4).
+  /// (mean 74.8/63.2 against 82.2/65.4). The logging threshold rises to 0.3; with slap
+  /// and punch scored against 200 and 80 N (world revision 7) a final 0.5 logged 571 items
+  /// instead of 674 and did worse at seed 1: 77.8/64.7 % against 80.0/69.4 % (not run further).
   ReplayParams replay{200, 0.1, 20, {1.0, 1500, AnnealShape::Linear, 3.0, AnnealClock::Trial},
                       {0.0, 0.3, 1500}, 2};
 };
@@ -167,7 +169,21 @@ struct CausativeConfig {
   /// seen (5 per cell) / 40 validation locations (1 per cell): 87.8/78.3 and 86.7/74.2 %
   /// against 93.3/83.3 and 94.4/78.3 % with 1500.
   int trials = 1500;
-  TrialParams trial;  ///< its trials
+  /// Its trials, with a removal distance d of 5 cm instead of the other stages' 10. The
+  /// distance is from the palm centre to the object's reference point (the door panel's
+  /// centre), so with 10 cm Δ2 usually ended as the fingers met the object, and the arm went
+  /// on toward the goal, a touch: a door opened only when the hand's approach carried it
+  /// through, and the learned actions were needles (README). With 5 cm Δ2 pushes on after the
+  /// hand meets the object. From the revision-6 curricula's simple models, seeds 1–3, seen
+  /// (5 per cell) / 40 validation locations (1 per cell) [%]: 91.1/83.3, –/78.3, –/82.5
+  /// (seeds 2 and 3 were 94.4 % seen in their curricula) → 98.9/85.8, 97.8/91.7, 97.8/84.2
+  /// (validation mean 81.4 → 87.2; door 64.2 → 85.0, lever 84.2 → 90.8, plates 95.8 →
+  /// 85.8). Other distances were not measured.
+  TrialParams trial = [] {
+    TrialParams t;
+    t.removalDistance = 0.05;
+    return t;
+  }();
   std::vector<CausativeObject> objects{{"lever", CausativeAction::Bend},
                                        {"door", CausativeAction::Open},
                                        {"plates", CausativeAction::Squash}};

@@ -20,6 +20,14 @@ namespace causact {
 /// An event is recognised when the displacement reaches its threshold; a light
 /// touch that moves an object a couple of degrees or millimetres stays below it.
 /// score = min(1, peak / fullScale), so an event scores in [threshold/fullScale, 1].
+///
+/// The door's events score lower than the others: in the revision-6 seed-1 causative stage
+/// the door's events scored 0.42 / 0.49 / 0.59 (quartiles), the plates' 0.98 / 1 / 1, and
+/// its 200-item store ended with 33 opens against 99 squashes. Full scales that even this
+/// out were measured and not taken (causative stage from the revision-6 curricula's simple
+/// models, seeds 1–3, 40 validation locations, 1 trial per cell): open 40° with squash 6 cm
+/// gave 84.2, 74.2, 85.0 % against 83.3, 78.3, 82.5 % (door 77.5, 45.0, 70.0 against 67.5,
+/// 50.0, 75.0 %; the store ended with 54 opens); open 40° alone, seed 1, 74.2 %.
 struct ActionRecognitionParams {
   double bendThreshold = 15.0 * 3.14159265358979323846 / 180.0;  ///< lever |θ| [rad]
   double bendFullScale = 45.0 * 3.14159265358979323846 / 180.0;  ///< score 1 at [rad]
