@@ -178,7 +178,8 @@ struct CausativeConfig {
   /// (5 per cell) / 40 validation locations (1 per cell) [%]: 91.1/83.3, –/78.3, –/82.5
   /// (seeds 2 and 3 were 94.4 % seen in their curricula) → 98.9/85.8, 97.8/91.7, 97.8/84.2
   /// (validation mean 81.4 → 87.2; door 64.2 → 85.0, lever 84.2 → 90.8, plates 95.8 →
-  /// 85.8). Other distances were not measured.
+  /// 85.8). 7 cm gave 93.3/83.3, 96.7/81.7, 100/86.7 (validation mean 83.9; door 73.3,
+  /// lever 84.2, plates 94.2). Shorter distances were not measured.
   TrialParams trial = [] {
     TrialParams t;
     t.removalDistance = 0.05;
