@@ -121,7 +121,12 @@ struct CodeParams {
 struct SimpleConfig {
   int trials = 1500;                  ///< training trials (over the seen locations)
   std::string object = "cylinder";    ///< target object name
-  TrialParams trial;                  ///< its trials (the tolerance is unused: one perturbation)
+  /// Its trials (the tolerance is unused: one perturbation). d stays 10 cm: the causative
+  /// stage's 5 cm (below), measured here from the revision-7 reach models, seeds 1–3, seen
+  /// (5 trials per cell) / 40 validation locations (3 per cell) [%], gave 82.2/73.3,
+  /// 94.4/86.7, 74.4/61.7 against 80.0/69.4, 86.7/82.2, 84.4/78.9 (means 83.7/73.9 against
+  /// 83.7/76.8); 3 cm gave 81.1/62.5 at seed 1.
+  TrialParams trial;
   /// Hidden units per cascade network (paper: 15). From the world-revision-6 curricula's
   /// reach models, seeds 1–3, seen (5 trials per cell) / 40 validation locations (3 per
   /// cell) [%]: 15 gave 70.0/54.2, 93.3/77.5, 83.3/64.4 (mean 82.2/65.4); 30 gave 76.7/59.2,
