@@ -184,7 +184,9 @@ struct CausativeConfig {
   /// (seeds 2 and 3 were 94.4 % seen in their curricula) → 98.9/85.8, 97.8/91.7, 97.8/84.2
   /// (validation mean 81.4 → 87.2; door 64.2 → 85.0, lever 84.2 → 90.8, plates 95.8 →
   /// 85.8). 7 cm gave 93.3/83.3, 96.7/81.7, 100/86.7 (validation mean 83.9; door 73.3,
-  /// lever 84.2, plates 94.2). Shorter distances were not measured.
+  /// lever 84.2, plates 94.2). 3 cm, from the revision-7 reach models (the causative stage
+  /// uses no simple network, so the figures for 5 cm hold for them), gave 96.7/92.5,
+  /// 92.2/85.0, 95.6/82.5 (validation mean 86.7; door 76.7, lever 88.3, plates 95.0).
   TrialParams trial = [] {
     TrialParams t;
     t.removalDistance = 0.05;
