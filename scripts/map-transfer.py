@@ -1,0 +1,84 @@
+#!/usr/bin/python3
+"""How often a perturbation keeps its outcome from one location to another.
+
+Usage: map-transfer.py LOCATIONS.csv MAPS_DIR
+
+LOCATIONS.csv is a locations file (name,x,y,set); MAPS_DIR holds one `causact map`
+output directory per location, named by the location, all over the same grid of Δ.
+For each tactile class it prints:
+  - cells: grid cells (Δs) with that outcome, over all locations;
+  - unseen <- nearest seen: of the Δs with that outcome at one of an unseen location's
+    two nearest seen locations, the fraction with it at the unseen location too;
+  - seen <-> seen: the same between seen locations less than 12 cm apart;
+  - at every seen location: Δs with that outcome at all the seen locations.
+Locations are placed where each map's trial put the object (map.json, base_trial.at_m).
+"""
+import csv
+import json
+import math
+import os
+import sys
+
+CLASSES = ("grasp", "slap", "punch")
+
+
+def fail(message):
+    print(f"map-transfer.py: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
+def main():
+    if len(sys.argv) != 3:
+        fail(__doc__.strip().splitlines()[2])
+    locations, maps_dir = sys.argv[1], sys.argv[2]
+    sets = {}
+    with open(locations) as f:
+        for row in csv.DictReader(f):
+            sets[row["name"]] = row["set"]
+    labels, where = {}, {}
+    for name in sets:
+        d = os.path.join(maps_dir, name)
+        if not os.path.isdir(d):
+            continue
+        with open(os.path.join(d, "map.json")) as f:
+            where[name] = tuple(json.load(f)["base_trial"]["at_m"])
+        with open(os.path.join(d, "map.csv")) as f:
+            labels[name] = {(r["d_az"], r["d_pitch"], r["d_elbow"]): r["label"]
+                            for r in csv.DictReader(f)}
+    seen = sorted(n for n in labels if sets[n] == "seen")
+    unseen = sorted(n for n in labels if sets[n] == "unseen")
+    if not seen or not unseen:
+        fail(f"{maps_dir}: need maps at seen and at unseen locations of {locations}")
+    grids = {frozenset(g) for g in labels.values()}
+    if len(grids) != 1:
+        fail(f"{maps_dir}: the maps are not over the same grid of perturbations")
+    cells = len(next(iter(labels.values())))
+
+    def carried(pairs, cls):
+        hit = total = 0
+        for a, b in pairs:
+            have = [k for k, v in labels[a].items() if v == cls]
+            total += len(have)
+            hit += sum(labels[b][k] == cls for k in have)
+        return hit, total
+
+    to_unseen = [(s, u) for u in unseen
+                 for s in sorted(seen, key=lambda s: math.dist(where[s], where[u]))[:2]]
+    seen_pairs = [(a, b) for a in seen for b in seen
+                  if a != b and math.dist(where[a], where[b]) < 0.12]
+    print(f"{len(labels)} maps of {cells} cells; {len(seen)} seen, {len(unseen)} unseen locations")
+    for cls in CLASSES:
+        n = sum(v == cls for g in labels.values() for v in g.values())
+        h1, t1 = carried(to_unseen, cls)
+        h2, t2 = carried(seen_pairs, cls)
+        everywhere = set.intersection(*({k for k, v in labels[s].items() if v == cls} for s in seen))
+        frac = lambda h, t: f"{h}/{t} = {h / t:.2f}" if t else "none"
+        print(f"{cls:6s} cells {n}; unseen <- nearest seen {frac(h1, t1)}; "
+              f"seen <-> seen {frac(h2, t2)}; at every seen location {len(everywhere)}")
+
+
+if __name__ == "__main__":
+    try:
+        main()
+    except (OSError, KeyError, ValueError, json.JSONDecodeError) as e:
+        fail(f"cannot read the input: {e}")

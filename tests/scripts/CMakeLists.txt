@@ -1,0 +1,5 @@
+# Helper scripts under scripts/, run on small hand-made inputs.
+add_test(NAME scripts_map_transfer
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/map_transfer_test.sh
+                 ${PROJECT_SOURCE_DIR}/scripts/map-transfer.py)
+set_tests_properties(scripts_map_transfer PROPERTIES TIMEOUT 60)
