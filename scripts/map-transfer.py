@@ -10,7 +10,9 @@ For each tactile class it prints:
   - unseen <- nearest seen: of the Δs with that outcome at one of an unseen location's
     two nearest seen locations, the fraction with it at the unseen location too;
   - seen <-> seen: the same between seen locations less than 12 cm apart;
-  - at every seen location: Δs with that outcome at all the seen locations.
+  - at every seen location: Δs with that outcome at all the seen locations;
+  - by seen count: the Δs grouped by how many seen locations they have the outcome at
+    (n: how many Δs, the mean share of the unseen locations where they have it too).
 Locations are placed where each map's trial put the object (map.json, base_trial.at_m).
 """
 import csv
@@ -75,6 +77,13 @@ def main():
         frac = lambda h, t: f"{h}/{t} = {h / t:.2f}" if t else "none"
         print(f"{cls:6s} cells {n}; unseen <- nearest seen {frac(h1, t1)}; "
               f"seen <-> seen {frac(h2, t2)}; at every seen location {len(everywhere)}")
+        groups = {}
+        for k in labels[seen[0]]:
+            at_seen = sum(labels[x][k] == cls for x in seen)
+            share = sum(labels[u][k] == cls for u in unseen) / len(unseen)
+            groups.setdefault(at_seen, []).append(share)
+        print(f"{'':6s} by seen count: " + "; ".join(
+            f"{c}: {len(v)}, {sum(v) / len(v):.2f}" for c, v in sorted(groups.items())))
 
 
 if __name__ == "__main__":
