@@ -119,7 +119,11 @@ struct CodeParams {
 
 /// Stage 2: the simple-action network (paper §2.3.2, Algorithm 2).
 struct SimpleConfig {
-  int trials = 1500;                  ///< training trials (over the seen locations)
+  /// Training trials (over the seen locations). 2500, with noise and threshold stretched to
+  /// match, did worse from the revision-7 reach models, seeds 1–4, seen (5 trials per cell)
+  /// / 40 validation locations (3 per cell) [%]: 72.2/66.4, 93.3/74.7, 80.0/70.6, 83.3/66.4
+  /// against 80.0/69.4, 86.7/82.2, 84.4/78.9, 90.0/83.3 (means 82.2/69.5 against 85.3/78.5).
+  int trials = 1500;
   std::string object = "cylinder";    ///< target object name
   /// Its trials (the tolerance is unused: one perturbation). d stays 10 cm: the causative
   /// stage's 5 cm (below), measured here from the revision-7 reach models, seeds 1–3, seen
