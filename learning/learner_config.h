@@ -139,7 +139,14 @@ struct SimpleConfig {
   double initRange = 0.5;
   CodeParams code;
   PerturbationRanges perturbation;    ///< range of Δ
-  JointRanges goalRanges;             ///< goal input scaled from these to [−1, 1]
+  /// Goal input scaled from these to [−1, 1]. Ranges twice as wide about their centres,
+  /// which halve the input's spread between locations, so that the networks might share Δs
+  /// between seen locations (README: a Δ that slaps at more seen locations slaps at more
+  /// unseen ones), did worse from the revision-7 reach models, seeds 1–4, seen (5 trials per
+  /// cell) / 40 validation locations (3 per cell) [%]: 76.7/69.7, 91.1/80.3, 91.1/67.2,
+  /// 73.3/70.0 against 80.0/69.4, 86.7/82.2, 84.4/78.9, 90.0/83.3 (means 83.1/71.8 against
+  /// 85.3/78.5; grasp at validation 39.0 against 54.6).
+  JointRanges goalRanges;
   /// Each trial's placement is a seen location moved by up to this much in W x and in y
   /// (uniform) [m]: an object set down by hand never stands twice on the same spot, and the
   /// evaluation repeats its trials at the same jitter. 0 trains at the exact locations.
