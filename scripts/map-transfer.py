@@ -9,7 +9,7 @@ For each tactile class it prints:
   - cells: grid cells (Δs) with that outcome, over all locations;
   - unseen <- nearest seen: of the Δs with that outcome at one of an unseen location's
     two nearest seen locations, the fraction with it at the unseen location too;
-  - seen <-> seen: the same between seen locations less than 12 cm apart;
+  - seen <-> seen: the same between seen locations less than SEEN_NEIGHBOUR_M apart;
   - at every seen location: Δs with that outcome at all the seen locations;
   - by seen count: the Δs grouped by how many seen locations they have the outcome at
     (n: how many Δs, the mean share of the unseen locations where they have it too).
@@ -22,11 +22,16 @@ import os
 import sys
 
 CLASSES = ("grasp", "slap", "punch")
+SEEN_NEIGHBOUR_M = 0.12  # seen locations closer than this are neighbours [m]
 
 
 def fail(message):
     print(f"map-transfer.py: {message}", file=sys.stderr)
     sys.exit(2)
+
+
+def fraction(hit, total):
+    return f"{hit}/{total} = {hit / total:.2f}" if total else "none"
 
 
 def main():
@@ -67,21 +72,20 @@ def main():
     to_unseen = [(s, u) for u in unseen
                  for s in sorted(seen, key=lambda s: math.dist(where[s], where[u]))[:2]]
     seen_pairs = [(a, b) for a in seen for b in seen
-                  if a != b and math.dist(where[a], where[b]) < 0.12]
+                  if a != b and math.dist(where[a], where[b]) < SEEN_NEIGHBOUR_M]
     print(f"{len(labels)} maps of {cells} cells; {len(seen)} seen, {len(unseen)} unseen locations")
     for cls in CLASSES:
         n = sum(v == cls for g in labels.values() for v in g.values())
-        h1, t1 = carried(to_unseen, cls)
-        h2, t2 = carried(seen_pairs, cls)
-        everywhere = set.intersection(*({k for k, v in labels[s].items() if v == cls} for s in seen))
-        frac = lambda h, t: f"{h}/{t} = {h / t:.2f}" if t else "none"
-        print(f"{cls:6s} cells {n}; unseen <- nearest seen {frac(h1, t1)}; "
-              f"seen <-> seen {frac(h2, t2)}; at every seen location {len(everywhere)}")
+        # Δs grouped by how many seen locations have the class: the unseen share of each
         groups = {}
         for k in labels[seen[0]]:
             at_seen = sum(labels[x][k] == cls for x in seen)
             share = sum(labels[u][k] == cls for u in unseen) / len(unseen)
             groups.setdefault(at_seen, []).append(share)
+        everywhere = len(groups.get(len(seen), []))
+        print(f"{cls:6s} cells {n}; unseen <- nearest seen {fraction(*carried(to_unseen, cls))}; "
+              f"seen <-> seen {fraction(*carried(seen_pairs, cls))}; "
+              f"at every seen location {everywhere}")
         print(f"{'':6s} by seen count: " + "; ".join(
             f"{c}: {len(v)}, {sum(v) / len(v):.2f}" for c, v in sorted(groups.items())))
 
