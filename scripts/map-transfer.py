@@ -9,6 +9,9 @@ For each tactile class it prints:
   - cells: grid cells (Δs) with that outcome, over all locations;
   - unseen <- nearest seen: of the Δs with that outcome at one of an unseen location's
     two nearest seen locations, the fraction with it at the unseen location too;
+  - <- both nearest: of the Δs with that outcome at both of those nearest seen locations,
+    the fraction with it at the unseen location too (what a learner that took only Δs
+    shared by neighbouring seen locations could expect);
   - seen <-> seen: the same between seen locations less than SEEN_NEIGHBOUR_M apart;
   - at every seen location: Δs with that outcome at all the seen locations;
   - by seen count: the Δs grouped by how many seen locations they have the outcome at
@@ -69,8 +72,17 @@ def main():
             hit += sum(labels[b][k] == cls for k in have)
         return hit, total
 
-    to_unseen = [(s, u) for u in unseen
-                 for s in sorted(seen, key=lambda s: math.dist(where[s], where[u]))[:2]]
+    nearest = {u: sorted(seen, key=lambda s: math.dist(where[s], where[u]))[:2] for u in unseen}
+    to_unseen = [(s, u) for u in unseen for s in nearest[u]]
+
+    def carried_from_both(cls):
+        hit = total = 0
+        for u in unseen:
+            have = [k for k in labels[u] if all(labels[s][k] == cls for s in nearest[u])]
+            total += len(have)
+            hit += sum(labels[u][k] == cls for k in have)
+        return hit, total
+
     seen_pairs = [(a, b) for a in seen for b in seen
                   if a != b and math.dist(where[a], where[b]) < SEEN_NEIGHBOUR_M]
     print(f"{len(labels)} maps of {cells} cells; {len(seen)} seen, {len(unseen)} unseen locations")
@@ -84,6 +96,7 @@ def main():
             groups.setdefault(at_seen, []).append(share)
         everywhere = len(groups.get(len(seen), []))
         print(f"{cls:6s} cells {n}; unseen <- nearest seen {fraction(*carried(to_unseen, cls))}; "
+              f"<- both nearest {fraction(*carried_from_both(cls))}; "
               f"seen <-> seen {fraction(*carried(seen_pairs, cls))}; "
               f"at every seen location {everywhere}")
         print(f"{'':6s} by seen count: " + "; ".join(

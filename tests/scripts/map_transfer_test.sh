@@ -5,9 +5,11 @@
 #   s2     slap  touch  punch  punch    (0.1, 0)    seen, 10 cm from s1
 #   u1     slap  slap   touch  punch    (0.05, 0)   unseen; its two nearest seen: s1, s2
 # slap:  unseen <- seen: s1 {a,b} -> 2 of 2, s2 {a} -> 1 of 1: 3/3; seen <-> seen: s1 -> s2
-#        1 of 2, s2 -> s1 1 of 1: 2/3; at both seen: a. Cells 2 + 1 + 2 = 5.
+#        1 of 2, s2 -> s1 1 of 1: 2/3; at both seen: a, which slaps at u1: 1/1.
+#        Cells 2 + 1 + 2 = 5.
 # punch: unseen <- seen: s1 {c} -> 0, s2 {c,d} -> 1: 1/3; seen <-> seen: s1 -> s2 1 of 1,
-#        s2 -> s1 1 of 2: 2/3; at both seen: c. Cells 1 + 2 + 1 = 4. No grasp anywhere.
+#        s2 -> s1 1 of 2: 2/3; at both seen: c, which does not punch at u1: 0/1.
+#        Cells 1 + 2 + 1 = 4. No grasp anywhere.
 # By seen count: slap a (2 seen) and b (1) slap at u1, c and d (0) do not; punch c (2 seen)
 # does not punch at u1, d (1) does, a and b (0) do not; no Δ grasps.
 set -e
@@ -29,11 +31,11 @@ map u1 0.05 slap slap touch punch
 /usr/bin/python3 "$script" "$dir/locations.csv" "$dir/maps" > "$dir/out.txt"
 cat > "$dir/expected.txt" <<'END'
 3 maps of 4 cells; 2 seen, 1 unseen locations
-grasp  cells 0; unseen <- nearest seen none; seen <-> seen none; at every seen location 0
+grasp  cells 0; unseen <- nearest seen none; <- both nearest none; seen <-> seen none; at every seen location 0
        by seen count: 0: 4, 0.00
-slap   cells 5; unseen <- nearest seen 3/3 = 1.00; seen <-> seen 2/3 = 0.67; at every seen location 1
+slap   cells 5; unseen <- nearest seen 3/3 = 1.00; <- both nearest 1/1 = 1.00; seen <-> seen 2/3 = 0.67; at every seen location 1
        by seen count: 0: 2, 0.00; 1: 1, 1.00; 2: 1, 1.00
-punch  cells 4; unseen <- nearest seen 1/3 = 0.33; seen <-> seen 2/3 = 0.67; at every seen location 1
+punch  cells 4; unseen <- nearest seen 1/3 = 0.33; <- both nearest 0/1 = 0.00; seen <-> seen 2/3 = 0.67; at every seen location 1
        by seen count: 0: 2, 0.00; 1: 1, 1.00; 2: 1, 0.00
 END
 diff "$dir/expected.txt" "$dir/out.txt"
