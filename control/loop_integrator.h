@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <Simbody.h>
@@ -34,6 +35,14 @@ struct IntegratorSettings {
   /// the cylinder takes about 5 k; a stiff stall can spend minutes inside a few steps (at
   /// 300 k, the 11 stalls of a default causative stage cost 220 of its 636 s).
   std::int64_t maxRhsEvaluations = 100'000;
+  /// When the integration fails, the trial runs again from its start with this integrator
+  /// (runTrial; none: the failure stands). CVODE's and CPodes' Newton iterations can stop
+  /// converging where the palm slides on the table under a 50–160 N push: the 4 failed
+  /// causative training trials of the revision-7 curricula (of 4500) each ran out of
+  /// evaluations after some 2800 Newton convergence failures, under CVODE and CPodes alike,
+  /// and RK-Merson, which has no Newton iteration, integrated each to its end (0.5 s of wall
+  /// time for one of them).
+  std::optional<IntegratorKind> fallback = IntegratorKind::RKMerson;
 };
 
 /// A zero crossing (from positive to non-positive) that stops the integration,

@@ -81,6 +81,10 @@ struct TrialOutcome {
   std::vector<std::string> switchCauses;  ///< PhaseEnd label of each switch
   std::string failure;               ///< TrialFailure label, "" if none
   std::string failureMessage;        ///< the integrator's words
+  /// The integrator that produced this record: the spec's, or its fallback after a failure.
+  IntegratorKind integrator = IntegratorKind::Cvode;
+  /// The spec's integrator's failure message when the fallback ran, "" otherwise.
+  std::string fallbackReason;
   double endTime = 0;                ///< [s]
   std::int64_t steps = 0;            ///< integrator steps
   std::int64_t rhsEvaluations = 0;   ///< equations-of-motion evaluations
@@ -105,8 +109,11 @@ void validatePlacement(const TablePlacement& at);
 ///         location out of reach, goal outside the joint limits, ...).
 void validateTrialSpec(const TrialSpec& spec);
 
-/// Runs one trial from the rest state. A diverging integration ends the trial
-/// with failure "integrator" (the record keeps everything up to then).
+/// Runs one trial from the rest state. If the integration fails and the spec names a
+/// fallback integrator (IntegratorSettings::fallback), the trial runs again from the start
+/// with it, and the record is the second run's (TrialOutcome::integrator, fallbackReason).
+/// A failure that stands ends the trial with failure "integrator" (the record keeps
+/// everything up to then).
 TrialRecord runTrial(const TrialSpec& spec);
 
 }  // namespace causact

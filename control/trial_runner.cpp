@@ -74,8 +74,10 @@ void validateTrialSpec(const TrialSpec& spec) {
     throw std::invalid_argument("accuracy: must lie in (0, 0.1], got " + fmt(spec.integrator.accuracy));
 }
 
-TrialRecord runTrial(const TrialSpec& spec) {
-  validateTrialSpec(spec);
+namespace {
+
+// One integration of the trial with spec.integrator.kind, no fallback.
+TrialRecord runTrialOnce(const TrialSpec& spec) {
   const PerturbationSchedule& schedule = spec.schedule;
   auto slot = std::make_shared<WitnessSlot>();
   PidController* pid = nullptr;  // owned by its Force::Custom
@@ -205,6 +207,7 @@ TrialRecord runTrial(const TrialSpec& spec) {
       break;
   }
 
+  out.integrator = spec.integrator.kind;
   out.endTime = record.samples.back().t;
   out.steps = integ->stepCount();
   out.rhsEvaluations = integ->rhsCount();
@@ -213,6 +216,22 @@ TrialRecord runTrial(const TrialSpec& spec) {
   out.event = recognizeEvent(object ? object->affordedEvent() : std::nullopt, displacement,
                              spec.recognition);
   return record;
+}
+
+}  // namespace
+
+TrialRecord runTrial(const TrialSpec& spec) {
+  validateTrialSpec(spec);
+  TrialRecord first = runTrialOnce(spec);
+  const auto& fallback = spec.integrator.fallback;
+  if (first.outcome.failure.empty() || !fallback || *fallback == spec.integrator.kind)
+    return first;
+  TrialSpec again = spec;
+  again.integrator.kind = *fallback;
+  TrialRecord second = runTrialOnce(again);
+  second.outcome.fallbackReason =
+      std::string(toString(spec.integrator.kind)) + ": " + first.outcome.failureMessage;
+  return second;
 }
 
 }  // namespace causact

@@ -37,7 +37,11 @@ namespace causact {
 ///   7  slap and punch scores saturate at 200 and 80 N of palm and knuckle force instead of
 ///      6 and 12 N (TactileParameters): the arm strikes at tens to hundreds of newtons, so
 ///      every slap and punch scored 1, and the simple stage's store filled with them
-inline constexpr int kWorldRevision = 7;
+///   8  a trial whose integration fails runs again from its start with RK-Merson
+///      (IntegratorSettings::fallback): the palm sliding on the table under a 50–160 N push
+///      stalled CVODE's Newton iteration in 4 of the revision-7 curricula's 4500 causative
+///      training trials; every other trial is unchanged
+inline constexpr int kWorldRevision = 8;
 
 /// Physical settings of the world.
 struct WorldParameters {

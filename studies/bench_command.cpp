@@ -77,6 +77,7 @@ json runBench(const BenchRequest& request) {
     json times = json::object(), steps = json::object();
     for (IntegratorKind kind : {IntegratorKind::Cvode, IntegratorKind::CPodes, IntegratorKind::RKMerson}) {
       trial.spec.integrator.kind = kind;
+      trial.spec.integrator.fallback = std::nullopt;  // each integrator timed on its own
       trial.spec.integrator.accuracy = request.accuracy;
       std::vector<double> walls;
       TrialOutcome outcome;

@@ -44,6 +44,7 @@ void BM_Trial(benchmark::State& st) {
     spec.schedule.goal = *solvePalmCentre(arm, hand, {0.356, -0.044, 0.085});
   }
   spec.integrator.kind = static_cast<IntegratorKind>(st.range(1));
+  spec.integrator.fallback = std::nullopt;  // each integrator timed on its own
   for (auto _ : st) benchmark::DoNotOptimize(runTrial(spec).outcome.steps);
   st.counters["realtime_factor"] =
       benchmark::Counter(spec.duration * st.iterations(), benchmark::Counter::kIsRate);

@@ -55,7 +55,7 @@ int run(int argc, char** argv) {
   sceneCmd->add_flag("--overwrite", scene.overwrite, "Replace an existing output file");
 
   TrialSpec trial;
-  std::string trialAt = "0.35,0", goal, perturb, integrator = "cvode", trialOut;
+  std::string trialAt = "0.35,0", goal, perturb, integrator = "cvode", fallback = "rkmerson", trialOut;
   CLI::App* trialCmd = app.add_subcommand(
       "trial", "Run one closed-loop trial; write timeseries.csv and trial.json into --out");
   trialCmd->add_option("--object", trial.object, "cylinder, lever, door, plates or none")
@@ -65,6 +65,10 @@ int run(int argc, char** argv) {
   trialCmd->add_option("--perturb", perturb,
                        "Perturbation D1,D2,D3 [rad], or two separated by ';' (Algorithm 3)");
   trialCmd->add_option("--integrator", integrator, "cvode, cpodes or rkmerson")->capture_default_str();
+  trialCmd->add_option("--fallback", fallback,
+                       "Integrator that runs the trial again if the first fails: cvode, cpodes, "
+                       "rkmerson or none")
+      ->capture_default_str();
   trialCmd->add_option("--duration", trial.duration, "Trial length [s]")->capture_default_str();
   trialCmd->add_option("--accuracy", trial.integrator.accuracy, "Relative tolerance")
       ->capture_default_str();
@@ -282,6 +286,14 @@ int run(int argc, char** argv) {
         validateTrialSpec(trial);
       } catch (const std::invalid_argument& e) {
         throw BadInput(std::string("trial: ") + e.what());
+      }
+      try {
+        trial.integrator.fallback = fallback == "none"
+                                        ? std::nullopt
+                                        : std::optional<IntegratorKind>(parseIntegratorKind(fallback));
+      } catch (const std::invalid_argument&) {
+        throw BadInput("trial: --fallback: unknown integrator '" + fallback +
+                       "' (expected cvode, cpodes, rkmerson or none)");
       }
       requireFreshDirectory(trialOut);  // before the trial runs, not after
       const TrialRecord record = runTrial(trial);

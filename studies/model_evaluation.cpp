@@ -196,7 +196,8 @@ Evaluation evaluateModel(const learning::ModelFile& model,
              {"trials_per_cell", o.trials},
              {"location_jitter_m", kJitter},
              {"simulated_trials", worlds.trialCount()},
-             {"failed_trials", worlds.failureCount()}};
+             {"failed_trials", worlds.failureCount()},
+             {"fallback_trials", worlds.fallbackCount()}};
   json pValues = {{"reach_seen_gt_unseen", nullptr},
                   {"simple_seen_gt_unseen", nullptr},
                   {"causative_seen_gt_unseen", nullptr},

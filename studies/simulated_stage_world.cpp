@@ -61,6 +61,7 @@ TrialRecord SimulatedStageWorld::run(const learning::TrialParams& stage, const s
   TrialRecord record = runTrial(spec);
   ++trials_;
   if (!record.outcome.failure.empty()) ++failures_;
+  if (!record.outcome.fallbackReason.empty()) ++fallbacks_;
   return record;
 }
 
@@ -130,6 +131,12 @@ int SimulatedWorlds::trialCount() const {
 int SimulatedWorlds::failureCount() const {
   int n = 0;
   for (const auto& w : owned_) n += w->failureCount();
+  return n;
+}
+
+int SimulatedWorlds::fallbackCount() const {
+  int n = 0;
+  for (const auto& w : owned_) n += w->fallbackCount();
   return n;
 }
 

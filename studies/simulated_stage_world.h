@@ -48,6 +48,9 @@ class SimulatedStageWorld : public learning::StageWorld {
   /// Trials run so far and how many of them failed (integrator).
   int trialCount() const { return trials_; }
   int failureCount() const { return failures_; }
+  /// Trials that the fallback integrator ran again after the first integration failed
+  /// (IntegratorSettings::fallback); a failure counted above may be among them.
+  int fallbackCount() const { return fallbacks_; }
 
  private:
   /// The goal clamped into the joint ranges (network outputs may stray).
@@ -62,6 +65,7 @@ class SimulatedStageWorld : public learning::StageWorld {
   TableWorkspace workspace_;
   int trials_ = 0;
   int failures_ = 0;
+  int fallbacks_ = 0;
 };
 
 /// `count` default SimulatedStageWorlds, one per thread of a stage or an evaluation.
@@ -72,6 +76,7 @@ class SimulatedWorlds {
   const std::vector<learning::StageWorld*>& pointers() const { return pointers_; }
   int trialCount() const;    ///< trials run so far, all worlds
   int failureCount() const;  ///< of which failed (integrator)
+  int fallbackCount() const; ///< of which the fallback integrator ran again
 
  private:
   std::vector<std::unique_ptr<SimulatedStageWorld>> owned_;

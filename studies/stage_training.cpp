@@ -89,6 +89,7 @@ StageRun trainStage(const std::string& stage, const learning::LearnerConfig& con
   run.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   run.simulatedTrials = simulated.trialCount();
   run.failedTrials = simulated.failureCount();
+  run.fallbackTrials = simulated.fallbackCount();
   return run;
 }
 

@@ -26,6 +26,7 @@ struct StageRun {
   double wallSeconds = 0;
   int simulatedTrials = 0;
   int failedTrials = 0;
+  int fallbackTrials = 0;  ///< run again by the fallback integrator (IntegratorSettings)
 };
 
 /// Throws unless every jittered placement `stage` may train at stays in the reachable region

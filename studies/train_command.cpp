@@ -66,6 +66,7 @@ json stageRunJson(const StageRun& run) {
   return {{"trials", n},
           {"simulated_trials", run.simulatedTrials},
           {"failed_trials", run.failedTrials},
+          {"fallback_trials", run.fallbackTrials},
           {"success_rate_last_quarter", learning::calcSuccessRate(run.curve, n * 3 / 4, n)},
           {"wall_s", run.wallSeconds},
           {"trials_per_s", run.wallSeconds > 0 ? run.simulatedTrials / run.wallSeconds : 0.0}};

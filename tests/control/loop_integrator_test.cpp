@@ -264,6 +264,7 @@ TEST(LoopIntegrator, DivergingTrialEndsAsLabelledIntegratorFailure) {
     for (double u : x.u) uHealthy = std::max(uHealthy, std::abs(u));
 
   TrialSpec spec = healthy;
+  spec.integrator.fallback = std::nullopt;  // CVODE's own failure
   spec.pid.kd = {-200, -200, -200};
   spec.pid.torqueLimit = {1e300, 1e300, 1e300};
   spec.duration = 5.0;
@@ -291,6 +292,7 @@ TEST(LoopIntegrator, DivergingTrialEndsAsLabelledIntegratorFailure) {
 TEST(LoopIntegrator, MaxStepsIsHonouredByEveryBackend) {
   for (IntegratorKind kind : {IntegratorKind::Cvode, IntegratorKind::CPodes, IntegratorKind::RKMerson}) {
     TrialSpec spec = freeReach(kind, 1e-4);  // needs 250–400 steps
+    spec.integrator.fallback = std::nullopt;   // this backend's own failure
     spec.integrator.maxSteps = 50;
     const TrialRecord r = runTrial(spec);
     EXPECT_EQ(r.outcome.failure, TrialFailure::kIntegrator) << toString(kind);

@@ -446,6 +446,7 @@ TEST(TrialRunner, EvaluationBudgetEndsAStalledTrialAsAnIntegratorFailure) {
   for (IntegratorKind kind : {IntegratorKind::Cvode, IntegratorKind::CPodes, IntegratorKind::RKMerson}) {
     TrialSpec spec = reachToCylinder();
     spec.integrator.kind = kind;
+    spec.integrator.fallback = std::nullopt;  // this integrator's own failure
     spec.integrator.maxRhsEvaluations = 300;  // a healthy 1 s reach takes thousands
     const TrialRecord r = runTrial(spec);
     EXPECT_EQ(r.outcome.failure, TrialFailure::kIntegrator) << toString(kind);
@@ -458,6 +459,51 @@ TEST(TrialRunner, EvaluationBudgetEndsAStalledTrialAsAnIntegratorFailure) {
           << r.outcome.failureMessage;
     }
   }
+}
+
+// A causative training trial of the revision-7 seed-1 curriculum (trial 300, plates at seen6)
+// whose Δ1 presses the palm on the table at ~50 N while the arm swings it sideways: CVODE's
+// Newton iteration stops converging (thousands of convergence failures), and the trial runs
+// again with the fallback RK-Merson, which integrates it to the end in ~6 400 evaluations.
+TEST(TrialRunner, AFailedIntegrationRunsAgainWithTheFallbackIntegrator) {
+  TrialSpec spec;
+  spec.object = "plates";
+  spec.at = {0.39230846293812643, 0.18561418002602795};
+  spec.schedule.goal = {0.24413619423117949, 1.1811533693109735, 0.99376472072875544};
+  spec.schedule.perturbations = {
+      {-0.27502971191882852, 0.55894191312607067, -0.22907357325765143},
+      {0.54311544811548185, 0.35608631492185339, 0.011238113296784924}};
+  spec.schedule.removalDistance = 0.05;
+  spec.integrator.maxRhsEvaluations = 20'000;  // CVODE stalls long before; RK-Merson needs ~6 400
+
+  TrialSpec alone = spec;
+  alone.integrator.fallback = std::nullopt;
+  const TrialRecord stalled = runTrial(alone);
+  ASSERT_EQ(stalled.outcome.failure, TrialFailure::kIntegrator);
+  EXPECT_EQ(stalled.outcome.integrator, IntegratorKind::Cvode);
+  EXPECT_TRUE(stalled.outcome.fallbackReason.empty());
+  EXPECT_NE(stalled.outcome.failureMessage.find(" Newton convergence failures, "), std::string::npos)
+      << stalled.outcome.failureMessage;
+  double palmOnTable = 0.0;  // what stalls it: the palm pressed down, not the object
+  const int palm = 8;        // TrialSample::regionForce order: 8 pads, then the palm
+  ASSERT_EQ(stalled.regionNames.at(palm), "palm");
+  for (const TrialSample& x : stalled.samples)
+    if (x.objectRegionForce[palm] == 0.0) palmOnTable = std::max(palmOnTable, x.regionForce[palm]);
+  EXPECT_GT(palmOnTable, 30.0);
+
+  ASSERT_EQ(spec.integrator.fallback, IntegratorKind::RKMerson);  // the default
+  const TrialRecord rerun = runTrial(spec);
+  EXPECT_EQ(rerun.outcome.failure, "") << rerun.outcome.failureMessage;
+  EXPECT_EQ(rerun.outcome.integrator, IntegratorKind::RKMerson);
+  EXPECT_EQ(rerun.outcome.fallbackReason, "cvode: " + stalled.outcome.failureMessage);
+  EXPECT_DOUBLE_EQ(rerun.outcome.endTime, spec.duration);
+  EXPECT_EQ(rerun.samples.front().t, 0.0);  // from the start, not from where CVODE stopped
+
+  // a healthy trial never falls back
+  const TrialRecord healthy = runTrial(reachToCylinder());
+  EXPECT_EQ(healthy.outcome.failure, "");
+  EXPECT_EQ(healthy.outcome.integrator, IntegratorKind::Cvode);
+  EXPECT_TRUE(healthy.outcome.fallbackReason.empty());
 }
 
 TEST(TrialRunner, StoppingAtFullTouchKeepsTheBestTouch) {

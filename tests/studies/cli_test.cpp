@@ -202,9 +202,15 @@ TEST(Cli, BadInputExitsTwoAndWritesNothing) {
         "scene --out " + out + " --view under", "scene --out " + out + " --arm 9,0,0",
         "scene --out " + out + " --time 0.5", "scene --out " + out + " --trial " + (dir / "nowhere").string(),
         "scene --out " + (dir / "missing" / "x.png").string(), "scene", "describe --bogus",
-        "frobnicate", "bench --training-trials 1 --models " + (dir / "nowhere").string()}) {
+        "frobnicate", "bench --training-trials 1 --models " + (dir / "nowhere").string(),
+        "trial --goal 0,1,1 --integrator euler --out " + (dir / "t1").string(),
+        "trial --goal 0,1,1 --fallback euler --out " + (dir / "t2").string()}) {
     EXPECT_EQ(causact(args).code, 2) << args;
   }
+  const auto fallback =
+      causact("trial --goal 0,1,1 --fallback euler --out " + (dir / "t3").string(), true);
+  EXPECT_NE(fallback.out.find("--fallback: unknown integrator 'euler'"), std::string::npos)
+      << fallback.out;
   EXPECT_TRUE(fs::is_empty(dir));
 }
 
