@@ -36,7 +36,8 @@ struct IntegratorSettings {
   /// 300 k, the 11 stalls of a default causative stage cost 220 of its 636 s).
   std::int64_t maxRhsEvaluations = 100'000;
   /// When the integration fails, the trial runs again from its start with this integrator
-  /// (runTrial; none: the failure stands). CVODE's and CPodes' Newton iterations can stop
+  /// (runTrial; none, or the same kind: the failure stands). A failure that stands costs a
+  /// second budget (maxRhsEvaluations) in the fallback. CVODE's and CPodes' Newton iterations can stop
   /// converging where the palm slides on the table under a 50–160 N push: the 4 failed
   /// causative training trials of the revision-7 curricula (of 4500) each ran out of
   /// evaluations after some 2800 Newton convergence failures, under CVODE and CPodes alike,

@@ -83,11 +83,11 @@ struct TrialOutcome {
   std::string failureMessage;        ///< the integrator's words
   /// The integrator that produced this record: the spec's, or its fallback after a failure.
   IntegratorKind integrator = IntegratorKind::Cvode;
-  /// The spec's integrator's failure message when the fallback ran, "" otherwise.
+  /// "<kind>: <failure message>" of the spec's integrator when the fallback ran, "" otherwise.
   std::string fallbackReason;
   double endTime = 0;                ///< [s]
-  std::int64_t steps = 0;            ///< integrator steps
-  std::int64_t rhsEvaluations = 0;   ///< equations-of-motion evaluations
+  std::int64_t steps = 0;            ///< integrator steps (of the run that made the record)
+  std::int64_t rhsEvaluations = 0;   ///< equations-of-motion evaluations (the same run)
 };
 
 /// A trial's outcome and time series.
@@ -110,7 +110,7 @@ void validatePlacement(const TablePlacement& at);
 void validateTrialSpec(const TrialSpec& spec);
 
 /// Runs one trial from the rest state. If the integration fails and the spec names a
-/// fallback integrator (IntegratorSettings::fallback), the trial runs again from the start
+/// fallback integrator of another kind (IntegratorSettings::fallback), the trial runs again from the start
 /// with it, and the record is the second run's (TrialOutcome::integrator, fallbackReason).
 /// A failure that stands ends the trial with failure "integrator" (the record keeps
 /// everything up to then).

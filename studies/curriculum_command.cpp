@@ -146,7 +146,9 @@ void runCurriculum(const CurriculumRequest& r) {
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   timings["evaluation"] = {{"wall_s", e.wallSeconds},
                            {"threads", r.threads},
-                           {"simulated_trials", e.summary["simulated_trials"]}};
+                           {"simulated_trials", e.summary["simulated_trials"]},
+                           {"failed_trials", e.summary["failed_trials"]},
+                           {"fallback_trials", e.summary["fallback_trials"]}};
   const json run = {{"version", kVersion},
                     {"command", "curriculum"},
                     {"seed", r.seed},

@@ -303,7 +303,12 @@ int run(int argc, char** argv) {
                 << "), event "
                 << (o.event.event ? toString(*o.event.event) : std::string("none")) << " (score "
                 << o.event.score << ")"
-                << (o.failure.empty() ? std::string() : ", failure: " + o.failure) << "\n"
+                << (o.failure.empty() ? std::string() : ", failure: " + o.failure)
+                << (o.fallbackReason.empty()
+                        ? std::string()
+                        : std::string(", integrated by ") + toString(o.integrator) +
+                              " after " + toString(trial.integrator.kind) + " failed")
+                << "\n"
                 << "wrote " << trialOut << "/timeseries.csv and trial.json\n";
       return kExitOk;
     }

@@ -74,7 +74,7 @@ json writePerturbationMap(const std::string& dir, const PerturbationMapSpec& spe
   std::ostringstream csv;
   csv << std::setprecision(17);
   csv << "d_az,d_pitch,d_elbow,label,tactile,tactile_score,grasp_score,slap_score,punch_score,"
-         "event,event_score,failure,grasp_hold_s,grasp_squeeze_n\n";
+         "event,event_score,failure,grasp_hold_s,grasp_squeeze_n,integrator\n";
   for (const auto& c : cells) {
     const TrialOutcome& o = c.outcome;
     csv << c.delta[0] << ',' << c.delta[1] << ',' << c.delta[2] << ','
@@ -83,7 +83,7 @@ json writePerturbationMap(const std::string& dir, const PerturbationMapSpec& spe
         << ',' << o.tactile.richScores[2] << ','
         << (o.event.event ? toString(*o.event.event) : std::string("none")) << ','
         << o.event.score << ',' << o.failure << ',' << o.tactile.graspHold << ','
-        << o.tactile.graspSqueeze << '\n';
+        << o.tactile.graspSqueeze << ',' << toString(o.integrator) << '\n';
   }
   writeFileAtomically((fs::path(dir) / "map.csv").string(), csv.str());
   json base = trialSpecJson(spec.base);

@@ -42,6 +42,8 @@ json trialSpecJson(const TrialSpec& s) {
         {"accuracy", s.integrator.accuracy},
         {"absolute_scale", s.integrator.absoluteScale},
         {"max_step_s", s.integrator.maxStep},
+        {"max_steps", s.integrator.maxSteps},
+        {"max_rhs_evaluations", s.integrator.maxRhsEvaluations},
         {"fallback", s.integrator.fallback ? json(toString(*s.integrator.fallback)) : json(nullptr)}}},
       {"pid",
        {{"kp", g.kp}, {"ki", g.ki}, {"kd", g.kd}, {"torque_limit", g.torqueLimit},

@@ -3,6 +3,7 @@
 // reach that is classified as touch, and the skin forces from the target alone.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -282,8 +283,11 @@ TEST(TrialRunner, SameSpecGivesIdenticalRecords) {
   EXPECT_EQ(x.switchTimes, y.switchTimes);
   EXPECT_EQ(x.switchDistances, y.switchDistances);
   EXPECT_EQ(x.switchAngles, y.switchAngles);
+  EXPECT_EQ(x.switchCauses, y.switchCauses);
   EXPECT_EQ(x.failure, y.failure);
   EXPECT_EQ(x.failureMessage, y.failureMessage);
+  EXPECT_EQ(x.integrator, y.integrator);
+  EXPECT_EQ(x.fallbackReason, y.fallbackReason);
   EXPECT_EQ(x.endTime, y.endTime);
   EXPECT_EQ(x.steps, y.steps);
   EXPECT_EQ(x.rhsEvaluations, y.rhsEvaluations);
@@ -485,8 +489,10 @@ TEST(TrialRunner, AFailedIntegrationRunsAgainWithTheFallbackIntegrator) {
   EXPECT_NE(stalled.outcome.failureMessage.find(" Newton convergence failures, "), std::string::npos)
       << stalled.outcome.failureMessage;
   double palmOnTable = 0.0;  // what stalls it: the palm pressed down, not the object
-  const int palm = 8;        // TrialSample::regionForce order: 8 pads, then the palm
-  ASSERT_EQ(stalled.regionNames.at(palm), "palm");
+  const auto palm = static_cast<std::size_t>(
+      std::find(stalled.regionNames.begin(), stalled.regionNames.end(), "palm") -
+      stalled.regionNames.begin());
+  ASSERT_LT(palm, stalled.regionNames.size());
   for (const TrialSample& x : stalled.samples)
     if (x.objectRegionForce[palm] == 0.0) palmOnTable = std::max(palmOnTable, x.regionForce[palm]);
   EXPECT_GT(palmOnTable, 30.0);
@@ -497,7 +503,19 @@ TEST(TrialRunner, AFailedIntegrationRunsAgainWithTheFallbackIntegrator) {
   EXPECT_EQ(rerun.outcome.integrator, IntegratorKind::RKMerson);
   EXPECT_EQ(rerun.outcome.fallbackReason, "cvode: " + stalled.outcome.failureMessage);
   EXPECT_DOUBLE_EQ(rerun.outcome.endTime, spec.duration);
-  EXPECT_EQ(rerun.samples.front().t, 0.0);  // from the start, not from where CVODE stopped
+  // from the start, not from where CVODE stopped: the same record as RK-Merson alone
+  TrialSpec rk = alone;
+  rk.integrator.kind = IntegratorKind::RKMerson;
+  const TrialRecord rkAlone = runTrial(rk);
+  ASSERT_EQ(rkAlone.samples.size(), rerun.samples.size());
+  for (std::size_t i = 0; i < rerun.samples.size(); ++i) {
+    ASSERT_EQ(rerun.samples[i].q, rkAlone.samples[i].q) << "sample " << i;
+    ASSERT_EQ(rerun.samples[i].regionForce, rkAlone.samples[i].regionForce) << "sample " << i;
+  }
+  EXPECT_EQ(rerun.outcome.steps, rkAlone.outcome.steps);
+  EXPECT_EQ(rerun.outcome.rhsEvaluations, rkAlone.outcome.rhsEvaluations);
+  EXPECT_EQ(rerun.outcome.switchTimes, rkAlone.outcome.switchTimes);
+  EXPECT_TRUE(rkAlone.outcome.fallbackReason.empty());
 
   // a healthy trial never falls back
   const TrialRecord healthy = runTrial(reachToCylinder());

@@ -214,6 +214,26 @@ TEST(Cli, BadInputExitsTwoAndWritesNothing) {
   EXPECT_TRUE(fs::is_empty(dir));
 }
 
+TEST(Cli, TrialJsonNamesTheIntegratorAndItsFallback) {
+  const fs::path dir = freshDir("trial_integrator");
+  const std::string base = "trial --at 0.34,0 --goal=-0.255,1.5,1.43 --duration 0.05 --out ";
+  ASSERT_EQ(causact(base + (dir / "default").string()).code, 0);
+  ASSERT_EQ(causact(base + (dir / "none").string() + " --integrator rkmerson --fallback none").code, 0);
+  auto read = [&](const std::string& name) {
+    std::ifstream f(dir / name / "trial.json");
+    return nlohmann::json::parse(f);
+  };
+  const auto byDefault = read("default"), alone = read("none");
+  EXPECT_EQ(byDefault["spec"]["integrator"]["kind"], "cvode");
+  EXPECT_EQ(byDefault["spec"]["integrator"]["fallback"], "rkmerson");
+  EXPECT_EQ(byDefault["spec"]["integrator"]["max_rhs_evaluations"], 100000);
+  EXPECT_EQ(byDefault["outcome"]["integrator"], "cvode");  // a healthy trial: no fallback
+  EXPECT_TRUE(byDefault["outcome"]["fallback_reason"].is_null());
+  EXPECT_EQ(alone["spec"]["integrator"]["kind"], "rkmerson");
+  EXPECT_TRUE(alone["spec"]["integrator"]["fallback"].is_null());
+  EXPECT_EQ(alone["outcome"]["integrator"], "rkmerson");
+}
+
 std::size_t countLines(const fs::path& p) {
   std::ifstream f(p);
   std::size_t n = 0;
@@ -434,9 +454,10 @@ TEST(Cli, PerturbationMapRunsTheTrialOfEveryCell) {
   const auto rows = readCsvRows(dir / "one" / "map.csv");
   ASSERT_EQ(rows.size(), 9u);  // header + 2³ cells, az slowest
   EXPECT_EQ(rows[0][0], "d_az");
-  ASSERT_EQ(rows[0].size(), 14u);
+  ASSERT_EQ(rows[0].size(), 15u);
   EXPECT_EQ(rows[0][12], "grasp_hold_s");
   EXPECT_EQ(rows[0][13], "grasp_squeeze_n");
+  EXPECT_EQ(rows[0][14], "integrator");
   EXPECT_EQ(std::stod(rows[1][0]), -0.5);
   EXPECT_EQ(std::stod(rows[1][2]), -0.5);
   EXPECT_EQ(std::stod(rows[2][2]), 0.5);
@@ -469,6 +490,7 @@ TEST(Cli, PerturbationMapRunsTheTrialOfEveryCell) {
     EXPECT_NEAR(outcome["tactile"]["score"].get<double>(), std::stod(f[5]), 1e-12) << i;
     EXPECT_NEAR(outcome["tactile"]["grasp_hold_s"].get<double>(), std::stod(f[12]), 1e-12) << i;
     EXPECT_NEAR(outcome["tactile"]["grasp_squeeze_n"].get<double>(), std::stod(f[13]), 1e-12) << i;
+    EXPECT_EQ(outcome["integrator"].get<std::string>(), f[14]) << i;
   }
   // a cell scores as a grasp exactly when its opposition lasted graspHoldTime
   for (std::size_t i = 1; i < rows.size(); ++i)
