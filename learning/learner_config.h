@@ -44,7 +44,13 @@ struct PerturbationRanges {
 /// How logged items are replayed (Appendix: "after each trial, the network is trained on all
 /// the logged training items").
 struct ReplayParams {
-  std::size_t storeCapacity = 200;  ///< FIFO size (paper: 200) [items]
+  /// FIFO size (paper: 200) [items]. A class-balanced store for the simple stage (when full,
+  /// drop the oldest item of the most numerous tactile class, so the store kept every grasp:
+  /// 77–127 of 672–746 logged items) did worse from the revision-7 reach models, seeds 1–4,
+  /// seen (5 trials per cell) / 40 validation locations (3 per cell) [%]: 77.8/72.2,
+  /// 87.8/75.6, 83.3/67.8, 85.6/71.7 against 80.0/69.4, 86.7/82.2, 84.4/78.9, 90.0/83.3
+  /// (means 83.6/71.8 against 85.3/78.5; grasp 78.3/50.8 against 61.7/54.6).
+  std::size_t storeCapacity = 200;
   double learningRate = 0.5;        ///< SGD rate at score 1; an item's rate is rate × score [1]
   int epochsPerRetrain = 5;         ///< passes over the store after each logged trial
   NoiseSchedule noise;              ///< exploration noise
@@ -145,7 +151,10 @@ struct SimpleConfig {
   /// unseen ones), did worse from the revision-7 reach models, seeds 1–4, seen (5 trials per
   /// cell) / 40 validation locations (3 per cell) [%]: 76.7/69.7, 91.1/80.3, 91.1/67.2,
   /// 73.3/70.0 against 80.0/69.4, 86.7/82.2, 84.4/78.9, 90.0/83.3 (means 83.1/71.8 against
-  /// 85.3/78.5; grasp at validation 39.0 against 54.6).
+  /// 85.3/78.5; grasp at validation 39.0 against 54.6). Ranges fitted to the seen goals
+  /// (lo −0.95, 0.85, 0.70, hi 0.60, 1.90, 1.85 rad), which spread them about 2.5 times as
+  /// far, did worse too: 65.6/52.2, 90.0/71.4 at seeds 1 and 2 against 80.0/69.4, 86.7/82.2
+  /// (not run further).
   JointRanges goalRanges;
   /// Each trial's placement is a seen location moved by up to this much in W x and in y
   /// (uniform) [m]: an object set down by hand never stands twice on the same spot, and the
@@ -170,6 +179,10 @@ struct SimpleConfig {
   /// instead of 674 and did worse at seed 1: 77.8/64.7 % against 80.0/69.4 % (not run further).
   ReplayParams replay{200, 0.1, 20, {1.0, 1500, AnnealShape::Linear, 3.0, AnnealClock::Trial},
                       {0.0, 0.3, 1500}, 2};
+  // Measured and not taken: exploring, in half the trials, around the network's Δ for another
+  // seen location's goal (drawn at random) instead of this one's, so that Δs that work at
+  // several seen locations would be logged at each (seeds 1–4 as for `goalRanges`):
+  // 66.7/67.5, 90.0/84.7, 85.6/69.4, 87.8/79.2 % (means 82.5/75.2 against 85.3/78.5).
 };
 
 /// An articulated object of stage 3 and the event it affords (evaluation: success).
