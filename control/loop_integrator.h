@@ -37,12 +37,12 @@ struct IntegratorSettings {
   std::int64_t maxRhsEvaluations = 100'000;
   /// When the integration fails, the trial runs again from its start with this integrator
   /// (runTrial; none, or the same kind: the failure stands). A failure that stands costs a
-  /// second budget (maxRhsEvaluations) in the fallback. CVODE's and CPodes' Newton iterations can stop
-  /// converging where the palm slides on the table under a 50–160 N push: the 4 failed
-  /// causative training trials of the revision-7 curricula (of 4500) each ran out of
-  /// evaluations after some 2800 Newton convergence failures, under CVODE and CPodes alike,
-  /// and RK-Merson, which has no Newton iteration, integrated each to its end (0.5 s of wall
-  /// time for one of them).
+  /// second budget (maxRhsEvaluations) in the fallback. The BDF methods' Newton iterations
+  /// can stop converging where the palm slides on the table under a 50–160 N push: the 4
+  /// failed causative training trials of the revision-7 curricula (of 4500) each ran out of
+  /// evaluations under CVODE after some 2800 Newton convergence failures (3 of them under
+  /// CPodes too), and RK-Merson, which has no Newton iteration, integrated each to its end
+  /// in 6,400–23,000 evaluations (0.5 s of wall time for the first).
   std::optional<IntegratorKind> fallback = IntegratorKind::RKMerson;
 };
 

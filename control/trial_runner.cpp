@@ -229,6 +229,10 @@ TrialRecord runTrial(const TrialSpec& spec) {
   TrialSpec again = spec;
   again.integrator.kind = *fallback;
   TrialRecord second = runTrialOnce(again);
+  // both failed: the run that got further is the record (a stiff stall may stop RK-Merson
+  // before CVODE)
+  if (!second.outcome.failure.empty() && second.outcome.endTime < first.outcome.endTime)
+    return first;
   second.outcome.fallbackReason =
       std::string(toString(spec.integrator.kind)) + ": " + first.outcome.failureMessage;
   return second;

@@ -48,7 +48,7 @@ class SimulatedStageWorld : public learning::StageWorld {
   /// Trials run so far and how many of them failed (integrator).
   int trialCount() const { return trials_; }
   int failureCount() const { return failures_; }
-  /// Trials that the fallback integrator ran again after the first integration failed
+  /// Trials whose record the fallback integrator made after the first integration failed
   /// (IntegratorSettings::fallback); a failure counted above may be among them.
   int fallbackCount() const { return fallbacks_; }
 
@@ -76,7 +76,7 @@ class SimulatedWorlds {
   const std::vector<learning::StageWorld*>& pointers() const { return pointers_; }
   int trialCount() const;    ///< trials run so far, all worlds
   int failureCount() const;  ///< of which failed (integrator)
-  int fallbackCount() const; ///< of which the fallback integrator ran again
+  int fallbackCount() const; ///< of which the fallback integrator made the record
 
  private:
   std::vector<std::unique_ptr<SimulatedStageWorld>> owned_;

@@ -26,7 +26,7 @@ struct StageRun {
   double wallSeconds = 0;
   int simulatedTrials = 0;
   int failedTrials = 0;
-  int fallbackTrials = 0;  ///< run again by the fallback integrator (IntegratorSettings)
+  int fallbackTrials = 0;  ///< whose record the fallback integrator made (IntegratorSettings)
 };
 
 /// Throws unless every jittered placement `stage` may train at stays in the reachable region

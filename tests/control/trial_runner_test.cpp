@@ -524,6 +524,26 @@ TEST(TrialRunner, AFailedIntegrationRunsAgainWithTheFallbackIntegrator) {
   EXPECT_TRUE(healthy.outcome.fallbackReason.empty());
 }
 
+// When the fallback fails too, the record is the run that got further.
+TEST(TrialRunner, WhenTheFallbackFailsTooTheRunThatGotFurtherIsTheRecord) {
+  TrialSpec spec = reachToCylinder();
+  spec.integrator.maxRhsEvaluations = 300;  // a healthy 1 s reach takes thousands: both fail
+  TrialSpec cvode = spec, rk = spec;
+  cvode.integrator.fallback = rk.integrator.fallback = std::nullopt;
+  rk.integrator.kind = IntegratorKind::RKMerson;
+  const TrialRecord a = runTrial(cvode), b = runTrial(rk);
+  ASSERT_EQ(a.outcome.failure, TrialFailure::kIntegrator);
+  ASSERT_EQ(b.outcome.failure, TrialFailure::kIntegrator);
+  ASSERT_NE(a.outcome.endTime, b.outcome.endTime);  // so the choice is visible
+  const TrialRecord r = runTrial(spec);
+  EXPECT_EQ(r.outcome.failure, TrialFailure::kIntegrator);
+  EXPECT_EQ(r.outcome.endTime, std::max(a.outcome.endTime, b.outcome.endTime));
+  const bool cvodeFurther = a.outcome.endTime > b.outcome.endTime;
+  EXPECT_EQ(r.outcome.integrator, cvodeFurther ? IntegratorKind::Cvode : IntegratorKind::RKMerson);
+  EXPECT_EQ(r.outcome.failureMessage, cvodeFurther ? a.outcome.failureMessage : b.outcome.failureMessage);
+  EXPECT_EQ(r.outcome.fallbackReason.empty(), cvodeFurther);
+}
+
 TEST(TrialRunner, StoppingAtFullTouchKeepsTheBestTouch) {
   TrialSpec spec = reachToCylinder();
   spec.duration = 1.5;
