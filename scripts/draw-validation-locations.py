@@ -7,8 +7,18 @@ shoulder (frame W, metres), each at least 3 cm from every `unseen` location of L
 settings are never chosen on the evaluation's unseen locations. Prints a locations CSV for
 `causact evaluate --locations`.
 
+With --min-seen-gap M, every location is also at least M metres from every `seen` location:
+a set as far from the training locations as the unseen ones are: the default unseen locations
+lie 7.7-10.4 cm from their nearest seen one, the default 40 validation locations 0.6-7.2 cm
+(median 4.3 cm), so the default set flatters the unseen rates.
+
     /usr/bin/python3 scripts/draw-validation-locations.py OUT/locations.csv > validation.csv
+    /usr/bin/python3 scripts/draw-validation-locations.py --min-seen-gap 0.07 OUT/locations.csv
+
+Bad input (a missing or malformed file, no unseen locations, a gap outside 0-0.1 m, or an
+unknown argument) prints a message and exits with code 2.
 """
+import argparse
 import csv
 import math
 import random
@@ -17,22 +27,48 @@ import sys
 SEED = 20261215
 COUNT = 40
 MIN_GAP_M = 0.03
+MAX_DRAWS = 1_000_000  # a gap no location can keep ends the search
+
+
+def fail(message):
+    print(f"draw-validation-locations.py: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
+class Parser(argparse.ArgumentParser):
+    def error(self, message):
+        fail(message)
 
 
 def main():
-    if len(sys.argv) != 2:
-        sys.exit("usage: draw-validation-locations.py LOCATIONS.csv")
-    with open(sys.argv[1], newline="") as f:
-        unseen = [(float(r["x"]), float(r["y"])) for r in csv.DictReader(f) if r["set"] == "unseen"]
+    parser = Parser(description="Draws the validation locations (see the module docstring).")
+    parser.add_argument("locations", help="locations CSV (name,x,y,set)")
+    parser.add_argument("--min-seen-gap", type=float, default=0.0,
+                        help="least distance from every seen location [m] (default 0)")
+    args = parser.parse_args()
+    if not 0.0 <= args.min_seen_gap <= 0.1:
+        fail(f"--min-seen-gap {args.min_seen_gap}: must lie in [0, 0.1] m")
+    try:
+        with open(args.locations, newline="") as f:
+            rows = [(r["set"], float(r["x"]), float(r["y"])) for r in csv.DictReader(f)]
+    except (OSError, KeyError, ValueError, TypeError) as e:
+        fail(f"{args.locations}: cannot read a locations CSV (name,x,y,set): {e}")
+    unseen = [(x, y) for s, x, y in rows if s == "unseen"]
+    seen = [(x, y) for s, x, y in rows if s == "seen"]
     if not unseen:
-        sys.exit(f"{sys.argv[1]}: no unseen locations")
+        fail(f"{args.locations}: no unseen locations")
     rng = random.Random(SEED)
     chosen = []
-    while len(chosen) < COUNT:
+    for _ in range(MAX_DRAWS):
+        if len(chosen) == COUNT:
+            break
         r, a = rng.uniform(0.30, 0.47), rng.uniform(-0.5, 0.5)
         x, y = r * math.cos(a), r * math.sin(a)
-        if all(math.hypot(x - ux, y - uy) >= MIN_GAP_M for ux, uy in unseen):
+        if all(math.hypot(x - ux, y - uy) >= MIN_GAP_M for ux, uy in unseen) and all(
+                math.hypot(x - sx, y - sy) >= args.min_seen_gap for sx, sy in seen):
             chosen.append((x, y))
+    if len(chosen) < COUNT:
+        fail(f"only {len(chosen)} of {COUNT} locations keep the gaps; lower --min-seen-gap")
     print("name,x,y,set")
     for i, (x, y) in enumerate(chosen, 1):
         print(f"val{i},{x:.4f},{y:.4f},validation")

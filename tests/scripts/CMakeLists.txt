@@ -3,3 +3,7 @@ add_test(NAME scripts_map_transfer
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/map_transfer_test.sh
                  ${PROJECT_SOURCE_DIR}/scripts/map-transfer.py)
 set_tests_properties(scripts_map_transfer PROPERTIES TIMEOUT 60)
+add_test(NAME scripts_draw_validation
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/draw_validation_test.sh
+                 ${PROJECT_SOURCE_DIR}/scripts/draw-validation-locations.py)
+set_tests_properties(scripts_draw_validation PROPERTIES TIMEOUT 60)
