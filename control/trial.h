@@ -110,9 +110,9 @@ void validatePlacement(const TablePlacement& at);
 void validateTrialSpec(const TrialSpec& spec);
 
 /// Runs one trial from the rest state. If the integration fails and the spec names a
-/// fallback integrator of another kind (IntegratorSettings::fallback), the trial runs again from the start
-/// with it, and the record is the second run's (TrialOutcome::integrator, fallbackReason),
-/// unless that fails too and ends earlier. A failure that stands ends the trial with failure
+/// fallback integrator of another kind (IntegratorSettings::fallback), the trial runs again
+/// from the start with it, and the record is the second run's (TrialOutcome::integrator,
+/// fallbackReason), unless that fails too and ends earlier. A failure that stands ends the trial with failure
 /// "integrator" (the record keeps everything up to then).
 TrialRecord runTrial(const TrialSpec& spec);
 

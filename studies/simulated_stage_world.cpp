@@ -122,22 +122,14 @@ SimulatedWorlds::SimulatedWorlds(int count, const StageTrials& stages) {
   }
 }
 
-int SimulatedWorlds::trialCount() const {
+int SimulatedWorlds::sum(int (SimulatedStageWorld::*count)() const) const {
   int n = 0;
-  for (const auto& w : owned_) n += w->trialCount();
+  for (const auto& w : owned_) n += ((*w).*count)();
   return n;
 }
 
-int SimulatedWorlds::failureCount() const {
-  int n = 0;
-  for (const auto& w : owned_) n += w->failureCount();
-  return n;
-}
-
-int SimulatedWorlds::fallbackCount() const {
-  int n = 0;
-  for (const auto& w : owned_) n += w->fallbackCount();
-  return n;
-}
+int SimulatedWorlds::trialCount() const { return sum(&SimulatedStageWorld::trialCount); }
+int SimulatedWorlds::failureCount() const { return sum(&SimulatedStageWorld::failureCount); }
+int SimulatedWorlds::fallbackCount() const { return sum(&SimulatedStageWorld::fallbackCount); }
 
 }  // namespace causact

@@ -79,6 +79,9 @@ class SimulatedWorlds {
   int fallbackCount() const; ///< of which the fallback integrator made the record
 
  private:
+  /// A per-world count summed over the worlds.
+  int sum(int (SimulatedStageWorld::*count)() const) const;
+
   std::vector<std::unique_ptr<SimulatedStageWorld>> owned_;
   std::vector<learning::StageWorld*> pointers_;
 };
