@@ -7,6 +7,7 @@ add_library(causact_learning
   cascade.cpp
   causative_trainer.cpp
   coarse_code.cpp
+  location_probe.cpp
   mlp.cpp
   model_file.cpp
   motor_programs.cpp

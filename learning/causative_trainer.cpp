@@ -88,12 +88,28 @@ CausativeTrialPlan planCausativeTrial(const CausativeConfig& c, CausativeTrainer
   if (c.objects.empty()) throw std::invalid_argument("planCausativeTrial: no objects");
   CausativeTrialPlan plan;
   TrialRecord& r = plan.record;
-  r.trial = s.trial;
-  r.noise = c.replay.noise.calcAmplitude(s.noiseStep);
+  r.trial = s.trial + s.probeTrials;
   r.threshold = c.replay.threshold.calcThreshold(s.trial);
-
-  plan.at = jitterLocation(seen[drawIndex(s.rng, seen.size())], c.placementJitter, s.rng);
-  plan.object = c.objects[drawIndex(s.rng, c.objects.size())];
+  plan.seenCount = seen.size();
+  const bool probing = !s.probes.empty();
+  if (probing) {
+    plan.probe = s.probes.front();
+    s.probes.pop_front();
+    if (plan.probe->location >= seen.size() || plan.probe->request < 0 ||
+        plan.probe->request >= static_cast<int>(c.objects.size()) ||
+        plan.probe->perturbation.size() != 6)
+      throw std::invalid_argument("planCausativeTrial: a probe does not fit the seen locations or objects");
+    plan.seenIndex = plan.probe->location;
+    r.noise = 0;
+    r.probe = true;
+  } else {
+    r.noise = c.replay.noise.calcAmplitude(s.noiseStep);
+    plan.seenIndex = drawIndex(s.rng, seen.size());
+  }
+  plan.at = jitterLocation(seen[plan.seenIndex], c.placementJitter, s.rng);
+  plan.objectIndex =
+      probing ? plan.probe->request : static_cast<int>(drawIndex(s.rng, c.objects.size()));
+  plan.object = c.objects[static_cast<std::size_t>(plan.objectIndex)];
   r.location = plan.at.name;
   r.x = plan.at.x;
   r.y = plan.at.y;
@@ -107,13 +123,19 @@ CausativeTrialPlan planCausativeTrial(const CausativeConfig& c, CausativeTrainer
   // the planned caused action is input from the start, before any event
   r.planningInput = CausativeActionNetwork::makePlanningInput(actionPlan.getPlannedAction());
 
-  const CascadeSelection pick =
-      s.network.getCascade().calcSelection(s.network.makeContext(r.goal, r.planningInput),
-                                           r.noise, s.rng);
-  plan.delta1 = {pick.values[0], pick.values[1], pick.values[2]};
-  plan.delta2 = {pick.values[3], pick.values[4], pick.values[5]};
-  r.perturbation = pick.values;
-  countPlannedTrial(c.replay, s.trial, s.noiseStep);
+  if (probing) {
+    r.perturbation = plan.probe->perturbation;
+    ++s.probeTrials;
+  } else {
+    const CascadeSelection pick =
+        s.network.getCascade().calcSelection(s.network.makeContext(r.goal, r.planningInput),
+                                             r.noise, s.rng);
+    r.perturbation = pick.values;
+    countPlannedTrial(c.replay, s.trial, s.noiseStep);
+  }
+  const std::vector<double>& v = r.perturbation;
+  plan.delta1 = {v[0], v[1], v[2]};
+  plan.delta2 = {v[3], v[4], v[5]};
   return plan;
 }
 
@@ -126,11 +148,20 @@ TrialRecord learnFromCausativeTrial(const CausativeConfig& c, CausativeTrainerSt
     if (res.score >= r.threshold) {
       Eigen::VectorXd target(6);
       for (int k = 0; k < 6; ++k) target[k] = r.perturbation[k];
-      logAndRetrain(s.network.updCascade(), s.store,
-                    {s.network.makeContext(r.goal, CausativeActionNetwork::makePlanningInput(a)),
-                     target, res.score},
-                    c.replay, s.rng, s.noiseStep);
+      ReplayItem item{s.network.makeContext(r.goal, CausativeActionNetwork::makePlanningInput(a)),
+                      target, res.score};
+      if (plan.probe && c.probes.inPlace) {
+        s.store.addInPlaceOfAlike(std::move(item), 3);
+        retrainOnStore(s.network.updCascade(), s.store, c.replay.learningRate,
+                       c.replay.epochsPerRetrain, s.rng);
+      } else {
+        logAndRetrain(s.network.updCascade(), s.store, std::move(item), c.replay, s.rng,
+                      s.noiseStep);
+      }
       r.logged = true;
+      if (auto next = makeFollowUpProbe(plan.probe, plan.seenIndex, plan.seenCount,
+                                        c.probes.chain, plan.objectIndex, r.perturbation, s.rng))
+        s.probes.push_back(std::move(*next));
     }
     // the category present when a occurred → [cause, a]
     s.plan.learn(plan.object.name, a, c.planLearningRate, 1.0, c.planStepsPerEvent);
@@ -153,8 +184,9 @@ std::vector<TrialRecord> trainCausative(const CausativeConfig& c, CausativeTrain
                                         const std::vector<StageWorld*>& worlds,
                                         const std::vector<Location>& seen, int trials) {
   if (worlds.empty()) throw std::invalid_argument("trainCausative: no world");
-  return runTrialBatches<CausativeTrialPlan, CausativeResult>(
-      trials, c.replay.trialsPerUpdate, worlds,
+  const int explored = s.trial;
+  return runTrialBatchesWhile<CausativeTrialPlan, CausativeResult>(
+      [&] { return s.trial - explored < trials; }, c.replay.trialsPerUpdate, worlds,
       [&](StageWorld& w) { return planCausativeTrial(c, s, reach, w, seen); },
       [&](const CausativeTrialPlan& p, StageWorld& w) {
         return w.causativeAction(p.at, p.object.name, p.record.goal, p.delta1, p.delta2);

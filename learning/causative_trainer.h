@@ -3,6 +3,8 @@
 
 #include <array>
 #include <cstdint>
+#include <deque>
+#include <optional>
 #include <random>
 #include <utility>
 #include <vector>
@@ -11,6 +13,7 @@
 
 #include "learning/cascade.h"
 #include "learning/learner_config.h"
+#include "learning/location_probe.h"
 #include "learning/plan_activation.h"
 #include "learning/reach_trainer.h"
 #include "learning/replay_store.h"
@@ -68,13 +71,16 @@ struct CausativeTrainerState {
   CausativeActionNetwork network;
   PlanActivationNetwork plan;
   ReplayStore store;      ///< (context → Δ1, Δ2 components, score)
-  int trial = 0;
+  int trial = 0;          ///< exploration trials run so far (the schedules' clock)
   int noiseStep = 0;
   std::mt19937_64 rng;
+  std::deque<LocationProbe> probes;  ///< probes to run before the next exploration trial
+  int probeTrials = 0;    ///< probe trials run so far (not counted in `trial`)
 
   bool operator==(const CausativeTrainerState& o) const {
     return network == o.network && plan == o.plan && store == o.store && trial == o.trial &&
-           noiseStep == o.noiseStep && rng == o.rng;
+           noiseStep == o.noiseStep && rng == o.rng && probes == o.probes &&
+           probeTrials == o.probeTrials;
   }
 };
 
@@ -87,6 +93,10 @@ struct CausativeTrialPlan {
   Location at;
   CausativeObject object;
   std::array<double, 3> delta1{}, delta2{};  ///< with noise [rad]
+  std::size_t seenIndex = 0;                 ///< index of `at` among the seen locations
+  std::size_t seenCount = 0;                 ///< number of seen locations
+  int objectIndex = 0;                       ///< index of `object` in config.objects
+  std::optional<LocationProbe> probe;        ///< set when the trial is a probe
 };
 
 /// The first half of a trial of Algorithm 3: a random object of config.objects at a random

@@ -123,6 +123,20 @@ struct CodeParams {
   double flank = 0.5;   ///< flanks' activation
 };
 
+/// Cross-location probes, an extension of Algorithms 2 and 3 (learning/location_probe.h):
+/// after a trial logs an item, its perturbation is tried again, without noise, at another
+/// seen location drawn at random (the same program or object requested); if that logs an
+/// item too, the perturbation may be tried at a further one. Probe trials come on top of
+/// the stage's `trials` and move neither the noise nor the threshold schedule.
+struct ProbeParams {
+  /// Probes an explored item may lead to, one after another (0: the paper's algorithm).
+  int chain = 0;
+  /// A probe's item takes the place of the store's oldest item of the same class or event
+  /// when the store is full, so probes do not change the store's mix of classes (which
+  /// exploration sets, as in the paper); false drops the oldest item, as for any item.
+  bool inPlace = false;
+};
+
 /// Stage 2: the simple-action network (paper §2.3.2, Algorithm 2).
 struct SimpleConfig {
   /// Training trials (over the seen locations). 2500, with noise and threshold stretched to
@@ -160,6 +174,8 @@ struct SimpleConfig {
   /// (uniform) [m]: an object set down by hand never stands twice on the same spot, and the
   /// evaluation repeats its trials at the same jitter. 0 trains at the exact locations.
   double placementJitter = 0.01;
+  /// Cross-location probes (learning/location_probe.h); off by default.
+  ProbeParams probes;
   /// As for the reach stage, noise and threshold reach their end at the last trial; 20
   /// passes per retrain (the reach network under-fitted with 5; not measured separately here).
   /// Two trials per update, so two worlds run them at once; a batch waits for its slower
@@ -236,6 +252,8 @@ struct CausativeConfig {
   /// 85.6/80.8, 76.7/80.0 % against 93.3/83.3, 94.4/78.3, 94.4/82.5 % (means 81.5/81.7
   /// against 94.0/81.4; door at validation 82.5, 50.0, 50.0 against 67.5, 50.0, 75.0 %).
   double placementJitter = 0.01;
+  /// Cross-location probes (learning/location_probe.h); off by default.
+  ProbeParams probes;
   /// Two trials per update, as for the simple stage. Learning rate 0.3: 0.1 (seeds 1, 2,
   /// from one simple model) fitted the seen locations better, 84.4 and 78.9 % against 58.9
   /// and 74.4 %, but carried over worse to the 40 validation locations, 53.3 and 67.5 %

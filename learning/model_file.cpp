@@ -62,6 +62,17 @@ void writeCascade(std::ostream& out, const Cascade& c) {
   }
 }
 
+void writeProbes(std::ostream& out, int probeTrials, const std::deque<LocationProbe>& probes) {
+  out << " probes " << probeTrials << ' ' << probes.size() << '\n';
+  for (const LocationProbe& p : probes) {
+    out << "  probe " << p.location << ' ' << p.request << ' ' << p.perturbation.size();
+    for (double v : p.perturbation) out << ' ' << num(v);
+    out << ' ' << p.chainLeft << ' ' << p.tried.size();
+    for (bool t : p.tried) out << ' ' << (t ? 1 : 0);
+    out << '\n';
+  }
+}
+
 void writeStore(std::ostream& out, const ReplayStore& s) {
   out << " replay-store " << s.capacity() << ' ' << s.size() << '\n';
   for (const ReplayItem& it : s) {
@@ -270,6 +281,27 @@ ReplayStore readStore(Reader& r, const std::string& where, long long inputs, lon
   return s;
 }
 
+void readProbes(Reader& r, const std::string& where, int requests, int perturbationSize,
+                int& probeTrials, std::deque<LocationProbe>& probes) {
+  r.expect("probes", where);
+  probeTrials = static_cast<int>(r.integer("probe trials of " + where, 0, 2000000000));
+  const long long n = r.integer("probe count of " + where, 0, 1000000);
+  for (long long i = 0; i < n; ++i) {
+    const std::string w = "probe " + std::to_string(i) + " of " + where;
+    r.expect("probe", w);
+    LocationProbe p;
+    p.location = static_cast<std::size_t>(r.integer("location of " + w, 0, 1000000));
+    p.request = static_cast<int>(r.integer("request of " + w, 0, requests - 1));
+    const long long m = r.integer("perturbation size of " + w, perturbationSize, perturbationSize);
+    for (long long k = 0; k < m; ++k) p.perturbation.push_back(r.real("perturbation of " + w));
+    p.chainLeft = static_cast<int>(r.integer("chain-left of " + w, 0, 1000000));
+    const long long t = r.integer("tried count of " + w, 1, 1000000);
+    for (long long k = 0; k < t; ++k) p.tried.push_back(r.integer("tried flag of " + w, 0, 1) == 1);
+    if (p.location >= p.tried.size()) r.fail("location of " + w + " is not among its tried flags");
+    probes.push_back(std::move(p));
+  }
+}
+
 void readClock(Reader& r, const std::string& where, int& trial, int& noiseStep,
                std::mt19937_64& rng) {
   r.expect("trial", where);
@@ -306,10 +338,11 @@ ReachTrainerState readReach(Reader& r) {
   return s;
 }
 
-SimpleTrainerState readSimple(Reader& r) {
+SimpleTrainerState readSimple(Reader& r, int version) {
   const std::string where = "simple-trainer";
   SimpleTrainerState s;
   readClock(r, where, s.trial, s.noiseStep, s.rng);
+  if (version >= 2) readProbes(r, where, 3, 3, s.probeTrials, s.probes);
   r.expect("simple-network", where);
   JointRanges g;
   readRanges(r, "goal-ranges", "simple-network", g.lo, g.hi);
@@ -325,10 +358,11 @@ SimpleTrainerState readSimple(Reader& r) {
   return s;
 }
 
-CausativeTrainerState readCausative(Reader& r) {
+CausativeTrainerState readCausative(Reader& r, int version) {
   const std::string where = "causative-trainer";
   CausativeTrainerState s;
   readClock(r, where, s.trial, s.noiseStep, s.rng);
+  if (version >= 2) readProbes(r, where, 1000, 6, s.probeTrials, s.probes);
   r.expect("causative-network", where);
   JointRanges g;
   readRanges(r, "goal-ranges", "causative-network", g.lo, g.hi);
@@ -348,6 +382,10 @@ CausativeTrainerState readCausative(Reader& r) {
   } catch (const std::invalid_argument& e) {
     r.fail(e.what());
   }
+  for (const LocationProbe& p : s.probes)
+    if (p.request >= static_cast<int>(s.plan.getCategories().size()))
+      r.fail("a probe of " + where + " asks for object " + std::to_string(p.request) +
+             " of " + std::to_string(s.plan.getCategories().size()));
   s.store = readStore(r, where, s.network.getCascade().getContextSize(),
                       s.network.getCascade().getComponentCount());
   r.expect("end-causative-trainer", where);
@@ -377,6 +415,7 @@ void writeModelFile(std::ostream& out, const ModelFile& m) {
     const SimpleTrainerState& s = *m.simple;
     out << "simple-trainer\n";
     writeClock(out, s.trial, s.noiseStep, s.rng);
+    writeProbes(out, s.probeTrials, s.probes);
     out << " simple-network\n";
     writeRanges(out, "goal-ranges", s.network.getGoalRanges().lo, s.network.getGoalRanges().hi);
     writeCascade(out, s.network.getCascade());
@@ -387,6 +426,7 @@ void writeModelFile(std::ostream& out, const ModelFile& m) {
     const CausativeTrainerState& s = *m.causative;
     out << "causative-trainer\n";
     writeClock(out, s.trial, s.noiseStep, s.rng);
+    writeProbes(out, s.probeTrials, s.probes);
     out << " causative-network\n";
     writeRanges(out, "goal-ranges", s.network.getGoalRanges().lo, s.network.getGoalRanges().hi);
     writeCascade(out, s.network.getCascade());
@@ -403,18 +443,21 @@ void writeModelFile(std::ostream& out, const ModelFile& m) {
 ModelFile readModelFile(std::istream& in) {
   const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   if (text.empty()) throw std::runtime_error("causact-model: empty file");
+  int version = 0;
   const std::string first = text.substr(0, text.find('\n'));
   {
     std::istringstream h(first);
-    std::string magic, version, extra;
-    h >> magic >> version;
+    std::string magic, versionText, extra;
+    h >> magic >> versionText;
     if (magic != "causact-model")
       throw std::runtime_error("causact-model: not a causact model file (first line is '" +
                                first.substr(0, 60) + "', expected 'causact-model " +
                                std::to_string(kModelFileVersion) + "')");
-    if (version != std::to_string(kModelFileVersion))
-      throw std::runtime_error("causact-model: unsupported format version '" + version +
-                               "' (this build reads version " +
+    if (versionText == "1" || versionText == std::to_string(kModelFileVersion))
+      version = std::stoi(versionText);
+    else
+      throw std::runtime_error("causact-model: unsupported format version '" + versionText +
+                               "' (this build reads versions 1 to " +
                                std::to_string(kModelFileVersion) + ")");
     if (h >> extra) throw std::runtime_error("causact-model: line 1: unexpected '" + extra + "'");
   }
@@ -426,8 +469,8 @@ ModelFile readModelFile(std::istream& in) {
     const std::string t = r.token("a section or 'end-model'");
     if (t == "end-model") break;
     if (t == "reach-trainer" && !m.reach) m.reach = readReach(r);
-    else if (t == "simple-trainer" && !m.simple) m.simple = readSimple(r);
-    else if (t == "causative-trainer" && !m.causative) m.causative = readCausative(r);
+    else if (t == "simple-trainer" && !m.simple) m.simple = readSimple(r, version);
+    else if (t == "causative-trainer" && !m.causative) m.causative = readCausative(r, version);
     else if (t == "reach-trainer" || t == "simple-trainer" || t == "causative-trainer")
       r.fail("section '" + t + "' appears twice");
     else

@@ -12,8 +12,9 @@
 
 namespace causact::learning {
 
-/// Format version written by this build, and the only one it reads.
-inline constexpr int kModelFileVersion = 1;
+/// Format version written by this build. It reads this one and version 1, which has no
+/// `probes` line (a simple trainer read from it has no probes).
+inline constexpr int kModelFileVersion = 2;
 
 /// The stages trained so far, each as its full trainer state (networks, replay store,
 /// schedule clocks, RNG), so training resumes with identical results.
@@ -27,11 +28,11 @@ struct ModelFile {
   }
 };
 
-/// Writes `model` in the causact-model format, version 1 (plain text, whitespace-separated
+/// Writes `model` in the causact-model format, version 2 (plain text, whitespace-separated
 /// tokens; '#' starts a comment to the end of the line; doubles as %.17g, so a round trip is
 /// exact):
 ///
-///     causact-model 1
+///     causact-model 2
 ///     reach-trainer                       (each section optional, at most once, any order)
 ///       trial <int> noise-step <int>
 ///       rng <n> <n unsigned integers>     (std::mt19937_64 stream state)
@@ -43,11 +44,16 @@ struct ModelFile {
 ///     end-reach-trainer
 ///     simple-trainer
 ///       trial … rng …
+///       probes <probe trials run> <count>  (ProbeParams; not in version 1)
+///         then per waiting probe, first to run first: probe <seen-location index>
+///         <class 0 grasp, 1 slap, 2 punch> 3 <Δ [rad] ×3> <chain left> <n> <tried 0|1 ×n>
 ///       simple-network  goal-ranges <lo hi> ×3  <cascade>
 ///       <replay-store>
 ///     end-simple-trainer
 ///     causative-trainer
 ///       trial … rng …
+///       probes … as above, each probe: probe <seen-location index> <object index, the
+///         plan network's category order> 6 <Δ1, Δ2 [rad] ×6> <chain left> <n> <tried…>
 ///       causative-network  goal-ranges <lo hi> ×3  <cascade>
 ///       plan-network <n> <category names>  <mlp>
 ///       <replay-store>

@@ -15,6 +15,20 @@ void ReplayStore::add(ReplayItem item) {
   items_.push_back(std::move(item));
 }
 
+void ReplayStore::addInPlaceOfAlike(ReplayItem item, int tailSize) {
+  if (items_.size() == capacity_) {
+    auto victim = items_.begin();
+    for (auto it = items_.begin(); it != items_.end(); ++it)
+      if (it->input.size() == item.input.size() && tailSize <= item.input.size() &&
+          it->input.tail(tailSize) == item.input.tail(tailSize)) {
+        victim = it;
+        break;
+      }
+    items_.erase(victim);
+  }
+  items_.push_back(std::move(item));
+}
+
 std::vector<std::size_t> drawEpochOrder(std::size_t n, std::mt19937_64& rng) {
   std::vector<std::size_t> order(n);
   for (std::size_t i = 0; i < n; ++i) order[i] = i;

@@ -33,6 +33,10 @@ class ReplayStore {
 
   /// Appends `item`, dropping the oldest item when full.
   void add(ReplayItem item);
+  /// Appends `item`; when full, drops the oldest item whose input ends with the same
+  /// `tailSize` values as item's (e.g. the same one-hot class), or the oldest item when
+  /// none does, so a full store keeps its mix of classes.
+  void addInPlaceOfAlike(ReplayItem item, int tailSize);
   void clear() { items_.clear(); }
   std::size_t size() const { return items_.size(); }
   bool empty() const { return items_.empty(); }

@@ -79,12 +79,25 @@ SimpleTrialPlan planSimpleTrial(const SimpleConfig& c, SimpleTrainerState& s,
   if (seen.empty()) throw std::invalid_argument("planSimpleTrial: no seen locations");
   SimpleTrialPlan plan;
   TrialRecord& r = plan.record;
-  r.trial = s.trial;
-  r.noise = c.replay.noise.calcAmplitude(s.noiseStep);
+  r.trial = s.trial + s.probeTrials;
   r.threshold = c.replay.threshold.calcThreshold(s.trial);
-
-  plan.at = jitterLocation(seen[drawIndex(s.rng, seen.size())], c.placementJitter, s.rng);
-  plan.program = static_cast<SimpleProgram>(drawIndex(s.rng, 3));
+  plan.seenCount = seen.size();
+  const bool probing = !s.probes.empty();
+  if (probing) {
+    plan.probe = s.probes.front();
+    s.probes.pop_front();
+    if (plan.probe->location >= seen.size())
+      throw std::invalid_argument("planSimpleTrial: a probe's location is not a seen location");
+    plan.seenIndex = plan.probe->location;
+    r.noise = 0;
+    r.probe = true;
+  } else {
+    r.noise = c.replay.noise.calcAmplitude(s.noiseStep);
+    plan.seenIndex = drawIndex(s.rng, seen.size());
+  }
+  plan.at = jitterLocation(seen[plan.seenIndex], c.placementJitter, s.rng);
+  plan.program = static_cast<SimpleProgram>(probing ? plan.probe->request
+                                                     : static_cast<int>(drawIndex(s.rng, 3)));
   r.location = plan.at.name;
   r.x = plan.at.x;
   r.y = plan.at.y;
@@ -95,11 +108,18 @@ SimpleTrialPlan planSimpleTrial(const SimpleConfig& c, SimpleTrainerState& s,
   r.enabled = enabledName(sel.enabled);
 
   r.goal = reach.calcGoal(world.perceive(plan.at, c.object));
-  const Eigen::VectorXd context = s.network.makeContext(r.goal, plan.program);
-  const CascadeSelection pick = s.network.getCascade().calcSelection(context, r.noise, s.rng);
-  plan.delta = {pick.values[0], pick.values[1], pick.values[2]};
+  if (probing) {
+    const std::vector<double>& d = plan.probe->perturbation;
+    if (d.size() != 3) throw std::invalid_argument("planSimpleTrial: a probe needs a 3-component Δ");
+    plan.delta = {d[0], d[1], d[2]};
+    ++s.probeTrials;
+  } else {
+    const Eigen::VectorXd context = s.network.makeContext(r.goal, plan.program);
+    const CascadeSelection pick = s.network.getCascade().calcSelection(context, r.noise, s.rng);
+    plan.delta = {pick.values[0], pick.values[1], pick.values[2]};
+    countPlannedTrial(c.replay, s.trial, s.noiseStep);
+  }
   r.perturbation.assign(plan.delta.begin(), plan.delta.end());
-  countPlannedTrial(c.replay, s.trial, s.noiseStep);
   return plan;
 }
 
@@ -111,10 +131,19 @@ TrialRecord learnFromSimpleTrial(const SimpleConfig& c, SimpleTrainerState& s,
     // the item maps the goal plus the class that *occurred* onto the perturbation applied
     Eigen::VectorXd target(3);
     target << plan.delta[0], plan.delta[1], plan.delta[2];
-    logAndRetrain(s.network.updCascade(), s.store,
-                  {s.network.makeContext(r.goal, *res.richClass), target, res.score}, c.replay,
-                  s.rng, s.noiseStep);
+    ReplayItem item{s.network.makeContext(r.goal, *res.richClass), target, res.score};
+    if (plan.probe && c.probes.inPlace) {
+      s.store.addInPlaceOfAlike(std::move(item), 3);
+      retrainOnStore(s.network.updCascade(), s.store, c.replay.learningRate,
+                     c.replay.epochsPerRetrain, s.rng);
+    } else {
+      logAndRetrain(s.network.updCascade(), s.store, std::move(item), c.replay, s.rng,
+                    s.noiseStep);
+    }
     r.logged = true;
+    if (auto next = makeFollowUpProbe(plan.probe, plan.seenIndex, plan.seenCount, c.probes.chain,
+                                      static_cast<int>(*res.richClass), r.perturbation, s.rng))
+      s.probes.push_back(std::move(*next));
   }
   r.storeSize = s.store.size();
   return r;
@@ -132,8 +161,9 @@ std::vector<TrialRecord> trainSimple(const SimpleConfig& c, SimpleTrainerState& 
                                      const std::vector<StageWorld*>& worlds,
                                      const std::vector<Location>& seen, int trials) {
   if (worlds.empty()) throw std::invalid_argument("trainSimple: no world");
-  return runTrialBatches<SimpleTrialPlan, SimpleResult>(
-      trials, c.replay.trialsPerUpdate, worlds,
+  const int explored = s.trial;
+  return runTrialBatchesWhile<SimpleTrialPlan, SimpleResult>(
+      [&] { return s.trial - explored < trials; }, c.replay.trialsPerUpdate, worlds,
       [&](StageWorld& w) { return planSimpleTrial(c, s, reach, w, seen); },
       [&](const SimpleTrialPlan& p, StageWorld& w) {
         return w.simpleAction(p.at, c.object, p.record.goal, p.delta);

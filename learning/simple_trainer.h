@@ -3,6 +3,8 @@
 
 #include <array>
 #include <cstdint>
+#include <deque>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -10,6 +12,7 @@
 
 #include "learning/cascade.h"
 #include "learning/learner_config.h"
+#include "learning/location_probe.h"
 #include "learning/reach_trainer.h"
 #include "learning/replay_store.h"
 #include "learning/stage_world.h"
@@ -58,10 +61,13 @@ struct SimpleTrainerState {
   int trial = 0;          ///< trials run so far
   int noiseStep = 0;      ///< noise-schedule clock
   std::mt19937_64 rng;    ///< all of stage 2's randomness
+  std::deque<LocationProbe> probes;  ///< probes to run before the next exploration trial
+  int probeTrials = 0;    ///< probe trials run so far (not counted in `trial`)
 
   bool operator==(const SimpleTrainerState& o) const {
     return network == o.network && store == o.store && trial == o.trial &&
-           noiseStep == o.noiseStep && rng == o.rng;
+           noiseStep == o.noiseStep && rng == o.rng && probes == o.probes &&
+           probeTrials == o.probeTrials;
   }
 };
 
@@ -73,6 +79,9 @@ struct SimpleTrialPlan {
   Location at;
   SimpleProgram program = SimpleProgram::Grasp;  ///< requested
   std::array<double, 3> delta{};                 ///< Δ with noise [rad]
+  std::size_t seenIndex = 0;                     ///< index of `at` among the seen locations
+  std::size_t seenCount = 0;                     ///< number of seen locations
+  std::optional<LocationProbe> probe;             ///< set when the trial is a probe
 };
 
 /// The first half of a trial of Algorithm 2: a random seen location and a random program;

@@ -46,6 +46,27 @@ void runOnWorlds(std::size_t n, const std::vector<StageWorld*>& worlds, Run run)
   if (error) std::rethrow_exception(error);
 }
 
+/// A trial loop in batches of `batch` (≥ 1) that plans trials while more() holds (checked
+/// before each plan; a batch may end short when it stops holding): plan(world) plans one
+/// trial on the first world (in order, with the stage's engine); act(plan, world) runs it;
+/// learn(plan, result) learns from it in order and returns its record.
+template <class Plan, class Result, class MoreFn, class PlanFn, class ActFn, class LearnFn>
+std::vector<TrialRecord> runTrialBatchesWhile(MoreFn more, int batch,
+                                              const std::vector<StageWorld*>& worlds,
+                                              PlanFn plan, ActFn act, LearnFn learn) {
+  std::vector<TrialRecord> out;
+  batch = std::max(1, batch);
+  for (;;) {
+    std::vector<Plan> plans;
+    while (static_cast<int>(plans.size()) < batch && more()) plans.push_back(plan(*worlds.front()));
+    if (plans.empty()) return out;
+    std::vector<Result> results(plans.size());
+    runOnWorlds(plans.size(), worlds,
+                [&](std::size_t i, StageWorld& w) { results[i] = act(plans[i], w); });
+    for (std::size_t i = 0; i < plans.size(); ++i) out.push_back(learn(plans[i], results[i]));
+  }
+}
+
 /// A stage's trial loop in batches of `batch` (≥ 1): plan(world) plans one trial on the
 /// first world (in order, with the stage's engine); act(plan, world) runs it; learn(plan,
 /// result) learns from it in order and returns its record.

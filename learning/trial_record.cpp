@@ -23,7 +23,7 @@ std::string number(double v) {
 void writeLearningCurveCsv(std::ostream& out, const std::vector<TrialRecord>& records) {
   out << "trial,location,x,y,request,outcome,success,score,noise,threshold,logged,store_size,"
          "failed,enabled,"
-      << kGoalAndPerturbationColumns << ",perturbations_ended\n";
+      << kGoalAndPerturbationColumns << ",perturbations_ended,probe\n";
   for (const auto& r : records) {
     out << r.trial << ',' << csvField(r.location) << ',' << number(r.x) << ',' << number(r.y) << ','
         << csvField(r.request) << ','
@@ -31,7 +31,7 @@ void writeLearningCurveCsv(std::ostream& out, const std::vector<TrialRecord>& re
         << number(r.noise) << ',' << number(r.threshold) << ',' << (r.logged ? 1 : 0) << ','
         << r.storeSize << ',' << (r.failed ? 1 : 0) << ',' << csvField(r.enabled);
     writeGoalAndPerturbation(out, r);
-    out << ',' << r.perturbationsEnded << '\n';
+    out << ',' << r.perturbationsEnded << ',' << (r.probe ? 1 : 0) << '\n';
   }
 }
 

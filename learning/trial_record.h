@@ -29,6 +29,7 @@ struct TrialRecord {
   std::vector<double> perturbation;    ///< Δ (3) or Δ1, Δ2 (6) applied [rad]
   std::array<double, 3> planningInput{};///< action-planning units fed to the causative network
   int perturbationsEnded = 0;          ///< perturbation phases that ended in the trial (0…2)
+  bool probe = false;                  ///< a cross-location probe, not an exploration (location_probe.h)
 
   bool operator==(const TrialRecord& o) const {
     return trial == o.trial && location == o.location && x == o.x && y == o.y &&
@@ -37,14 +38,15 @@ struct TrialRecord {
            noise == o.noise && threshold == o.threshold && logged == o.logged &&
            storeSize == o.storeSize && failed == o.failed && enabled == o.enabled &&
            goal == o.goal && perturbation == o.perturbation && planningInput == o.planningInput &&
-           perturbationsEnded == o.perturbationsEnded;
+           perturbationsEnded == o.perturbationsEnded && probe == o.probe;
   }
 };
 
 /// Writes a header line and one row per record:
 /// trial,location,x,y,request,outcome,success,score,noise,threshold,logged,store_size,failed,enabled,
 /// goal_az,goal_pitch,goal_elbow [rad], delta1_az..delta2_elbow [rad] (empty where the stage has
-/// no such perturbation): enough to re-run any trial from its row; perturbations_ended.
+/// no such perturbation): enough to re-run any trial from its row; perturbations_ended; probe
+/// (1 for a cross-location probe).
 void writeLearningCurveCsv(std::ostream& out, const std::vector<TrialRecord>& records);
 
 /// Header of the goal and perturbation columns, without a leading comma.

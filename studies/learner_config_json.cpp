@@ -120,6 +120,16 @@ void readRanges(const json& j, std::array<double, 3>& lo, std::array<double, 3>&
                      std::to_string(k) + "]");
 }
 
+json probesJson(const ProbeParams& p) { return {{"chain", p.chain}, {"in_place", p.inPlace}}; }
+
+/// Reads {"chain": int in [0, 16], "in_place": bool}.
+void readProbes(const json& j, ProbeParams& p, const std::string& path) {
+  p.chain = j.at("chain").get<int>();
+  p.inPlace = j.at("in_place").get<bool>();
+  if (p.chain < 0 || p.chain > 16)
+    throw BadInput("--config: '" + path + ".chain' must lie in [0, 16]");
+}
+
 }  // namespace
 
 json learnerConfigJson(const LearnerConfig& c) {
@@ -143,6 +153,7 @@ json learnerConfigJson(const LearnerConfig& c) {
         {"code", {{"buckets", c.simple.code.buckets}, {"peak", c.simple.code.peak}, {"flank", c.simple.code.flank}}},
         {"perturbation_rad", rangesJson(c.simple.perturbation.lo, c.simple.perturbation.hi)},
         {"placement_jitter_m", c.simple.placementJitter},
+        {"probes", probesJson(c.simple.probes)},
         {"replay", scheduleJson(c.simple.replay)}}},
       {"causative",
        {{"trials", c.causative.trials},
@@ -154,6 +165,7 @@ json learnerConfigJson(const LearnerConfig& c) {
         {"delta1_rad", rangesJson(c.causative.delta1.lo, c.causative.delta1.hi)},
         {"delta2_rad", rangesJson(c.causative.delta2.lo, c.causative.delta2.hi)},
         {"placement_jitter_m", c.causative.placementJitter},
+        {"probes", probesJson(c.causative.probes)},
         {"plan_hidden", c.causative.planHidden},
         {"plan_learning_rate", c.causative.planLearningRate},
         {"plan_steps_per_event", c.causative.planStepsPerEvent},
@@ -187,6 +199,7 @@ LearnerConfig applyLearnerConfigJson(LearnerConfig c, const json& overrides) {
     readRanges(s.at("perturbation_rad"), c.simple.perturbation.lo, c.simple.perturbation.hi,
                "simple.perturbation_rad");
     c.simple.placementJitter = s.at("placement_jitter_m").get<double>();
+    readProbes(s.at("probes"), c.simple.probes, "simple.probes");
     readSchedule(s.at("replay"), c.simple.replay, "simple.replay");
     const json& k = merged["causative"];
     c.causative.trials = k.at("trials").get<int>();
@@ -205,6 +218,7 @@ LearnerConfig applyLearnerConfigJson(LearnerConfig c, const json& overrides) {
     c.causative.planLearningRate = k.at("plan_learning_rate").get<double>();
     c.causative.planStepsPerEvent = k.at("plan_steps_per_event").get<int>();
     c.causative.placementJitter = k.at("placement_jitter_m").get<double>();
+    readProbes(k.at("probes"), c.causative.probes, "causative.probes");
     readSchedule(k.at("replay"), c.causative.replay, "causative.replay");
   } catch (const json::exception& e) {
     throw BadInput(std::string("--config: ") + e.what());

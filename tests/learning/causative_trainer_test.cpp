@@ -136,3 +136,33 @@ TEST(CausativeTrainer, PlacementsAreSeenLocationsJitteredByAtMostPlacementJitter
   }
   EXPECT_GT(largest, 0.9 * c.placementJitter);
 }
+
+TEST(CausativeTrainer, ProbesTryTheLoggedPerturbationsOnTheSameObjectElsewhere) {
+  CausativeConfig c = testConfig();
+  c.probes.chain = 1;
+  FakeWorld world;
+  const ReachNetwork reach = someReach();
+  CausativeTrainerState s = makeCausativeTrainerState(c, 3);
+  std::optional<TrialRecord> logged;
+  int probes = 0;
+  for (int i = 0; i < 500; ++i) {
+    const int trialBefore = s.trial;
+    const TrialRecord r = runCausativeTrial(c, s, reach, world, seenLocations());
+    EXPECT_EQ(r.trial, i);
+    if (r.probe) {
+      ++probes;
+      ASSERT_TRUE(logged.has_value()) << "trial " << i;
+      EXPECT_FALSE(logged->probe);  // chain 1: a probe never follows a probe
+      EXPECT_EQ(r.request, logged->request);  // the same object
+      EXPECT_NE(r.location, logged->location);
+      EXPECT_EQ(r.perturbation, logged->perturbation);  // Δ1 and Δ2
+      EXPECT_EQ(r.noise, 0.0);
+      EXPECT_EQ(s.trial, trialBefore);
+    } else {
+      EXPECT_EQ(s.trial, trialBefore + 1);
+    }
+    logged = r.logged ? std::optional<TrialRecord>(r) : std::nullopt;
+  }
+  EXPECT_EQ(s.probeTrials, probes);
+  EXPECT_GT(probes, 10);
+}

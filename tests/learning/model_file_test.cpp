@@ -72,7 +72,7 @@ TEST(ModelFile, RoundTripIsExact) {
   ASSERT_GT(m.simple->store.size(), 0u);
   ASSERT_GT(m.causative->store.size(), 0u);
   const std::string text = toText(m);
-  EXPECT_EQ(text.rfind("causact-model 1\n", 0), 0u);
+  EXPECT_EQ(text.rfind("causact-model 2\n", 0), 0u);
   const ModelFile back = fromText(text);
   EXPECT_TRUE(back == m);
   EXPECT_EQ(toText(back), text);
@@ -97,6 +97,55 @@ TEST(ModelFile, ResumeGivesIdenticalResults) {
   EXPECT_EQ(resumed, straight);
 }
 
+TEST(ModelFile, SimpleProbesRoundTripAndResumeWithIdenticalResults) {
+  LearnerConfig lc = makeSmokeLearnerConfig();
+  SimpleConfig c = lc.simple;
+  c.probes.chain = 2;
+  c.replay.noise.annealSteps = 200;
+  FakeWorld world, w1, w2;
+  ModelFile m;
+  m.reach = makeReachTrainerState(lc.reach, 1);
+  trainReach(lc.reach, *m.reach, world, 40);
+  SimpleTrainerState s = makeSimpleTrainerState(c, 2);
+  // run until a probe waits (an explored item was just logged)
+  for (int i = 0; i < 400 && s.probes.empty(); ++i)
+    runSimpleTrial(c, s, m.reach->network, world, seenLocations());
+  ASSERT_FALSE(s.probes.empty());
+  for (int i = 0; i < 40; ++i) runSimpleTrial(c, s, m.reach->network, world, seenLocations());
+  ASSERT_GT(s.probeTrials, 0);
+  while (s.probes.empty()) runSimpleTrial(c, s, m.reach->network, world, seenLocations());
+  m.simple = s;
+  const std::string text = toText(m);
+  EXPECT_NE(text.find(" probes " + std::to_string(s.probeTrials) + " 1\n  probe "),
+            std::string::npos);
+  const ModelFile back = fromText(text);
+  EXPECT_TRUE(back == m);
+  SimpleTrainerState resumed = *back.simple;
+  EXPECT_EQ(trainSimple(c, s, m.reach->network, w1, seenLocations(), 30),
+            trainSimple(c, resumed, m.reach->network, w2, seenLocations(), 30));
+  EXPECT_EQ(resumed, s);
+  // a probe whose location is not among its tried flags is refused
+  std::string bad = text;
+  const std::size_t p = bad.find("  probe ") + 8;
+  bad.replace(p, bad.find(' ', p) - p, "9");
+  EXPECT_NE(errorOf(bad).find("is not among its tried flags"), std::string::npos) << errorOf(bad);
+}
+
+TEST(ModelFile, VersionOneFilesReadWithoutProbes) {
+  const ModelFile m = trainedModel();
+  std::string text = toText(m);
+  const std::string probes = " probes 0 0\n";
+  int erased = 0;
+  for (std::size_t at; (at = text.find(probes)) != std::string::npos; ++erased)
+    text.erase(at, probes.size());
+  EXPECT_EQ(erased, 2);  // the simple and the causative trainer
+  text.replace(0, std::string("causact-model 2").size(), "causact-model 1");
+  EXPECT_TRUE(fromText(text) == m);
+  // a version-2 file must have the line
+  text.replace(0, std::string("causact-model 1").size(), "causact-model 2");
+  EXPECT_NE(errorOf(text).find("expected 'probes'"), std::string::npos) << errorOf(text);
+}
+
 TEST(ModelFile, TruncatedFileThrowsWithAClearMessage) {
   const std::string text = toText(trainedModel());
   for (std::size_t cut : {std::size_t{0}, std::size_t{5}, std::size_t{16}, text.size() / 7,
@@ -113,7 +162,7 @@ TEST(ModelFile, TruncatedFileThrowsWithAClearMessage) {
 TEST(ModelFile, CorruptFileThrowsNamingTheProblem) {
   const std::string text = toText(trainedModel());
   EXPECT_NE(errorOf("hello\n").find("not a causact model file"), std::string::npos);
-  EXPECT_NE(errorOf("causact-model 2\nend-model\n").find("unsupported format version"),
+  EXPECT_NE(errorOf("causact-model 3\nend-model\n").find("unsupported format version"),
             std::string::npos);
   // a number replaced by garbage
   std::string bad = text;

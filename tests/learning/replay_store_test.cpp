@@ -27,6 +27,35 @@ TEST(ReplayStore, KeepsTheMostRecentInInsertionOrder) {
   EXPECT_THROW(ReplayStore(0), std::invalid_argument);
 }
 
+TEST(ReplayStore, InPlaceOfAlikeDropsTheOldestItemOfTheSameClass) {
+  // input = (value, class one-hot ×2); tail 2 = the class
+  auto classed = [](double v, int cls) {
+    Eigen::VectorXd in(3);
+    in << v, cls == 0 ? 1.0 : 0.0, cls == 1 ? 1.0 : 0.0;
+    return ReplayItem{in, Eigen::VectorXd::Constant(1, 0.5), 1.0};
+  };
+  ReplayStore s(4);
+  s.add(classed(0, 0));
+  s.addInPlaceOfAlike(classed(1, 1), 2);  // not full: appended
+  s.add(classed(2, 1));
+  s.add(classed(3, 0));
+  s.addInPlaceOfAlike(classed(4, 1), 2);  // full: drops item 1, the oldest of class 1
+  std::vector<double> order;
+  for (const ReplayItem& it : s) order.push_back(it.input[0]);
+  EXPECT_EQ(order, (std::vector<double>{0, 2, 3, 4}));
+  s.addInPlaceOfAlike(classed(5, 0), 2);  // drops item 0
+  s.addInPlaceOfAlike(classed(6, 0), 2);  // drops item 3
+  order.clear();
+  for (const ReplayItem& it : s) order.push_back(it.input[0]);
+  EXPECT_EQ(order, (std::vector<double>{2, 4, 5, 6}));
+  ReplayStore one(2);  // no item of its class: the oldest goes, as with add
+  one.add(classed(0, 0));
+  one.add(classed(1, 0));
+  one.addInPlaceOfAlike(classed(2, 1), 2);
+  EXPECT_EQ(one.at(0).input[0], 1);
+  EXPECT_EQ(one.at(1).input[0], 2);
+}
+
 TEST(ReplayStore, EpochOrderIsAPermutation) {
   std::mt19937_64 rng(1);
   auto order = drawEpochOrder(50, rng);

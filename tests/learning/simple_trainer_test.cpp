@@ -112,3 +112,71 @@ TEST(SimpleTrainer, PlacementsAreSeenLocationsJitteredByAtMostPlacementJitter) {
     EXPECT_EQ(checkJitteredPlacement(plan.at, plan.record, seen, 0.0), 0.0);
   }
 }
+
+TEST(SimpleTrainer, ProbesTryTheLoggedDeltaAtAnotherSeenLocationWithoutNoise) {
+  SimpleConfig c = testConfig();
+  c.probes.chain = 2;
+  FakeWorld world;
+  const ReachNetwork reach = someReach();
+  SimpleTrainerState s = makeSimpleTrainerState(c, 3);
+  const auto seen = seenLocations();
+  auto seenIndexOf = [&](const std::string& name) {
+    for (std::size_t i = 0; i < seen.size(); ++i)
+      if (seen[i].name == name) return static_cast<int>(i);
+    return -1;
+  };
+  std::optional<TrialRecord> logged;   // the last logged trial, while its probes may follow
+  std::vector<int> triedSinceExplored; // seen locations the current Δ was run at
+  int probes = 0, chained = 0, explored = 0;
+  for (int i = 0; i < 400; ++i) {
+    const int trialBefore = s.trial, noiseBefore = s.noiseStep;
+    const TrialRecord r = runSimpleTrial(c, s, reach, world, seen);
+    EXPECT_EQ(r.trial, i);  // probes and explorations share one index
+    ASSERT_GE(seenIndexOf(r.location), 0);
+    if (r.probe) {
+      ++probes;
+      // only right after a logged trial, with its Δ, its class and no noise, elsewhere
+      ASSERT_TRUE(logged.has_value()) << "trial " << i;
+      EXPECT_EQ(r.perturbation, logged->perturbation);
+      EXPECT_EQ(r.request, logged->outcome);
+      EXPECT_EQ(r.noise, 0.0);
+      for (int t : triedSinceExplored) EXPECT_NE(seenIndexOf(r.location), t);
+      EXPECT_EQ(s.trial, trialBefore);  // the schedules' clock does not move
+      EXPECT_EQ(s.noiseStep, noiseBefore);
+      if (!triedSinceExplored.empty() && triedSinceExplored.size() > 1) ++chained;
+      EXPECT_LE(triedSinceExplored.size(), 2u);  // chain 2: at most two probes per explored Δ
+    } else {
+      ++explored;
+      EXPECT_EQ(s.trial, trialBefore + 1);
+      EXPECT_TRUE(s.probes.empty() || r.logged);
+      triedSinceExplored.clear();
+    }
+    triedSinceExplored.push_back(seenIndexOf(r.location));
+    logged = r.logged ? std::optional<TrialRecord>(r) : std::nullopt;
+    // a logged trial queues one probe while its chain lasts; none otherwise
+    if (!r.logged) EXPECT_TRUE(s.probes.empty());
+  }
+  EXPECT_EQ(s.probeTrials, probes);
+  EXPECT_GT(probes, 20);
+  EXPECT_GT(chained, 3);
+  EXPECT_GT(explored, 200);
+}
+
+TEST(SimpleTrainer, ProbesComeOnTopOfTheExplorationTrialsAndChainZeroHasNone) {
+  SimpleConfig c = testConfig();
+  FakeWorld w1, w2;
+  const ReachNetwork reach = someReach();
+  SimpleTrainerState plain = makeSimpleTrainerState(c, 4);
+  for (const auto& r : trainSimple(c, plain, reach, w1, seenLocations(), 200))
+    EXPECT_FALSE(r.probe);
+  EXPECT_EQ(plain.probeTrials, 0);
+  c.probes.chain = 1;
+  c.replay.trialsPerUpdate = 2;
+  SimpleTrainerState s = makeSimpleTrainerState(c, 4);
+  const auto curve = trainSimple(c, s, reach, w2, seenLocations(), 200);
+  const auto probes = std::count_if(curve.begin(), curve.end(), [](const TrialRecord& r) { return r.probe; });
+  EXPECT_EQ(static_cast<long>(curve.size()) - probes, 200);
+  EXPECT_EQ(s.trial, 200);
+  EXPECT_EQ(s.probeTrials, probes);
+  EXPECT_GT(probes, 10);
+}

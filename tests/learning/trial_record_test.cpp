@@ -33,7 +33,9 @@ TEST(LearningCurveCsv, RowsCarryGoalAndPerturbationsUnderTheirHeaders) {
   simple.trial = 3;
   simple.goal = {0.25, 1.5, -0.125};
   simple.perturbation = {0.5, -0.5, 0.0625};
+  simple.probe = true;
   TrialRecord causative = simple;
+  causative.probe = false;
   causative.perturbation = {1, 2, 3, 4, 5, 6};
   causative.perturbationsEnded = 2;
   const auto lines = csvLines({simple, causative});
@@ -57,6 +59,8 @@ TEST(LearningCurveCsv, RowsCarryGoalAndPerturbationsUnderTheirHeaders) {
   EXPECT_EQ(std::stod(b[column("delta2_elbow")]), 6.0);
   EXPECT_EQ(a[column("perturbations_ended")], "0");
   EXPECT_EQ(b[column("perturbations_ended")], "2");
+  EXPECT_EQ(a[column("probe")], "1");
+  EXPECT_EQ(b[column("probe")], "0");
 }
 
 }  // namespace

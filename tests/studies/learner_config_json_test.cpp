@@ -43,6 +43,21 @@ TEST(LearnerConfigJson, UnknownKeysAndBadValuesAreRejected) {
                BadInput);
   EXPECT_THROW(applyLearnerConfigJson(base, {{"reach", {{"object", "teapot"}}}}), BadInput);
   EXPECT_THROW(applyLearnerConfigJson(base, {{"simple", {{"object", "none"}}}}), BadInput);
+  for (const char* stage : {"simple", "causative"})
+    for (int chain : {-1, 17}) {
+      try {
+        applyLearnerConfigJson(base, {{stage, {{"probes", {{"chain", chain}}}}}});
+        ADD_FAILURE() << stage << " probes.chain " << chain << " accepted";
+      } catch (const BadInput& e) {
+        EXPECT_NE(std::string(e.what()).find(std::string(stage) + ".probes.chain"),
+                  std::string::npos) << e.what();
+      }
+    }
+  const auto probing = applyLearnerConfigJson(
+      base, {{"causative", {{"probes", {{"chain", 3}, {"in_place", true}}}}}});
+  EXPECT_EQ(probing.causative.probes.chain, 3);
+  EXPECT_TRUE(probing.causative.probes.inPlace);
+  EXPECT_EQ(probing.simple.probes.chain, base.simple.probes.chain);
 }
 
 TEST(LearnerConfigJson, TrialSettingsArePerStageAndChecked) {

@@ -1,0 +1,38 @@
+#include "learning/location_probe.h"
+
+#include <stdexcept>
+
+#include "learning/random_draws.h"
+
+namespace causact::learning {
+
+std::optional<LocationProbe> makeFollowUpProbe(const std::optional<LocationProbe>& from,
+                                               std::size_t seenIndex, std::size_t seenCount,
+                                               int chain, int request,
+                                               std::vector<double> perturbation,
+                                               std::mt19937_64& rng) {
+  if (chain <= 0) return std::nullopt;
+  LocationProbe next;
+  if (from) {
+    if (from->chainLeft <= 0) return std::nullopt;
+    next.tried = from->tried;
+    next.chainLeft = from->chainLeft - 1;
+  } else {
+    if (seenIndex >= seenCount)
+      throw std::invalid_argument("makeFollowUpProbe: location index out of range");
+    next.tried.assign(seenCount, false);
+    next.tried[seenIndex] = true;
+    next.chainLeft = chain - 1;
+  }
+  std::vector<std::size_t> untried;
+  for (std::size_t i = 0; i < next.tried.size(); ++i)
+    if (!next.tried[i]) untried.push_back(i);
+  if (untried.empty()) return std::nullopt;
+  next.location = untried[drawIndex(rng, untried.size())];
+  next.tried[next.location] = true;
+  next.request = request;
+  next.perturbation = std::move(perturbation);
+  return next;
+}
+
+}  // namespace causact::learning

@@ -1,0 +1,42 @@
+// Cross-location probes: a logged perturbation tried again, without noise, at another seen
+// location (an extension of the paper's Algorithms 2 and 3; SimpleConfig::probeChain).
+//
+// A perturbation that produces its class at several seen locations tends to produce it at
+// the locations between them as well (README: the Δ-class maps), but exploration at one
+// location at a time rarely finds the same perturbation twice. A probe asks the world
+// whether the perturbation just logged at one seen location also works at another, so
+// that such perturbations are logged at each location where they work.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <random>
+#include <vector>
+
+namespace causact::learning {
+
+/// A logged perturbation waiting to be tried at a seen location.
+struct LocationProbe {
+  std::size_t location = 0;        ///< index into the seen locations
+  int request = 0;                 ///< the class (simple) or object (causative) index to ask for
+  std::vector<double> perturbation;///< Δ (3) or Δ1, Δ2 (6) [rad]
+  std::vector<bool> tried;         ///< seen locations it was logged at or tried, by index
+  int chainLeft = 0;               ///< follow-up probes it may still have
+
+  bool operator==(const LocationProbe& o) const {
+    return location == o.location && request == o.request && perturbation == o.perturbation &&
+           tried == o.tried && chainLeft == o.chainLeft;
+  }
+};
+
+/// The probe that follows a logged item, or none: `from` is the probe the item came from
+/// (none for an explored item at seen location `seenIndex` of `seenCount`); `chain` is the
+/// number of probes an explored item may lead to. The next location is drawn uniformly from
+/// `rng` among those not yet tried; none when the chain is spent or every one was tried.
+std::optional<LocationProbe> makeFollowUpProbe(const std::optional<LocationProbe>& from,
+                                               std::size_t seenIndex, std::size_t seenCount,
+                                               int chain, int request,
+                                               std::vector<double> perturbation,
+                                               std::mt19937_64& rng);
+
+}  // namespace causact::learning
