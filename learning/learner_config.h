@@ -128,6 +128,19 @@ struct CodeParams {
 /// seen location drawn at random (the same program or object requested); if that logs an
 /// item too, the perturbation may be tried at a further one. Probe trials come on top of
 /// the stage's `trials` and move neither the noise nor the threshold schedule.
+///
+/// Measured for the simple stage and not taken: from the world-revision-8 curricula's reach
+/// models, seeds 1–6, seen (5 trials per cell) / the 40 far validation locations of
+/// `draw-validation-locations.py --min-seen-gap 0.07` (3 per cell) [%], chain 2 gave
+/// 84.4/71.1, 92.2/88.9, 80.0/61.7, 56.7/60.6, 88.9/73.6, 83.3/76.1 (means 80.9/72.0)
+/// against 76.7/55.6, 84.4/83.6, 86.7/56.9, 91.1/69.2, 87.8/72.8, 78.9/76.9 (84.3/69.2):
+/// 2.8 points more at the far locations (paired differences −8.6 … +15.5, t = 0.87, not
+/// significant) for 3.4 fewer at the seen ones, with 958–1249 probe trials on top of the
+/// 1500. Slap gained (far 74.3 against 62.9 %), grasp lost (45.1 against 50.7 %): probes of
+/// punches succeed most often, and their items crowd the grasps out of the store (seed 4: 7
+/// grasps of 200 items at the end against 50, and 0 % grasp at the seen locations). In place
+/// (`inPlace`), seeds 1–4: 84.4/72.5, 88.9/69.4, 92.2/55.0, 80.0/69.7 (means 86.4/66.7
+/// against 84.7/66.3), no gain.
 struct ProbeParams {
   /// Probes an explored item may lead to, one after another (0: the paper's algorithm).
   int chain = 0;
