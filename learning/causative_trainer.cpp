@@ -91,21 +91,16 @@ CausativeTrialPlan planCausativeTrial(const CausativeConfig& c, CausativeTrainer
   r.trial = s.trial + s.probeTrials;
   r.threshold = c.replay.threshold.calcThreshold(s.trial);
   plan.seenCount = seen.size();
-  const bool probing = !s.probes.empty();
-  if (probing) {
-    plan.probe = s.probes.front();
-    s.probes.pop_front();
-    if (plan.probe->location >= seen.size() || plan.probe->request < 0 ||
-        plan.probe->request >= static_cast<int>(c.objects.size()) ||
-        plan.probe->perturbation.size() != 6)
-      throw std::invalid_argument("planCausativeTrial: a probe does not fit the seen locations or objects");
-    plan.seenIndex = plan.probe->location;
-    r.noise = 0;
-    r.probe = true;
-  } else {
-    r.noise = c.replay.noise.calcAmplitude(s.noiseStep);
-    plan.seenIndex = drawIndex(s.rng, seen.size());
-  }
+  TrialStart start = startTrial(s.probes, seen.size(), s.rng);
+  plan.probe = std::move(start.probe);
+  plan.seenIndex = start.seenIndex;
+  const bool probing = plan.probe.has_value();
+  if (probing && (plan.probe->request < 0 ||
+                  plan.probe->request >= static_cast<int>(c.objects.size()) ||
+                  plan.probe->perturbation.size() != 6))
+    throw std::invalid_argument("planCausativeTrial: a probe does not fit the objects or Δ1, Δ2");
+  r.probe = probing;
+  r.noise = probing ? 0.0 : c.replay.noise.calcAmplitude(s.noiseStep);
   plan.at = jitterLocation(seen[plan.seenIndex], c.placementJitter, s.rng);
   plan.objectIndex =
       probing ? plan.probe->request : static_cast<int>(drawIndex(s.rng, c.objects.size()));
@@ -150,14 +145,12 @@ TrialRecord learnFromCausativeTrial(const CausativeConfig& c, CausativeTrainerSt
       for (int k = 0; k < 6; ++k) target[k] = r.perturbation[k];
       ReplayItem item{s.network.makeContext(r.goal, CausativeActionNetwork::makePlanningInput(a)),
                       target, res.score};
-      if (plan.probe && c.probes.inPlace) {
-        s.store.addInPlaceOfAlike(std::move(item), 3);
-        retrainOnStore(s.network.updCascade(), s.store, c.replay.learningRate,
-                       c.replay.epochsPerRetrain, s.rng);
-      } else {
+      if (plan.probe)  // the last 3 context units are the event's planning unit
+        logProbeAndRetrain(s.network.updCascade(), s.store, std::move(item), c.replay,
+                           c.probes.inPlace, 3, s.rng);
+      else
         logAndRetrain(s.network.updCascade(), s.store, std::move(item), c.replay, s.rng,
                       s.noiseStep);
-      }
       r.logged = true;
       if (auto next = makeFollowUpProbe(plan.probe, plan.seenIndex, plan.seenCount,
                                         c.probes.chain, plan.objectIndex, r.perturbation, s.rng))

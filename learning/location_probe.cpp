@@ -6,6 +6,21 @@
 
 namespace causact::learning {
 
+TrialStart startTrial(std::deque<LocationProbe>& probes, std::size_t seenCount,
+                      std::mt19937_64& rng) {
+  TrialStart start;
+  if (probes.empty()) {
+    start.seenIndex = drawIndex(rng, seenCount);
+    return start;
+  }
+  start.probe = std::move(probes.front());
+  probes.pop_front();
+  if (start.probe->location >= seenCount)
+    throw std::invalid_argument("a waiting probe's location is not a seen location");
+  start.seenIndex = start.probe->location;
+  return start;
+}
+
 std::optional<LocationProbe> makeFollowUpProbe(const std::optional<LocationProbe>& from,
                                                std::size_t seenIndex, std::size_t seenCount,
                                                int chain, int request,

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstddef>
+#include <deque>
 #include <optional>
 #include <random>
 #include <vector>
@@ -28,6 +29,16 @@ struct LocationProbe {
            tried == o.tried && chainLeft == o.chainLeft;
   }
 };
+
+/// Where a stage's next trial starts: the first waiting probe (taken off `probes`), or,
+/// when none waits, a seen location drawn uniformly from `rng`.
+struct TrialStart {
+  std::optional<LocationProbe> probe;
+  std::size_t seenIndex = 0;  ///< index into the seen locations
+};
+/// @throws std::invalid_argument if the probe's location is not below `seenCount`.
+TrialStart startTrial(std::deque<LocationProbe>& probes, std::size_t seenCount,
+                      std::mt19937_64& rng);
 
 /// The probe that follows a logged item, or none: `from` is the probe the item came from
 /// (none for an explored item at seen location `seenIndex` of `seenCount`); `chain` is the

@@ -37,4 +37,15 @@ void logAndRetrain(Network& net, ReplayStore& store, ReplayItem item, const Repl
   if (p.noise.clock == AnnealClock::LoggedItem) ++noiseStep;
 }
 
+/// The logging step for an item from a cross-location probe (location_probe.h): the noise
+/// clock does not move; with `inPlace` the item takes the place of the store's oldest item
+/// with the same last `classUnits` inputs (its class or event) when the store is full.
+template <class Network>
+void logProbeAndRetrain(Network& net, ReplayStore& store, ReplayItem item, const ReplayParams& p,
+                        bool inPlace, int classUnits, std::mt19937_64& rng) {
+  if (inPlace) store.addInPlaceOfAlike(std::move(item), classUnits);
+  else store.add(std::move(item));
+  retrainOnStore(net, store, p.learningRate, p.epochsPerRetrain, rng);
+}
+
 }  // namespace causact::learning

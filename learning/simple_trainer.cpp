@@ -82,19 +82,15 @@ SimpleTrialPlan planSimpleTrial(const SimpleConfig& c, SimpleTrainerState& s,
   r.trial = s.trial + s.probeTrials;
   r.threshold = c.replay.threshold.calcThreshold(s.trial);
   plan.seenCount = seen.size();
-  const bool probing = !s.probes.empty();
-  if (probing) {
-    plan.probe = s.probes.front();
-    s.probes.pop_front();
-    if (plan.probe->location >= seen.size())
-      throw std::invalid_argument("planSimpleTrial: a probe's location is not a seen location");
-    plan.seenIndex = plan.probe->location;
-    r.noise = 0;
-    r.probe = true;
-  } else {
-    r.noise = c.replay.noise.calcAmplitude(s.noiseStep);
-    plan.seenIndex = drawIndex(s.rng, seen.size());
-  }
+  TrialStart start = startTrial(s.probes, seen.size(), s.rng);
+  plan.probe = std::move(start.probe);
+  plan.seenIndex = start.seenIndex;
+  const bool probing = plan.probe.has_value();
+  if (probing && (plan.probe->request < 0 || plan.probe->request > 2 ||
+                  plan.probe->perturbation.size() != 3))
+    throw std::invalid_argument("planSimpleTrial: a probe does not fit the programs or Δ");
+  r.probe = probing;
+  r.noise = probing ? 0.0 : c.replay.noise.calcAmplitude(s.noiseStep);
   plan.at = jitterLocation(seen[plan.seenIndex], c.placementJitter, s.rng);
   plan.program = static_cast<SimpleProgram>(probing ? plan.probe->request
                                                      : static_cast<int>(drawIndex(s.rng, 3)));
@@ -110,7 +106,6 @@ SimpleTrialPlan planSimpleTrial(const SimpleConfig& c, SimpleTrainerState& s,
   r.goal = reach.calcGoal(world.perceive(plan.at, c.object));
   if (probing) {
     const std::vector<double>& d = plan.probe->perturbation;
-    if (d.size() != 3) throw std::invalid_argument("planSimpleTrial: a probe needs a 3-component Δ");
     plan.delta = {d[0], d[1], d[2]};
     ++s.probeTrials;
   } else {
@@ -132,14 +127,12 @@ TrialRecord learnFromSimpleTrial(const SimpleConfig& c, SimpleTrainerState& s,
     Eigen::VectorXd target(3);
     target << plan.delta[0], plan.delta[1], plan.delta[2];
     ReplayItem item{s.network.makeContext(r.goal, *res.richClass), target, res.score};
-    if (plan.probe && c.probes.inPlace) {
-      s.store.addInPlaceOfAlike(std::move(item), 3);
-      retrainOnStore(s.network.updCascade(), s.store, c.replay.learningRate,
-                     c.replay.epochsPerRetrain, s.rng);
-    } else {
+    if (plan.probe)  // the last 3 context units are the class
+      logProbeAndRetrain(s.network.updCascade(), s.store, std::move(item), c.replay,
+                         c.probes.inPlace, 3, s.rng);
+    else
       logAndRetrain(s.network.updCascade(), s.store, std::move(item), c.replay, s.rng,
                     s.noiseStep);
-    }
     r.logged = true;
     if (auto next = makeFollowUpProbe(plan.probe, plan.seenIndex, plan.seenCount, c.probes.chain,
                                       static_cast<int>(*res.richClass), r.perturbation, s.rng))

@@ -4,6 +4,8 @@ causact_add_test(learning_mlp_test SOURCES mlp_test.cpp LIBS causact_learning)
 causact_add_test(learning_coarse_code_test SOURCES coarse_code_test.cpp LIBS causact_learning)
 causact_add_test(learning_cascade_test SOURCES cascade_test.cpp LIBS causact_learning)
 causact_add_test(learning_replay_store_test SOURCES replay_store_test.cpp LIBS causact_learning)
+causact_add_test(learning_location_probe_test SOURCES location_probe_test.cpp
+                 LIBS causact_learning)
 causact_add_test(learning_schedules_test SOURCES schedules_test.cpp LIBS causact_learning)
 causact_add_test(learning_motor_programs_test SOURCES motor_programs_test.cpp
                  LIBS causact_learning)
