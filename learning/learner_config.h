@@ -265,8 +265,15 @@ struct CausativeConfig {
   /// 85.6/80.8, 76.7/80.0 % against 93.3/83.3, 94.4/78.3, 94.4/82.5 % (means 81.5/81.7
   /// against 94.0/81.4; door at validation 82.5, 50.0, 50.0 against 67.5, 50.0, 75.0 %).
   double placementJitter = 0.01;
-  /// Cross-location probes (learning/location_probe.h); off by default.
-  ProbeParams probes;
+  /// Cross-location probes (learning/location_probe.h), chain 2: each logged (Δ1, Δ2) is
+  /// tried at up to two other seen locations on the same object. From the world-revision-8
+  /// curricula's reach models, seeds 1–4, seen (5 trials per cell) / the 40 far validation
+  /// locations of `draw-validation-locations.py --min-seen-gap 0.07` (3 per cell) [%]:
+  /// 93.3/93.1, 98.9/86.9, 96.7/93.9, 100/96.4 (means 97.2/92.6) against 97.8/80.0,
+  /// 96.7/81.7, 93.3/88.9, 90.0/85.3 without (94.4/84.0): far +5.0 … +13.1 points at every
+  /// seed (door 93.8 against 81.7, lever 85.6 against 84.6, plates 98.3 against 85.6), with
+  /// 1280–1473 probe trials on top of the 1500.
+  ProbeParams probes{2, false};
   /// Two trials per update, as for the simple stage. Learning rate 0.3: 0.1 (seeds 1, 2,
   /// from one simple model) fitted the seen locations better, 84.4 and 78.9 % against 58.9
   /// and 74.4 %, but carried over worse to the 40 validation locations, 53.3 and 67.5 %

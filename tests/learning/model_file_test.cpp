@@ -132,7 +132,9 @@ TEST(ModelFile, SimpleProbesRoundTripAndResumeWithIdenticalResults) {
 }
 
 TEST(ModelFile, VersionOneFilesReadWithoutProbes) {
-  const ModelFile m = trainedModel();
+  ModelFile m = trainedModel();
+  m.causative->probes.clear();  // a version-1 file can hold no probes
+  m.causative->probeTrials = 0;
   std::string text = toText(m);
   const std::string probes = " probes 0 0\n";
   int erased = 0;
