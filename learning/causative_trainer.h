@@ -120,8 +120,10 @@ TrialRecord runCausativeTrial(const CausativeConfig& config, CausativeTrainerSta
                               const ReachNetwork& reach, StageWorld& world,
                               const std::vector<Location>& seen);
 
-/// `trials` trials in batches of config.replay.trialsPerUpdate, run on `worlds` side by side
-/// (trial_batches.h); the records do not depend on the number of worlds.
+/// `trials` exploration trials (and the probes they lead to, ProbeParams) in batches of
+/// config.replay.trialsPerUpdate, run on `worlds` side by side (trial_batches.h); the
+/// records do not depend on the number of worlds. As trainSimple, with probes on a call
+/// ends once its explorations are planned and the waiting probes stay in `state`.
 std::vector<TrialRecord> trainCausative(const CausativeConfig& config, CausativeTrainerState& state,
                                         const ReachNetwork& reach,
                                         const std::vector<StageWorld*>& worlds,

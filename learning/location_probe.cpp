@@ -1,6 +1,7 @@
 #include "learning/location_probe.h"
 
 #include <stdexcept>
+#include <string>
 
 #include "learning/random_draws.h"
 
@@ -13,10 +14,13 @@ TrialStart startTrial(std::deque<LocationProbe>& probes, std::size_t seenCount,
     start.seenIndex = drawIndex(rng, seenCount);
     return start;
   }
+  const LocationProbe& next = probes.front();
+  if (next.location >= seenCount || next.tried.size() != seenCount)
+    throw std::invalid_argument("a waiting probe does not fit the " + std::to_string(seenCount) +
+                                " seen locations (location " + std::to_string(next.location) +
+                                ", " + std::to_string(next.tried.size()) + " tried flags)");
   start.probe = std::move(probes.front());
   probes.pop_front();
-  if (start.probe->location >= seenCount)
-    throw std::invalid_argument("a waiting probe's location is not a seen location");
   start.seenIndex = start.probe->location;
   return start;
 }

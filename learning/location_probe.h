@@ -36,7 +36,8 @@ struct TrialStart {
   std::optional<LocationProbe> probe;
   std::size_t seenIndex = 0;  ///< index into the seen locations
 };
-/// @throws std::invalid_argument if the probe's location is not below `seenCount`.
+/// @throws std::invalid_argument, leaving `probes` as it was, if the first probe's location
+///   is not below `seenCount` or it does not have `seenCount` tried flags.
 TrialStart startTrial(std::deque<LocationProbe>& probes, std::size_t seenCount,
                       std::mt19937_64& rng);
 

@@ -297,7 +297,8 @@ void readProbes(Reader& r, const std::string& where, int requests, int perturbat
     p.chainLeft = static_cast<int>(r.integer("chain-left of " + w, 0, 1000000));
     const long long t = r.integer("tried count of " + w, 1, 1000000);
     for (long long k = 0; k < t; ++k) p.tried.push_back(r.integer("tried flag of " + w, 0, 1) == 1);
-    if (p.location >= p.tried.size()) r.fail("location of " + w + " is not among its tried flags");
+    if (p.location >= p.tried.size() || !p.tried[p.location])
+      r.fail("location of " + w + " is not among its tried flags, or not flagged as tried");
     probes.push_back(std::move(p));
   }
 }

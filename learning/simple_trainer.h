@@ -102,8 +102,11 @@ TrialRecord runSimpleTrial(const SimpleConfig& config, SimpleTrainerState& state
                            const ReachNetwork& reach, StageWorld& world,
                            const std::vector<Location>& seen);
 
-/// `trials` trials in batches of config.replay.trialsPerUpdate, run on `worlds` side by side
-/// (trial_batches.h); the records do not depend on the number of worlds.
+/// `trials` exploration trials (and the probes they lead to, ProbeParams) in batches of
+/// config.replay.trialsPerUpdate, run on `worlds` side by side (trial_batches.h); the
+/// records do not depend on the number of worlds. The call ends once its `trials`
+/// explorations are planned, possibly on a short batch; probes still waiting stay in
+/// `state` for the next call, so with probes on, two calls are not one call of both sizes.
 std::vector<TrialRecord> trainSimple(const SimpleConfig& config, SimpleTrainerState& state,
                                      const ReachNetwork& reach,
                                      const std::vector<StageWorld*>& worlds,

@@ -18,8 +18,12 @@ namespace {
 
 /// Runs `trials` trials in blocks of about 100, printing progress to stderr after each
 /// block. `runBlock(n)` runs n trials and returns their records. A block is a whole number
-/// of the stage's batches (`trialsPerUpdate`), so blocks split the trial loop exactly where
-/// one call for all trials would end a batch.
+/// of the stage's batches (`trialsPerUpdate`), so without cross-location probes blocks split
+/// the trial loop exactly where one call for all trials would end a batch. With probes
+/// (ProbeParams) a block ends after its n-th exploration trial, possibly on a short batch,
+/// and the probes still waiting run at the start of the next block: the results are then
+/// those of these blocks (fixed at 100 trials; deterministic, and independent of the thread
+/// count), not of one call.
 template <class RunBlock>
 std::vector<learning::TrialRecord> trainWithProgress(const std::string& stage, int trials,
                                                      int trialsPerUpdate, RunBlock runBlock) {

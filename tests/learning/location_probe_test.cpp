@@ -53,6 +53,7 @@ TEST(LocationProbe, ATrialStartsAtTheFirstWaitingProbeOrADrawnLocation) {
   LocationProbe a, b;
   a.location = 4;
   b.location = 1;
+  a.tried = b.tried = std::vector<bool>(6, false);
   probes = {a, b};
   const std::mt19937_64 before = rng;
   const TrialStart probed = startTrial(probes, 6, rng);
@@ -62,4 +63,8 @@ TEST(LocationProbe, ATrialStartsAtTheFirstWaitingProbeOrADrawnLocation) {
   EXPECT_EQ(rng, before);  // a probe draws nothing
   probes.front().location = 6;
   EXPECT_THROW(startTrial(probes, 6, rng), std::invalid_argument);
+  probes.front().location = 1;
+  probes.front().tried.resize(7);  // made for another set of seen locations
+  EXPECT_THROW(startTrial(probes, 6, rng), std::invalid_argument);
+  EXPECT_EQ(probes.size(), 1u);  // a refused probe stays where it was
 }
