@@ -74,20 +74,14 @@ template <class Plan, class Result, class PlanFn, class ActFn, class LearnFn>
 std::vector<TrialRecord> runTrialBatches(int trials, int batch,
                                          const std::vector<StageWorld*>& worlds, PlanFn plan,
                                          ActFn act, LearnFn learn) {
-  std::vector<TrialRecord> out;
-  out.reserve(static_cast<std::size_t>(std::max(0, trials)));
-  batch = std::max(1, batch);
-  for (int done = 0; done < trials;) {
-    const int n = std::min(batch, trials - done);
-    std::vector<Plan> plans;
-    for (int i = 0; i < n; ++i) plans.push_back(plan(*worlds.front()));
-    std::vector<Result> results(static_cast<std::size_t>(n));
-    runOnWorlds(static_cast<std::size_t>(n), worlds,
-                [&](std::size_t i, StageWorld& w) { results[i] = act(plans[i], w); });
-    for (int i = 0; i < n; ++i) out.push_back(learn(plans[i], results[i]));
-    done += n;
-  }
-  return out;
+  int planned = 0;
+  return runTrialBatchesWhile<Plan, Result>(
+      [&] { return planned < trials; }, batch, worlds,
+      [&](StageWorld& w) {
+        ++planned;
+        return plan(w);
+      },
+      act, learn);
 }
 
 }  // namespace causact::learning
