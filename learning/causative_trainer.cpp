@@ -70,7 +70,8 @@ CausativeActionNetwork makeCausativeActionNetwork(const CausativeConfig& c, std:
 CausativeTrainerState makeCausativeTrainerState(const CausativeConfig& c, std::uint64_t seed) {
   if (c.objects.empty()) throw std::invalid_argument("CausativeConfig: no objects");
   CausativeTrainerState s{CausativeActionNetwork{}, PlanActivationNetwork{},
-                          ReplayStore(c.replay.storeCapacity), 0, 0, std::mt19937_64(seed)};
+                          ReplayStore(c.replay.storeCapacity), 0, 0, std::mt19937_64(seed),
+                          {}, 0};
   s.network = makeCausativeActionNetwork(c, s.rng);
   PlanActivationParams pp;
   pp.categories.clear();
@@ -175,7 +176,8 @@ TrialRecord runCausativeTrial(const CausativeConfig& c, CausativeTrainerState& s
 std::vector<TrialRecord> trainCausative(const CausativeConfig& c, CausativeTrainerState& s,
                                         const ReachNetwork& reach,
                                         const std::vector<StageWorld*>& worlds,
-                                        const std::vector<Location>& seen, int trials) {
+                                        const std::vector<Location>& seen, int trials,
+                                        const BatchDone& batchDone) {
   if (worlds.empty()) throw std::invalid_argument("trainCausative: no world");
   const int explored = s.trial;
   return runTrialBatchesWhile<CausativeTrialPlan, CausativeResult>(
@@ -186,7 +188,8 @@ std::vector<TrialRecord> trainCausative(const CausativeConfig& c, CausativeTrain
       },
       [&](const CausativeTrialPlan& p, const CausativeResult& r) {
         return learnFromCausativeTrial(c, s, p, r);
-      });
+      },
+      batchDone);
 }
 
 std::vector<TrialRecord> trainCausative(const CausativeConfig& c, CausativeTrainerState& s,

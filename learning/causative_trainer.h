@@ -18,6 +18,7 @@
 #include "learning/reach_trainer.h"
 #include "learning/replay_store.h"
 #include "learning/stage_world.h"
+#include "learning/trial_batches.h"
 #include "learning/trial_record.h"
 
 namespace causact::learning {
@@ -123,11 +124,13 @@ TrialRecord runCausativeTrial(const CausativeConfig& config, CausativeTrainerSta
 /// `trials` exploration trials (and the probes they lead to, ProbeParams) in batches of
 /// config.replay.trialsPerUpdate, run on `worlds` side by side (trial_batches.h); the
 /// records do not depend on the number of worlds. As trainSimple, with probes on a call
-/// ends once its explorations are planned and the waiting probes stay in `state`.
+/// ends once its explorations are planned and the waiting probes stay in `state`; batchDone
+/// is called after each batch.
 std::vector<TrialRecord> trainCausative(const CausativeConfig& config, CausativeTrainerState& state,
                                         const ReachNetwork& reach,
                                         const std::vector<StageWorld*>& worlds,
-                                        const std::vector<Location>& seen, int trials);
+                                        const std::vector<Location>& seen, int trials,
+                                        const BatchDone& batchDone = {});
 /// The same on one world.
 std::vector<TrialRecord> trainCausative(const CausativeConfig& config, CausativeTrainerState& state,
                                         const ReachNetwork& reach, StageWorld& world,

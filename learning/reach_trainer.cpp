@@ -110,13 +110,15 @@ TrialRecord runReachTrial(const ReachConfig& c, ReachTrainerState& s, StageWorld
 }
 
 std::vector<TrialRecord> trainReach(const ReachConfig& c, ReachTrainerState& s,
-                                    const std::vector<StageWorld*>& worlds, int trials) {
+                                    const std::vector<StageWorld*>& worlds, int trials,
+                                    const BatchDone& batchDone) {
   if (worlds.empty()) throw std::invalid_argument("trainReach: no world");
   return runTrialBatches<ReachTrialPlan, ReachResult>(
       trials, c.replay.trialsPerUpdate, worlds,
       [&](StageWorld& w) { return planReachTrial(c, s, w); },
       [&](const ReachTrialPlan& p, StageWorld& w) { return w.reach(p.at, c.object, p.record.goal); },
-      [&](const ReachTrialPlan& p, const ReachResult& r) { return learnFromReachTrial(c, s, p, r); });
+      [&](const ReachTrialPlan& p, const ReachResult& r) { return learnFromReachTrial(c, s, p, r); },
+      batchDone);
 }
 
 std::vector<TrialRecord> trainReach(const ReachConfig& c, ReachTrainerState& s, StageWorld& world,

@@ -12,6 +12,7 @@
 #include "learning/mlp.h"
 #include "learning/replay_store.h"
 #include "learning/stage_world.h"
+#include "learning/trial_batches.h"
 #include "learning/trial_record.h"
 
 namespace causact::learning {
@@ -90,9 +91,10 @@ TrialRecord runReachTrial(const ReachConfig& config, ReachTrainerState& state, S
 
 /// `trials` trials in batches of config.replay.trialsPerUpdate (trial_batches.h): a batch is
 /// planned in order, run on `worlds` side by side, and learnt from in order. The records do
-/// not depend on the number of worlds.
+/// not depend on the number of worlds. batchDone, if set, is called after each batch.
 std::vector<TrialRecord> trainReach(const ReachConfig& config, ReachTrainerState& state,
-                                    const std::vector<StageWorld*>& worlds, int trials);
+                                    const std::vector<StageWorld*>& worlds, int trials,
+                                    const BatchDone& batchDone = {});
 /// The same on one world.
 std::vector<TrialRecord> trainReach(const ReachConfig& config, ReachTrainerState& state,
                                     StageWorld& world, int trials);

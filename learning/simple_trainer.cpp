@@ -68,7 +68,7 @@ SimpleActionNetwork makeSimpleActionNetwork(const SimpleConfig& c, std::mt19937_
 
 SimpleTrainerState makeSimpleTrainerState(const SimpleConfig& c, std::uint64_t seed) {
   SimpleTrainerState s{SimpleActionNetwork{}, ReplayStore(c.replay.storeCapacity), 0, 0,
-                       std::mt19937_64(seed)};
+                       std::mt19937_64(seed), {}, 0};
   s.network = makeSimpleActionNetwork(c, s.rng);
   return s;
 }
@@ -152,7 +152,8 @@ TrialRecord runSimpleTrial(const SimpleConfig& c, SimpleTrainerState& s, const R
 std::vector<TrialRecord> trainSimple(const SimpleConfig& c, SimpleTrainerState& s,
                                      const ReachNetwork& reach,
                                      const std::vector<StageWorld*>& worlds,
-                                     const std::vector<Location>& seen, int trials) {
+                                     const std::vector<Location>& seen, int trials,
+                                     const BatchDone& batchDone) {
   if (worlds.empty()) throw std::invalid_argument("trainSimple: no world");
   const int explored = s.trial;
   return runTrialBatchesWhile<SimpleTrialPlan, SimpleResult>(
@@ -163,7 +164,8 @@ std::vector<TrialRecord> trainSimple(const SimpleConfig& c, SimpleTrainerState& 
       },
       [&](const SimpleTrialPlan& p, const SimpleResult& r) {
         return learnFromSimpleTrial(c, s, p, r);
-      });
+      },
+      batchDone);
 }
 
 std::vector<TrialRecord> trainSimple(const SimpleConfig& c, SimpleTrainerState& s,

@@ -16,6 +16,7 @@
 #include "learning/reach_trainer.h"
 #include "learning/replay_store.h"
 #include "learning/stage_world.h"
+#include "learning/trial_batches.h"
 #include "learning/trial_record.h"
 
 namespace causact::learning {
@@ -106,11 +107,13 @@ TrialRecord runSimpleTrial(const SimpleConfig& config, SimpleTrainerState& state
 /// config.replay.trialsPerUpdate, run on `worlds` side by side (trial_batches.h); the
 /// records do not depend on the number of worlds. The call ends once its `trials`
 /// explorations are planned, possibly on a short batch; probes still waiting stay in
-/// `state` for the next call, so with probes on, two calls are not one call of both sizes.
+/// `state` for the next call, so with probes on, two calls are not one call of both sizes
+/// (a stage is trained by one call; batchDone, after each batch, reports its progress).
 std::vector<TrialRecord> trainSimple(const SimpleConfig& config, SimpleTrainerState& state,
                                      const ReachNetwork& reach,
                                      const std::vector<StageWorld*>& worlds,
-                                     const std::vector<Location>& seen, int trials);
+                                     const std::vector<Location>& seen, int trials,
+                                     const BatchDone& batchDone = {});
 /// The same on one world.
 std::vector<TrialRecord> trainSimple(const SimpleConfig& config, SimpleTrainerState& state,
                                      const ReachNetwork& reach, StageWorld& world,

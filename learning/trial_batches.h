@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <exception>
+#include <functional>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -18,6 +19,10 @@
 #include "learning/trial_record.h"
 
 namespace causact::learning {
+
+/// Called after each batch has been learnt from, with every record of the call so far (for
+/// progress reports; it must not change the trainer's state).
+using BatchDone = std::function<void(const std::vector<TrialRecord>& recordsSoFar)>;
 
 /// Calls run(i, world) for i in [0, n), spreading the calls over `worlds` (one thread
 /// each when there are several; world w takes i = w, w + k, …). `run` must place its result
@@ -49,11 +54,13 @@ void runOnWorlds(std::size_t n, const std::vector<StageWorld*>& worlds, Run run)
 /// A trial loop in batches of `batch` (≥ 1) that plans trials while more() holds (checked
 /// before each plan; a batch may end short when it stops holding): plan(world) plans one
 /// trial on the first world (in order, with the stage's engine); act(plan, world) runs it;
-/// learn(plan, result) learns from it in order and returns its record.
+/// learn(plan, result) learns from it in order and returns its record; then done(records so
+/// far), if set.
 template <class Plan, class Result, class MoreFn, class PlanFn, class ActFn, class LearnFn>
 std::vector<TrialRecord> runTrialBatchesWhile(MoreFn more, int batch,
                                               const std::vector<StageWorld*>& worlds,
-                                              PlanFn plan, ActFn act, LearnFn learn) {
+                                              PlanFn plan, ActFn act, LearnFn learn,
+                                              const BatchDone& done = {}) {
   std::vector<TrialRecord> out;
   batch = std::max(1, batch);
   for (;;) {
@@ -64,16 +71,17 @@ std::vector<TrialRecord> runTrialBatchesWhile(MoreFn more, int batch,
     runOnWorlds(plans.size(), worlds,
                 [&](std::size_t i, StageWorld& w) { results[i] = act(plans[i], w); });
     for (std::size_t i = 0; i < plans.size(); ++i) out.push_back(learn(plans[i], results[i]));
+    if (done) done(out);
   }
 }
 
 /// A stage's trial loop in batches of `batch` (≥ 1): plan(world) plans one trial on the
 /// first world (in order, with the stage's engine); act(plan, world) runs it; learn(plan,
-/// result) learns from it in order and returns its record.
+/// result) learns from it in order and returns its record; then done(records so far), if set.
 template <class Plan, class Result, class PlanFn, class ActFn, class LearnFn>
 std::vector<TrialRecord> runTrialBatches(int trials, int batch,
                                          const std::vector<StageWorld*>& worlds, PlanFn plan,
-                                         ActFn act, LearnFn learn) {
+                                         ActFn act, LearnFn learn, const BatchDone& done = {}) {
   int planned = 0;
   return runTrialBatchesWhile<Plan, Result>(
       [&] { return planned < trials; }, batch, worlds,
@@ -81,7 +89,7 @@ std::vector<TrialRecord> runTrialBatches(int trials, int batch,
         ++planned;
         return plan(w);
       },
-      act, learn);
+      act, learn, done);
 }
 
 }  // namespace causact::learning

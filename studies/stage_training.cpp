@@ -4,6 +4,8 @@
 #include <chrono>
 #include <iostream>
 #include <memory>
+#include <string>
+#include <utility>
 
 #include "learning/causative_trainer.h"
 #include "learning/reach_trainer.h"
@@ -16,34 +18,38 @@ namespace causact {
 
 namespace {
 
-/// Runs `trials` trials in blocks of about 100, printing progress to stderr after each
-/// block. `runBlock(n)` runs n trials and returns their records. A block is a whole number
-/// of the stage's batches (`trialsPerUpdate`), so without cross-location probes blocks split
-/// the trial loop exactly where one call for all trials would end a batch. With probes
-/// (ProbeParams) a block ends after its n-th exploration trial, possibly on a short batch,
-/// and the probes still waiting run at the start of the next block: the results are then
-/// those of these blocks (fixed at 100 trials; deterministic, and independent of the thread
-/// count), not of one call.
-template <class RunBlock>
-std::vector<learning::TrialRecord> trainWithProgress(const std::string& stage, int trials,
-                                                     int trialsPerUpdate, RunBlock runBlock) {
-  const int batch = std::max(1, trialsPerUpdate);
-  const int kBlock = (100 + batch - 1) / batch * batch;
-  std::vector<learning::TrialRecord> curve;
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int done = 0; done < trials;) {
-    const int n = std::min(kBlock, trials - done);
-    std::vector<learning::TrialRecord> block = runBlock(n);
-    const double rate = learning::calcSuccessRate(block, 0, block.size());
-    curve.insert(curve.end(), block.begin(), block.end());
-    done += n;
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::cerr << stage << ": trial " << done << "/" << trials << ", success " << rate
-              << " over the last " << n << ", noise " << curve.back().noise << ", store "
-              << curve.back().storeSize << ", " << s << " s\n";
+/// Prints a stage's progress to stderr each time another 100 (or more) exploration trials
+/// have been learnt from: the success rate over the trials since the last report (probes
+/// included), noise, store size and wall time. Passed to the stage's one training call as
+/// its BatchDone, so progress reports never split the trial loop.
+class ProgressReport {
+ public:
+  ProgressReport(std::string stage, int trials) : stage_(std::move(stage)), trials_(trials) {}
+
+  void operator()(const std::vector<learning::TrialRecord>& records) {
+    for (std::size_t i = counted_; i < records.size(); ++i) explored_ += records[i].probe ? 0 : 1;
+    counted_ = records.size();
+    if (explored_ - lastExplored_ < kEvery && explored_ < trials_) return;
+    const double rate = learning::calcSuccessRate(records, reported_, records.size());
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    std::cerr << stage_ << ": trial " << explored_ << "/" << trials_ << ", success " << rate
+              << " over the last " << records.size() - reported_ << ", noise "
+              << records.back().noise << ", store " << records.back().storeSize << ", " << s
+              << " s\n";
+    reported_ = records.size();
+    lastExplored_ = explored_;
   }
-  return curve;
-}
+
+ private:
+  static constexpr int kEvery = 100;
+  std::string stage_;
+  int trials_;
+  int explored_ = 0;            ///< exploration trials learnt from so far
+  int lastExplored_ = 0;        ///< … at the last report
+  std::size_t counted_ = 0;     ///< records counted in explored_
+  std::size_t reported_ = 0;    ///< records reported so far
+  std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
+};
 
 }  // namespace
 
@@ -71,21 +77,20 @@ StageRun trainStage(const std::string& stage, const learning::LearnerConfig& con
   const auto t0 = std::chrono::steady_clock::now();
   if (stage == "reach") {
     learning::ReachTrainerState s = learning::makeReachTrainerState(config.reach, seed);
-    run.curve = trainWithProgress(stage, config.reach.trials, config.reach.replay.trialsPerUpdate, [&](int n) {
-      return learning::trainReach(config.reach, s, worlds, n);
-    });
+    run.curve = learning::trainReach(config.reach, s, worlds, config.reach.trials,
+                                     ProgressReport(stage, config.reach.trials));
     model.reach = s;
   } else if (stage == "simple") {
     learning::SimpleTrainerState s = learning::makeSimpleTrainerState(config.simple, seed);
-    run.curve = trainWithProgress(stage, config.simple.trials, config.simple.replay.trialsPerUpdate, [&](int n) {
-      return learning::trainSimple(config.simple, s, model.reach->network, worlds, seen, n);
-    });
+    run.curve = learning::trainSimple(config.simple, s, model.reach->network, worlds, seen,
+                                      config.simple.trials,
+                                      ProgressReport(stage, config.simple.trials));
     model.simple = s;
   } else if (stage == "causative") {
     learning::CausativeTrainerState s = learning::makeCausativeTrainerState(config.causative, seed);
-    run.curve = trainWithProgress(stage, config.causative.trials, config.causative.replay.trialsPerUpdate, [&](int n) {
-      return learning::trainCausative(config.causative, s, model.reach->network, worlds, seen, n);
-    });
+    run.curve = learning::trainCausative(config.causative, s, model.reach->network, worlds, seen,
+                                         config.causative.trials,
+                                         ProgressReport(stage, config.causative.trials));
     model.causative = s;
   } else {
     throw BadInput("unknown stage '" + stage + "' (expected reach, simple or causative)");

@@ -122,6 +122,31 @@ TEST(CausativeTrainer, BatchesGiveTheSameRecordsOnOneWorldOrTwo) {
   EXPECT_GT(b2.causativeCalls, 0);
 }
 
+TEST(CausativeTrainer, BatchDoneSeesEachBatchAndLeavesTheRecordsAlone) {
+  CausativeConfig c = testConfig();
+  c.replay.trialsPerUpdate = 3;
+  c.probes.chain = 2;
+  FakeWorld w1, w2;
+  const ReachNetwork reach = someReach();
+  CausativeTrainerState a = makeCausativeTrainerState(c, 8), b = makeCausativeTrainerState(c, 8);
+  std::vector<std::vector<TrialRecord>> seen;
+  const auto observed = trainCausative(
+      c, a, reach, std::vector<StageWorld*>{&w1}, seenLocations(), 100,
+      [&](const std::vector<TrialRecord>& soFar) { seen.push_back(soFar); });
+  EXPECT_EQ(observed, trainCausative(c, b, reach, w2, seenLocations(), 100));
+  EXPECT_EQ(a, b);
+  ASSERT_FALSE(seen.empty());
+  EXPECT_GT(a.probeTrials, 0);
+  EXPECT_EQ(seen.back(), observed);
+  // one call per batch: every batch but the last is full, and each report extends the last
+  for (std::size_t k = 0; k < seen.size(); ++k) {
+    if (k + 1 < seen.size()) {
+      EXPECT_EQ(seen[k].size(), 3 * (k + 1));
+    }
+    EXPECT_TRUE(std::equal(seen[k].begin(), seen[k].end(), observed.begin()));
+  }
+}
+
 TEST(CausativeTrainer, PlacementsAreSeenLocationsJitteredByAtMostPlacementJitter) {
   CausativeConfig c = testConfig();
   c.placementJitter = 0.01;

@@ -56,10 +56,12 @@ class FakeWorld : public StageWorld {
     SimpleProgram program;
     std::array<double, 3> centre;
   };
-  std::vector<Region> regions{{SimpleProgram::Grasp, {0.4, -0.3, 0.2}},
-                              {SimpleProgram::Grasp, {-0.3, -0.4, -0.4}},
-                              {SimpleProgram::Slap, {-0.4, 0.3, -0.3}},
-                              {SimpleProgram::Punch, {0.1, 0.4, 0.45}}};
+  static inline const std::vector<Region> kDefaultRegions{
+      {SimpleProgram::Grasp, {0.4, -0.3, 0.2}},
+      {SimpleProgram::Grasp, {-0.3, -0.4, -0.4}},
+      {SimpleProgram::Slap, {-0.4, 0.3, -0.3}},
+      {SimpleProgram::Punch, {0.1, 0.4, 0.45}}};
+  std::vector<Region> regions = kDefaultRegions;
   double regionRadius = 0.35;  ///< [rad]
 
   SimpleResult simpleAction(const Location&, const std::string&, const std::array<double, 3>& goal,

@@ -154,7 +154,9 @@ TEST(SimpleTrainer, ProbesTryTheLoggedDeltaAtAnotherSeenLocationWithoutNoise) {
     triedSinceExplored.push_back(seenIndexOf(r.location));
     logged = r.logged ? std::optional<TrialRecord>(r) : std::nullopt;
     // a logged trial queues one probe while its chain lasts; none otherwise
-    if (!r.logged) EXPECT_TRUE(s.probes.empty());
+    if (!r.logged) {
+      EXPECT_TRUE(s.probes.empty());
+    }
   }
   EXPECT_EQ(s.probeTrials, probes);
   EXPECT_GT(probes, 20);
