@@ -153,9 +153,11 @@ TrialRecord learnFromCausativeTrial(const CausativeConfig& c, CausativeTrainerSt
         logAndRetrain(s.network.updCascade(), s.store, std::move(item), c.replay, s.rng,
                       s.noiseStep);
       r.logged = true;
-      if (auto next = makeFollowUpProbe(plan.probe, plan.seenIndex, plan.seenCount,
-                                        c.probes.chain, plan.objectIndex, r.perturbation, s.rng))
-        s.probes.push_back(std::move(*next));
+      if (c.probes.covers(plan.object.name))
+        if (auto next = makeFollowUpProbe(plan.probe, plan.seenIndex, plan.seenCount,
+                                          c.probes.chain, plan.objectIndex, r.perturbation,
+                                          s.rng))
+          s.probes.push_back(std::move(*next));
     }
     // the category present when a occurred → [cause, a]
     s.plan.learn(plan.object.name, a, c.planLearningRate, 1.0, c.planStepsPerEvent);

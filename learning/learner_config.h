@@ -8,6 +8,7 @@
 // that evaluation, and the rates themselves are lower than today's.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <string>
@@ -148,6 +149,13 @@ struct ProbeParams {
   /// when the store is full, so probes do not change the store's mix of classes (which
   /// exploration sets, as in the paper); false drops the oldest item, as for any item.
   bool inPlace = false;
+  /// The classes (simple stage: grasp, slap, punch) or objects (causative stage) whose
+  /// logged items are probed; empty: every one.
+  std::vector<std::string> only;
+
+  bool covers(const std::string& name) const {
+    return only.empty() || std::find(only.begin(), only.end(), name) != only.end();
+  }
 };
 
 /// Stage 2: the simple-action network (paper §2.3.2, Algorithm 2).
@@ -273,7 +281,7 @@ struct CausativeConfig {
   /// 96.7/81.7, 93.3/88.9, 90.0/85.3 without (94.4/84.0): far +5.0 … +13.1 points at every
   /// seed (door 93.8 against 81.7, lever 85.6 against 84.6, plates 98.3 against 85.6), with
   /// 1280–1473 probe trials on top of the 1500.
-  ProbeParams probes{2, false};
+  ProbeParams probes{2, false, {}};
   /// Two trials per update, as for the simple stage. Learning rate 0.3: 0.1 (seeds 1, 2,
   /// from one simple model) fitted the seen locations better, 84.4 and 78.9 % against 58.9
   /// and 74.4 %, but carried over worse to the 40 validation locations, 53.3 and 67.5 %

@@ -134,9 +134,11 @@ TrialRecord learnFromSimpleTrial(const SimpleConfig& c, SimpleTrainerState& s,
       logAndRetrain(s.network.updCascade(), s.store, std::move(item), c.replay, s.rng,
                     s.noiseStep);
     r.logged = true;
-    if (auto next = makeFollowUpProbe(plan.probe, plan.seenIndex, plan.seenCount, c.probes.chain,
-                                      static_cast<int>(*res.richClass), r.perturbation, s.rng))
-      s.probes.push_back(std::move(*next));
+    if (c.probes.covers(getName(*res.richClass)))
+      if (auto next = makeFollowUpProbe(plan.probe, plan.seenIndex, plan.seenCount,
+                                        c.probes.chain, static_cast<int>(*res.richClass),
+                                        r.perturbation, s.rng))
+        s.probes.push_back(std::move(*next));
   }
   r.storeSize = s.store.size();
   return r;

@@ -1,5 +1,6 @@
 #include "studies/learner_config_json.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -120,14 +121,23 @@ void readRanges(const json& j, std::array<double, 3>& lo, std::array<double, 3>&
                      std::to_string(k) + "]");
 }
 
-json probesJson(const ProbeParams& p) { return {{"chain", p.chain}, {"in_place", p.inPlace}}; }
+json probesJson(const ProbeParams& p) {
+  return {{"chain", p.chain}, {"in_place", p.inPlace}, {"only", p.only}};
+}
 
 /// Reads {"chain": int in [0, 16], "in_place": bool}.
-void readProbes(const json& j, ProbeParams& p, const std::string& path) {
+/// `names`: what `only` may list, the stage's `noun` (classes or objects).
+void readProbes(const json& j, ProbeParams& p, const std::string& path,
+                const std::vector<std::string>& names, const std::string& noun) {
   p.chain = j.at("chain").get<int>();
   p.inPlace = j.at("in_place").get<bool>();
+  p.only = j.at("only").get<std::vector<std::string>>();
   if (p.chain < 0 || p.chain > 16)
     throw BadInput("--config: '" + path + ".chain' must lie in [0, 16]");
+  for (const std::string& n : p.only)
+    if (std::find(names.begin(), names.end(), n) == names.end())
+      throw BadInput("--config: '" + path + ".only' names '" + n + "', not one of the stage's " +
+                     noun);
 }
 
 }  // namespace
@@ -199,7 +209,8 @@ LearnerConfig applyLearnerConfigJson(LearnerConfig c, const json& overrides) {
     readRanges(s.at("perturbation_rad"), c.simple.perturbation.lo, c.simple.perturbation.hi,
                "simple.perturbation_rad");
     c.simple.placementJitter = s.at("placement_jitter_m").get<double>();
-    readProbes(s.at("probes"), c.simple.probes, "simple.probes");
+    readProbes(s.at("probes"), c.simple.probes, "simple.probes", {"grasp", "slap", "punch"},
+               "classes (grasp, slap, punch)");
     readSchedule(s.at("replay"), c.simple.replay, "simple.replay");
     const json& k = merged["causative"];
     c.causative.trials = k.at("trials").get<int>();
@@ -218,7 +229,9 @@ LearnerConfig applyLearnerConfigJson(LearnerConfig c, const json& overrides) {
     c.causative.planLearningRate = k.at("plan_learning_rate").get<double>();
     c.causative.planStepsPerEvent = k.at("plan_steps_per_event").get<int>();
     c.causative.placementJitter = k.at("placement_jitter_m").get<double>();
-    readProbes(k.at("probes"), c.causative.probes, "causative.probes");
+    std::vector<std::string> objectNames;
+    for (const CausativeObject& o : c.causative.objects) objectNames.push_back(o.name);
+    readProbes(k.at("probes"), c.causative.probes, "causative.probes", objectNames, "objects");
     readSchedule(k.at("replay"), c.causative.replay, "causative.replay");
   } catch (const json::exception& e) {
     throw BadInput(std::string("--config: ") + e.what());

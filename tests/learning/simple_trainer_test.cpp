@@ -182,3 +182,28 @@ TEST(SimpleTrainer, ProbesComeOnTopOfTheExplorationTrialsAndChainZeroHasNone) {
   EXPECT_EQ(s.probeTrials, probes);
   EXPECT_GT(probes, 10);
 }
+
+TEST(SimpleTrainer, ProbesFollowOnlyTheClassesListed) {
+  SimpleConfig c = testConfig();
+  c.probes.chain = 2;
+  c.probes.only = {"grasp", "slap"};
+  FakeWorld world;
+  const ReachNetwork reach = someReach();
+  SimpleTrainerState s = makeSimpleTrainerState(c, 4);
+  const auto curve = trainSimple(c, s, reach, world, seenLocations(), 300);
+  int probes = 0, loggedPunches = 0;
+  for (std::size_t i = 0; i < curve.size(); ++i) {
+    if (curve[i].probe) {
+      ++probes;
+      EXPECT_NE(curve[i].request, "punch") << "trial " << curve[i].trial;
+    } else if (curve[i].logged && curve[i].outcome == "punch") {
+      ++loggedPunches;
+      // an explored punch leads to no probe: the next trial is an exploration
+      if (i + 1 < curve.size()) {
+        EXPECT_FALSE(curve[i + 1].probe);
+      }
+    }
+  }
+  EXPECT_GT(probes, 10);
+  EXPECT_GT(loggedPunches, 5);
+}

@@ -58,6 +58,21 @@ TEST(LearnerConfigJson, UnknownKeysAndBadValuesAreRejected) {
   EXPECT_EQ(probing.causative.probes.chain, 3);
   EXPECT_TRUE(probing.causative.probes.inPlace);
   EXPECT_EQ(probing.simple.probes.chain, base.simple.probes.chain);
+  const auto only = applyLearnerConfigJson(
+      base, {{"simple", {{"probes", {{"only", {"grasp", "slap"}}}}}},
+             {"causative", {{"probes", {{"only", {"door"}}}}}}});
+  EXPECT_EQ(only.simple.probes.only, (std::vector<std::string>{"grasp", "slap"}));
+  EXPECT_EQ(only.causative.probes.only, std::vector<std::string>{"door"});
+  EXPECT_EQ(applyLearnerConfigJson(base, learnerConfigJson(only)).simple.probes.only,
+            only.simple.probes.only);
+  for (const auto& [stage, name] : {std::pair{"simple", "door"}, std::pair{"causative", "punch"}})
+    try {
+      applyLearnerConfigJson(base, {{stage, {{"probes", {{"only", {name}}}}}}});
+      ADD_FAILURE() << stage << " probes.only " << name << " accepted";
+    } catch (const BadInput& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string(stage) + ".probes.only' names '" + name),
+                std::string::npos) << e.what();
+    }
 }
 
 TEST(LearnerConfigJson, TrialSettingsArePerStageAndChecked) {
