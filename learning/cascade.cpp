@@ -77,7 +77,9 @@ CascadeSelection Cascade::select(const Eigen::VectorXd& context, double noise,
 }
 
 double Cascade::train(const Eigen::VectorXd& context, const std::vector<double>& targets,
-                      double learningRate, double score) {
+                      double learningRate, double score, double fedJitter,
+                      std::mt19937_64* rng) {
+  if (fedJitter > 0.0 && !rng) throw std::invalid_argument("Cascade::train: fedJitter needs an rng");
   if (static_cast<int>(targets.size()) != getComponentCount())
     throw std::invalid_argument("Cascade::train: expected " +
                                 std::to_string(getComponentCount()) + " targets");
@@ -90,8 +92,14 @@ double Cascade::train(const Eigen::VectorXd& context, const std::vector<double>&
   for (int k = 0; k < getComponentCount(); ++k) {
     const int n = getInputSize(k);
     const int m = codes_[k].getSize();
-    input.segment(n, m) = codes_[k].encode(targets[k]);
-    e += nets_[k].train(input.head(n), input.segment(n, m), learningRate, score);  // teacher forcing
+    const Eigen::VectorXd target = codes_[k].encode(targets[k]);
+    e += nets_[k].train(input.head(n), target, learningRate, score);  // teacher forcing
+    if (k + 1 == getComponentCount()) break;
+    input.segment(n, m) = target;  // fed on to N_{k+1}, …
+    if (fedJitter > 0.0 && drawUniform01(*rng) < fedJitter) {
+      const double side = drawUniform01(*rng) < 0.5 ? -1.0 : 1.0;
+      input.segment(n, m) = codes_[k].encode(targets[k] + side * codes_[k].getBucketWidth());
+    }
   }
   return e;
 }

@@ -64,9 +64,15 @@ class Cascade {
   CascadeSelection calcSelection(const Eigen::VectorXd& context, double noise,
                                  std::mt19937_64& rng) const;
   /// One SGD step of every N_k on (context → targets) with rate learningRate × score;
-  /// returns the summed squared error before the step.
+  /// returns the summed squared error before the step. With fedJitter > 0 (needs `rng`),
+  /// each target's code fed on to the later networks is, with that probability, the code
+  /// of the value one bucket width to either side (equally likely; the later networks'
+  /// targets stay the item's), so a later network keeps its item's choice when an earlier
+  /// network's winner lands one bucket off, as it may between the contexts it was trained
+  /// at. N_k's own target is never shifted.
   double train(const Eigen::VectorXd& context, const std::vector<double>& targets,
-               double learningRate, double score = 1.0);
+               double learningRate, double score = 1.0, double fedJitter = 0.0,
+               std::mt19937_64* rng = nullptr);
 
   bool operator==(const Cascade& o) const;
 

@@ -59,6 +59,10 @@ struct ReplayParams {
   /// Trials planned with the same network before learning from them (trial_batches.h):
   /// 1 is the paper's loop; 2 lets two worlds run a batch at once.
   int trialsPerUpdate = 1;
+  /// Cascade stages only (Cascade::train): the probability that a target component's code
+  /// fed on to the later networks in a training step is its neighbouring bucket's [1]; 0 is
+  /// plain teacher forcing (the reach network, one MLP, must keep 0).
+  double fedJitter = 0.0;
 };
 
 /// The closed-loop trial a stage runs (paper §2.2; Appendix Algorithms 1–3). The paper
@@ -215,7 +219,7 @@ struct SimpleConfig {
   /// and punch scored against 200 and 80 N (world revision 7) a final 0.5 logged 571 items
   /// instead of 674 and did worse at seed 1: 77.8/64.7 % against 80.0/69.4 % (not run further).
   ReplayParams replay{200, 0.1, 20, {1.0, 1500, AnnealShape::Linear, 3.0, AnnealClock::Trial},
-                      {0.0, 0.3, 1500}, 2};
+                      {0.0, 0.3, 1500}, 2, 0.0};
   // Measured and not taken: exploring, in half the trials, around the network's Δ for another
   // seen location's goal (drawn at random) instead of this one's, so that Δs that work at
   // several seen locations would be logged at each (seeds 1–4 as for `goalRanges`):
@@ -293,7 +297,7 @@ struct CausativeConfig {
   /// validation locations: 76.7/53.3, 65.6/50.0, 76.7/54.2 % with 0.3; 78.9/52.5,
   /// 71.1/69.2, 74.4/57.5 % with 0.5 (means 73.0/52.5 → 74.8/59.7 %).
   ReplayParams replay{200, 0.3, 20, {1.0, 1500, AnnealShape::Linear, 3.0, AnnealClock::Trial},
-                      {0.0, 0.5, 1500}, 2};
+                      {0.0, 0.5, 1500}, 2, 0.0};
   int planHidden = 6;                 ///< plan activation hidden units
   double planLearningRate = 0.5;      ///< plan activation SGD rate at score 1
   int planStepsPerEvent = 20;         ///< plan activation SGD steps per recognised event

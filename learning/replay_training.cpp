@@ -14,12 +14,12 @@ void retrainOnStore(Mlp& net, const ReplayStore& store, double learningRate, int
 }
 
 void retrainOnStore(Cascade& cascade, const ReplayStore& store, double learningRate, int epochs,
-                    std::mt19937_64& rng) {
+                    std::mt19937_64& rng, double fedJitter) {
   for (int e = 0; e < epochs; ++e)
     for (std::size_t i : drawEpochOrder(store.size(), rng)) {
       const ReplayItem& item = store.at(i);
       const std::vector<double> t(item.target.data(), item.target.data() + item.target.size());
-      cascade.train(item.input, t, learningRate, item.score);
+      cascade.train(item.input, t, learningRate, item.score, fedJitter, &rng);
     }
 }
 

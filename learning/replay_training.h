@@ -15,9 +15,20 @@ namespace causact::learning {
 void retrainOnStore(Mlp& net, const ReplayStore& store, double learningRate, int epochs,
                     std::mt19937_64& rng);
 
-/// As above for a cascade: item input = context, item target = the component values.
+/// As above for a cascade: item input = context, item target = the component values;
+/// fedJitter as for Cascade::train (drawn from `rng` too, after the epoch's order).
 void retrainOnStore(Cascade& cascade, const ReplayStore& store, double learningRate, int epochs,
-                    std::mt19937_64& rng);
+                    std::mt19937_64& rng, double fedJitter = 0.0);
+
+/// With p's rate and passes (and, for a cascade, p.fedJitter).
+inline void retrainOnStore(Mlp& net, const ReplayStore& store, const ReplayParams& p,
+                           std::mt19937_64& rng) {
+  retrainOnStore(net, store, p.learningRate, p.epochsPerRetrain, rng);
+}
+inline void retrainOnStore(Cascade& cascade, const ReplayStore& store, const ReplayParams& p,
+                           std::mt19937_64& rng) {
+  retrainOnStore(cascade, store, p.learningRate, p.epochsPerRetrain, rng, p.fedJitter);
+}
 
 /// Counts a planned trial: one more trial, and one more noise step when the noise anneals
 /// per trial (AnnealClock::Trial).
@@ -33,7 +44,7 @@ template <class Network>
 void logAndRetrain(Network& net, ReplayStore& store, ReplayItem item, const ReplayParams& p,
                    std::mt19937_64& rng, int& noiseStep) {
   store.add(std::move(item));
-  retrainOnStore(net, store, p.learningRate, p.epochsPerRetrain, rng);
+  retrainOnStore(net, store, p, rng);
   if (p.noise.clock == AnnealClock::LoggedItem) ++noiseStep;
 }
 
@@ -45,7 +56,7 @@ void logProbeAndRetrain(Network& net, ReplayStore& store, ReplayItem item, const
                         bool inPlace, int classUnits, std::mt19937_64& rng) {
   if (inPlace) store.addInPlaceOfAlike(std::move(item), classUnits);
   else store.add(std::move(item));
-  retrainOnStore(net, store, p.learningRate, p.epochsPerRetrain, rng);
+  retrainOnStore(net, store, p, rng);
 }
 
 }  // namespace causact::learning

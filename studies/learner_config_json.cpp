@@ -19,6 +19,7 @@ json scheduleJson(const ReplayParams& r) {
           {"learning_rate", r.learningRate},
           {"epochs_per_retrain", r.epochsPerRetrain},
           {"trials_per_update", r.trialsPerUpdate},
+          {"fed_jitter", r.fedJitter},
           {"noise",
            {{"initial", r.noise.initial},
             {"anneal_steps", r.noise.annealSteps},
@@ -92,6 +93,9 @@ void readSchedule(const json& j, ReplayParams& r, const std::string& path) {
   r.trialsPerUpdate = j.at("trials_per_update").get<int>();
   if (r.trialsPerUpdate < 1 || r.trialsPerUpdate > 64)
     throw BadInput("--config: '" + path + ".trials_per_update' must lie in [1, 64]");
+  r.fedJitter = j.at("fed_jitter").get<double>();
+  if (!(r.fedJitter >= 0.0 && r.fedJitter <= 1.0))
+    throw BadInput("--config: '" + path + ".fed_jitter' must lie in [0, 1]");
   const json& n = j.at("noise");
   r.noise.initial = n.at("initial").get<double>();
   r.noise.annealSteps = n.at("anneal_steps").get<int>();
@@ -196,6 +200,8 @@ LearnerConfig applyLearnerConfigJson(LearnerConfig c, const json& overrides) {
     readRanges(r.at("goal_range_rad"), c.reach.joints.lo, c.reach.joints.hi, "reach.goal_range_rad");
     c.reach.initRange = r.at("init_range").get<double>();
     readSchedule(r.at("replay"), c.reach.replay, "reach.replay");
+    if (c.reach.replay.fedJitter != 0.0)
+      throw BadInput("--config: 'reach.replay.fed_jitter' must be 0 (the reach network is no cascade)");
     const json& s = merged["simple"];
     c.simple.trials = s.at("trials").get<int>();
     c.simple.object = s.at("object").get<std::string>();

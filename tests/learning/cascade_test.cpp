@@ -93,6 +93,47 @@ TEST(Cascade, PicksOneOfTwoValidAnswersWhereARegressorAverages) {
   EXPECT_LE(regressorValid, n / 10) << "regressor valid " << regressorValid << "/" << n;
 }
 
+TEST(Cascade, FedJitterKeepsTheLaterChoiceWhenTheEarlierIsOneBucketOff) {
+  // two nearby contexts, one item each, 10 buckets of 0.1 over [0, 1]:
+  // A at x = 0 → (0.75, 0.65) and B at x = 0.2 → (0.65, 0.15); A's first component one
+  // bucket off is B's
+  std::mt19937_64 rng(7);
+  CascadeParams p;
+  p.contextSize = 1;
+  p.components = {{0.0, 1.0}, {0.0, 1.0}};
+  const Eigen::VectorXd A = Eigen::VectorXd::Constant(1, 0.0), B = Eigen::VectorXd::Constant(1, 0.2);
+  const CoarseCode code0({0.0, 1.0}), code1({0.0, 1.0});
+  auto secondGiven = [&](const Cascade& c, const Eigen::VectorXd& context, double fed) {
+    Eigen::VectorXd in(1 + code0.getSize());
+    in << context, code0.encode(fed);
+    return code1.decode(c.getNetwork(1).calcOutput(in));
+  };
+  auto trained = [&](double fedJitter) {
+    std::mt19937_64 r(3);
+    Cascade c(p, r);
+    for (int step = 0; step < 6000; ++step) {
+      if (step % 2 == 0) c.train(A, {0.75, 0.65}, 0.5, 1.0, fedJitter, &rng);
+      else c.train(B, {0.65, 0.15}, 0.5, 1.0, fedJitter, &rng);
+    }
+    return c;
+  };
+  const Cascade plain = trained(0.0), jittered = trained(0.5);
+  for (const Cascade* c : {&plain, &jittered}) {  // both learn the items themselves
+    EXPECT_NEAR(secondGiven(*c, A, 0.75), 0.65, 0.05);
+    EXPECT_NEAR(secondGiven(*c, B, 0.65), 0.15, 0.05);
+    EXPECT_NEAR(c->calcSelection(A).values[0], 0.75, 0.05);  // N1's target is never shifted
+    EXPECT_NEAR(c->calcSelection(B).values[0], 0.65, 0.05);
+  }
+  // A with its first component one bucket off, onto B's: teacher forcing alone gives B's
+  // second component, fed jitter keeps A's
+  EXPECT_NEAR(secondGiven(jittered, A, 0.65), 0.65, 0.05);
+  EXPECT_NEAR(secondGiven(plain, A, 0.65), 0.15, 0.05);
+  EXPECT_NEAR(secondGiven(jittered, B, 0.75), 0.15, 0.05);  // and B's, one bucket the other way
+  EXPECT_NEAR(secondGiven(plain, B, 0.75), 0.65, 0.05);
+  Cascade c = plain;
+  EXPECT_THROW(c.train(A, {0.75, 0.65}, 0.5, 1.0, 0.5, nullptr), std::invalid_argument);
+}
+
 TEST(Cascade, RejectsInconsistentParts) {
   std::mt19937_64 rng(3);
   Mlp wrong({5, 15, 10}, rng);

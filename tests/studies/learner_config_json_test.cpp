@@ -58,6 +58,18 @@ TEST(LearnerConfigJson, UnknownKeysAndBadValuesAreRejected) {
   EXPECT_EQ(probing.causative.probes.chain, 3);
   EXPECT_TRUE(probing.causative.probes.inPlace);
   EXPECT_EQ(probing.simple.probes.chain, base.simple.probes.chain);
+  EXPECT_EQ(applyLearnerConfigJson(base, {{"simple", {{"replay", {{"fed_jitter", 0.5}}}}}})
+                .simple.replay.fedJitter,
+            0.5);
+  for (const auto& [stage, jitter] : {std::pair{"simple", -0.1}, std::pair{"causative", 1.5},
+                                      std::pair{"reach", 0.5}})
+    try {
+      applyLearnerConfigJson(base, {{stage, {{"replay", {{"fed_jitter", jitter}}}}}});
+      ADD_FAILURE() << stage << " replay.fed_jitter " << jitter << " accepted";
+    } catch (const BadInput& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string(stage) + ".replay.fed_jitter"),
+                std::string::npos) << e.what();
+    }
   const auto only = applyLearnerConfigJson(
       base, {{"simple", {{"probes", {{"only", {"grasp", "slap"}}}}}},
              {"causative", {{"probes", {{"only", {"door"}}}}}}});
