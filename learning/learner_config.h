@@ -61,7 +61,11 @@ struct ReplayParams {
   int trialsPerUpdate = 1;
   /// Cascade stages only (Cascade::train): the probability that a target component's code
   /// fed on to the later networks in a training step is its neighbouring bucket's [1]; 0 is
-  /// plain teacher forcing (the reach network, one MLP, must keep 0).
+  /// plain teacher forcing (the reach network, one MLP, must keep 0). Simple stage, 0.5,
+  /// from the revision-8 curricula's reach models, seeds 1–6, seen (5 trials per cell) /
+  /// the 40 far validation locations (3 per cell) [%]: 63.3/71.7, 85.6/79.4, 87.8/67.2,
+  /// 80.0/77.8, 73.3/66.7, 77.8/71.4 (means 78.0/72.4 against 84.3/69.2); far slap 84.2
+  /// against 62.9, far grasp 36.9 against 50.7, seen grasp 51.7 against 60.0: not taken.
   double fedJitter = 0.0;
 };
 
@@ -154,7 +158,11 @@ struct ProbeParams {
   /// exploration sets, as in the paper); false drops the oldest item, as for any item.
   bool inPlace = false;
   /// The classes (simple stage: grasp, slap, punch) or objects (causative stage) whose
-  /// logged items are probed; empty: every one.
+  /// logged items are probed; empty: every one. Simple stage, chain 2, only grasp and slap
+  /// (so that probed punches cannot crowd the grasps out), seeds 1–6 as above: 80.0/77.5,
+  /// 97.8/76.9, 76.7/78.1, 72.2/75.6, 82.2/47.2, 84.4/61.7 (means 82.2/69.5 against
+  /// 84.3/69.2), with 377–482 probe trials; not taken. Seed 5's far punches fell to 38 %: the
+  /// network gave seen4's slapping Δ between seen4 and seen5 (README).
   std::vector<std::string> only;
 
   bool covers(const std::string& name) const {
@@ -284,7 +292,8 @@ struct CausativeConfig {
   /// 93.3/93.1, 98.9/86.9, 96.7/93.9, 100/96.4 (means 97.2/92.6) against 97.8/80.0,
   /// 96.7/81.7, 93.3/88.9, 90.0/85.3 without (94.4/84.0): far +5.0 … +13.1 points at every
   /// seed (door 93.8 against 81.7, lever 85.6 against 84.6, plates 98.3 against 85.6), with
-  /// 1280–1473 probe trials on top of the 1500.
+  /// 1280–1473 probe trials on top of the 1500 (measured in calls of 100 exploration
+  /// trials, before a stage became one call; README).
   ProbeParams probes{2, false, {}};
   /// Two trials per update, as for the simple stage. Learning rate 0.3: 0.1 (seeds 1, 2,
   /// from one simple model) fitted the seen locations better, 84.4 and 78.9 % against 58.9

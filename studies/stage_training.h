@@ -39,7 +39,8 @@ void requireStagePlacementsInside(const std::string& stage, const learning::Lear
 /// Trains `stage` ("reach", "simple" or "causative") with `config` and `seed`, reading the
 /// earlier stages from `model` and storing the new trainer state into it. Simple and
 /// causative train at `seen`. `threads` worlds run each batch of trials side by side (the
-/// records do not depend on it). Prints progress to stderr every 100 trials.
+/// records do not depend on it). One training call; prints progress to stderr after every
+/// 100 exploration trials.
 /// @throws BadInput if an earlier stage is missing from `model` or `seen` is empty.
 StageRun trainStage(const std::string& stage, const learning::LearnerConfig& config,
                     std::uint64_t seed, const std::vector<learning::Location>& seen,
