@@ -79,14 +79,15 @@ CascadeSelection Cascade::select(const Eigen::VectorXd& context, double noise,
 double Cascade::train(const Eigen::VectorXd& context, const std::vector<double>& targets,
                       double learningRate, double score, double fedJitter,
                       std::mt19937_64* rng) {
-  if (fedJitter > 0.0 && !rng) throw std::invalid_argument("Cascade::train: fedJitter needs an rng");
+  if (fedJitter > 0.0 && !rng)
+    throw std::invalid_argument("Cascade::train: fedJitter needs an rng");
   if (static_cast<int>(targets.size()) != getComponentCount())
     throw std::invalid_argument("Cascade::train: expected " +
                                 std::to_string(getComponentCount()) + " targets");
   if (context.size() != contextSize_)
     throw std::invalid_argument("Cascade::train: context size mismatch");
   // input of the last network: [context, code(t_1), …, code(t_{C−1})]; N_k reads its head
-  Eigen::VectorXd input(getInputSize(getComponentCount() - 1) + codes_.back().getSize());
+  Eigen::VectorXd input(getInputSize(getComponentCount() - 1));
   input.head(contextSize_) = context;
   double e = 0;
   for (int k = 0; k < getComponentCount(); ++k) {

@@ -69,7 +69,9 @@ class Cascade {
   /// of the value one bucket width to either side (equally likely; the later networks'
   /// targets stay the item's), so a later network keeps its item's choice when an earlier
   /// network's winner lands one bucket off, as it may between the contexts it was trained
-  /// at. N_k's own target is never shifted.
+  /// at. The shifted value is clamped into the range like any encoded value, so a target
+  /// in an edge bucket is shifted (inward) only half the times it is drawn. N_k's own
+  /// target is never shifted; with fedJitter 0 nothing is drawn from `rng`.
   double train(const Eigen::VectorXd& context, const std::vector<double>& targets,
                double learningRate, double score = 1.0, double fedJitter = 0.0,
                std::mt19937_64* rng = nullptr);

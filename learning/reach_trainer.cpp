@@ -116,8 +116,12 @@ std::vector<TrialRecord> trainReach(const ReachConfig& c, ReachTrainerState& s,
   return runTrialBatches<ReachTrialPlan, ReachResult>(
       trials, c.replay.trialsPerUpdate, worlds,
       [&](StageWorld& w) { return planReachTrial(c, s, w); },
-      [&](const ReachTrialPlan& p, StageWorld& w) { return w.reach(p.at, c.object, p.record.goal); },
-      [&](const ReachTrialPlan& p, const ReachResult& r) { return learnFromReachTrial(c, s, p, r); },
+      [&](const ReachTrialPlan& p, StageWorld& w) {
+        return w.reach(p.at, c.object, p.record.goal);
+      },
+      [&](const ReachTrialPlan& p, const ReachResult& r) {
+        return learnFromReachTrial(c, s, p, r);
+      },
       batchDone);
 }
 

@@ -129,19 +129,26 @@ json probesJson(const ProbeParams& p) {
   return {{"chain", p.chain}, {"in_place", p.inPlace}, {"only", p.only}};
 }
 
-/// Reads {"chain": int in [0, 16], "in_place": bool}.
-/// `names`: what `only` may list, the stage's `noun` (classes or objects).
+/// Reads {"chain": int in [0, 16], "in_place": bool, "only": [names]}; `names`: what
+/// `only` may list, the stage's `noun` (classes or objects, listed in the message).
 void readProbes(const json& j, ProbeParams& p, const std::string& path,
                 const std::vector<std::string>& names, const std::string& noun) {
   p.chain = j.at("chain").get<int>();
   p.inPlace = j.at("in_place").get<bool>();
-  p.only = j.at("only").get<std::vector<std::string>>();
   if (p.chain < 0 || p.chain > 16)
     throw BadInput("--config: '" + path + ".chain' must lie in [0, 16]");
+  std::string known;
+  for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+  const json& only = j.at("only");
+  if (!only.is_array() ||
+      !std::all_of(only.begin(), only.end(), [](const json& e) { return e.is_string(); }))
+    throw BadInput("--config: '" + path + ".only' must be a list of the stage's " + noun + " (" +
+                   known + ")");
+  p.only = only.get<std::vector<std::string>>();
   for (const std::string& n : p.only)
     if (std::find(names.begin(), names.end(), n) == names.end())
       throw BadInput("--config: '" + path + ".only' names '" + n + "', not one of the stage's " +
-                     noun);
+                     noun + " (" + known + ")");
 }
 
 }  // namespace
@@ -201,7 +208,8 @@ LearnerConfig applyLearnerConfigJson(LearnerConfig c, const json& overrides) {
     c.reach.initRange = r.at("init_range").get<double>();
     readSchedule(r.at("replay"), c.reach.replay, "reach.replay");
     if (c.reach.replay.fedJitter != 0.0)
-      throw BadInput("--config: 'reach.replay.fed_jitter' must be 0 (the reach network is no cascade)");
+      throw BadInput(
+          "--config: 'reach.replay.fed_jitter' must be 0 (the reach network is no cascade)");
     const json& s = merged["simple"];
     c.simple.trials = s.at("trials").get<int>();
     c.simple.object = s.at("object").get<std::string>();
@@ -216,7 +224,7 @@ LearnerConfig applyLearnerConfigJson(LearnerConfig c, const json& overrides) {
                "simple.perturbation_rad");
     c.simple.placementJitter = s.at("placement_jitter_m").get<double>();
     readProbes(s.at("probes"), c.simple.probes, "simple.probes", {"grasp", "slap", "punch"},
-               "classes (grasp, slap, punch)");
+               "classes");
     readSchedule(s.at("replay"), c.simple.replay, "simple.replay");
     const json& k = merged["causative"];
     c.causative.trials = k.at("trials").get<int>();

@@ -1,6 +1,5 @@
 #include "studies/stage_training.h"
 
-#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <memory>
@@ -20,8 +19,9 @@ namespace {
 
 /// Prints a stage's progress to stderr each time another 100 (or more) exploration trials
 /// have been learnt from: the success rate over the trials since the last report (probes
-/// included), noise, store size and wall time. Passed to the stage's one training call as
-/// its BatchDone, so progress reports never split the trial loop.
+/// included), noise, store size and wall time, and always after the stage's last batch.
+/// Passed to the stage's one training call as its BatchDone, so progress reports never
+/// split the trial loop; one report serves one call (it counts the call's records).
 class ProgressReport {
  public:
   ProgressReport(std::string stage, int trials) : stage_(std::move(stage)), trials_(trials) {}

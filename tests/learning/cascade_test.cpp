@@ -101,7 +101,8 @@ TEST(Cascade, FedJitterKeepsTheLaterChoiceWhenTheEarlierIsOneBucketOff) {
   CascadeParams p;
   p.contextSize = 1;
   p.components = {{0.0, 1.0}, {0.0, 1.0}};
-  const Eigen::VectorXd A = Eigen::VectorXd::Constant(1, 0.0), B = Eigen::VectorXd::Constant(1, 0.2);
+  const Eigen::VectorXd A = Eigen::VectorXd::Constant(1, 0.0);
+  const Eigen::VectorXd B = Eigen::VectorXd::Constant(1, 0.2);
   const CoarseCode code0({0.0, 1.0}), code1({0.0, 1.0});
   auto secondGiven = [&](const Cascade& c, const Eigen::VectorXd& context, double fed) {
     Eigen::VectorXd in(1 + code0.getSize());
@@ -117,11 +118,16 @@ TEST(Cascade, FedJitterKeepsTheLaterChoiceWhenTheEarlierIsOneBucketOff) {
     }
     return c;
   };
-  const Cascade plain = trained(0.0), jittered = trained(0.5);
+  const Cascade plain = trained(0.0);
+  EXPECT_EQ(rng, std::mt19937_64(7));  // fed jitter 0 draws nothing
+  const Cascade jittered = trained(0.5);
+  EXPECT_NE(rng, std::mt19937_64(7));
+  // N1 is trained on its own targets, never shifted: the same network bit for bit
+  EXPECT_EQ(plain.getNetwork(0), jittered.getNetwork(0));
   for (const Cascade* c : {&plain, &jittered}) {  // both learn the items themselves
     EXPECT_NEAR(secondGiven(*c, A, 0.75), 0.65, 0.05);
     EXPECT_NEAR(secondGiven(*c, B, 0.65), 0.15, 0.05);
-    EXPECT_NEAR(c->calcSelection(A).values[0], 0.75, 0.05);  // N1's target is never shifted
+    EXPECT_NEAR(c->calcSelection(A).values[0], 0.75, 0.05);
     EXPECT_NEAR(c->calcSelection(B).values[0], 0.65, 0.05);
   }
   // A with its first component one bucket off, onto B's: teacher forcing alone gives B's

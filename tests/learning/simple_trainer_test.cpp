@@ -185,6 +185,7 @@ TEST(SimpleTrainer, ProbesComeOnTopOfTheExplorationTrialsAndChainZeroHasNone) {
 
 TEST(SimpleTrainer, ProbesFollowOnlyTheClassesListed) {
   SimpleConfig c = testConfig();
+  c.replay.trialsPerUpdate = 1;  // so a trial's probe, if any, is the very next trial
   c.probes.chain = 2;
   c.probes.only = {"grasp", "slap"};
   FakeWorld world;

@@ -77,6 +77,7 @@ TEST(LearnerConfigJson, UnknownKeysAndBadValuesAreRejected) {
   EXPECT_EQ(only.causative.probes.only, std::vector<std::string>{"door"});
   EXPECT_EQ(applyLearnerConfigJson(base, learnerConfigJson(only)).simple.probes.only,
             only.simple.probes.only);
+  EXPECT_THROW(applyLearnerConfigJson(base, {{"simple", {{"probes", {{"only", {1}}}}}}}), BadInput);
   for (const auto& [stage, name] : {std::pair{"simple", "door"}, std::pair{"causative", "punch"}})
     try {
       applyLearnerConfigJson(base, {{stage, {{"probes", {{"only", {name}}}}}}});
