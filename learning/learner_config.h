@@ -65,7 +65,8 @@ struct ReplayParams {
   /// from the revision-8 curricula's reach models, seeds 1–6, seen (5 trials per cell) /
   /// the 40 far validation locations (3 per cell) [%]: 63.3/71.7, 85.6/79.4, 87.8/67.2,
   /// 80.0/77.8, 73.3/66.7, 77.8/71.4 (means 78.0/72.4 against 84.3/69.2); far slap 84.2
-  /// against 62.9, far grasp 36.9 against 50.7, seen grasp 51.7 against 60.0: not taken.
+  /// against 62.9, far grasp 36.9 against 50.7, seen grasp 51.7 against 60.0: alone not
+  /// taken (with probes of grasps and slaps, the simple default: SimpleConfig::probes).
   double fedJitter = 0.0;
 };
 
@@ -161,7 +162,8 @@ struct ProbeParams {
   /// logged items are probed; empty: every one. Simple stage, chain 2, only grasp and slap
   /// (so that probed punches cannot crowd the grasps out), seeds 1–6 as above: 80.0/77.5,
   /// 97.8/76.9, 76.7/78.1, 72.2/75.6, 82.2/47.2, 84.4/61.7 (means 82.2/69.5 against
-  /// 84.3/69.2), with 377–482 probe trials; not taken. Seed 5's far punches fell to 38 %: the
+  /// 84.3/69.2), with 377–482 probe trials; alone not taken (with fed jitter, the simple
+  /// default: SimpleConfig::probes). Seed 5's far punches fell to 38 %: the
   /// network gave seen4's slapping Δ between seen4 and seen5 (README).
   std::vector<std::string> only;
 
@@ -207,8 +209,15 @@ struct SimpleConfig {
   /// (uniform) [m]: an object set down by hand never stands twice on the same spot, and the
   /// evaluation repeats its trials at the same jitter. 0 trains at the exact locations.
   double placementJitter = 0.01;
-  /// Cross-location probes (learning/location_probe.h); off by default.
-  ProbeParams probes;
+  /// Cross-location probes (learning/location_probe.h) of grasps and slaps, chain 2, with
+  /// replay.fedJitter 0.5: together (each alone did not help, ProbeParams, ReplayParams),
+  /// from the world-revision-8 curricula's reach models, seeds 1–6, seen (5 trials per cell)
+  /// / the 40 far validation locations of `draw-validation-locations.py --min-seen-gap 0.07`
+  /// (3 per cell) [%]: 85.6/70.0, 93.3/85.6, 77.8/63.6, 84.4/76.1, 85.6/74.2, 87.8/73.9
+  /// (means 85.7/73.9) against 76.7/55.6, 84.4/83.6, 86.7/56.9, 91.1/69.2, 87.8/72.8,
+  /// 78.9/76.9 (84.3/69.2): far +4.7 points (paired t ≈ 1.9), seen +1.4; far grasp 44.4,
+  /// slap 84.3, punch 92.9 %; 419–499 probe trials on top of the 1500.
+  ProbeParams probes{2, false, {"grasp", "slap"}};
   /// As for the reach stage, noise and threshold reach their end at the last trial; 20
   /// passes per retrain (the reach network under-fitted with 5; not measured separately here).
   /// Two trials per update, so two worlds run them at once; a batch waits for its slower
@@ -227,7 +236,7 @@ struct SimpleConfig {
   /// and punch scored against 200 and 80 N (world revision 7) a final 0.5 logged 571 items
   /// instead of 674 and did worse at seed 1: 77.8/64.7 % against 80.0/69.4 % (not run further).
   ReplayParams replay{200, 0.1, 20, {1.0, 1500, AnnealShape::Linear, 3.0, AnnealClock::Trial},
-                      {0.0, 0.3, 1500}, 2, 0.0};
+                      {0.0, 0.3, 1500}, 2, 0.5};
   // Measured and not taken: exploring, in half the trials, around the network's Δ for another
   // seen location's goal (drawn at random) instead of this one's, so that Δs that work at
   // several seen locations would be logged at each (seeds 1–4 as for `goalRanges`):

@@ -133,7 +133,8 @@ TEST(ModelFile, SimpleProbesRoundTripAndResumeWithIdenticalResults) {
 
 TEST(ModelFile, VersionOneFilesReadWithoutProbes) {
   ModelFile m = trainedModel();
-  m.causative->probes.clear();  // a version-1 file can hold no probes
+  for (auto* probes : {&m.simple->probes, &m.causative->probes}) probes->clear();
+  m.simple->probeTrials = 0;  // a version-1 file can hold no probes
   m.causative->probeTrials = 0;
   std::string text = toText(m);
   const std::string probes = " probes 0 0\n";

@@ -23,6 +23,8 @@ SimpleConfig testConfig() {
   c.replay.threshold = {0.0, 0.2, 500};
   c.replay.learningRate = 0.3;
   c.replay.epochsPerRetrain = 2;
+  c.probes = {};             // the paper's Algorithm 2; the probe tests set their own
+  c.replay.fedJitter = 0.0;
   return c;
 }
 
