@@ -10,6 +10,17 @@
 namespace causact {
 namespace {
 
+/// applyLearnerConfigJson(base, overrides) throws BadInput whose message contains `key`.
+void expectRefusedNaming(const learning::LearnerConfig& base, const nlohmann::json& overrides,
+                         const std::string& key) {
+  try {
+    applyLearnerConfigJson(base, overrides);
+    ADD_FAILURE() << overrides.dump() << " accepted";
+  } catch (const BadInput& e) {
+    EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+  }
+}
+
 TEST(LearnerConfigJson, WritingThenApplyingIsTheIdentity) {
   for (const auto& preset : {learning::makeDefaultLearnerConfig(), learning::makeSmokeLearnerConfig()}) {
     const nlohmann::json j = learnerConfigJson(preset);
@@ -44,15 +55,9 @@ TEST(LearnerConfigJson, UnknownKeysAndBadValuesAreRejected) {
   EXPECT_THROW(applyLearnerConfigJson(base, {{"reach", {{"object", "teapot"}}}}), BadInput);
   EXPECT_THROW(applyLearnerConfigJson(base, {{"simple", {{"object", "none"}}}}), BadInput);
   for (const char* stage : {"simple", "causative"})
-    for (int chain : {-1, 17}) {
-      try {
-        applyLearnerConfigJson(base, {{stage, {{"probes", {{"chain", chain}}}}}});
-        ADD_FAILURE() << stage << " probes.chain " << chain << " accepted";
-      } catch (const BadInput& e) {
-        EXPECT_NE(std::string(e.what()).find(std::string(stage) + ".probes.chain"),
-                  std::string::npos) << e.what();
-      }
-    }
+    for (int chain : {-1, 17})
+      expectRefusedNaming(base, {{stage, {{"probes", {{"chain", chain}}}}}},
+                          std::string(stage) + ".probes.chain");
   const auto probing = applyLearnerConfigJson(
       base, {{"causative", {{"probes", {{"chain", 3}, {"in_place", true}}}}}});
   EXPECT_EQ(probing.causative.probes.chain, 3);
@@ -63,13 +68,8 @@ TEST(LearnerConfigJson, UnknownKeysAndBadValuesAreRejected) {
             0.5);
   for (const auto& [stage, jitter] : {std::pair{"simple", -0.1}, std::pair{"causative", 1.5},
                                       std::pair{"reach", 0.5}})
-    try {
-      applyLearnerConfigJson(base, {{stage, {{"replay", {{"fed_jitter", jitter}}}}}});
-      ADD_FAILURE() << stage << " replay.fed_jitter " << jitter << " accepted";
-    } catch (const BadInput& e) {
-      EXPECT_NE(std::string(e.what()).find(std::string(stage) + ".replay.fed_jitter"),
-                std::string::npos) << e.what();
-    }
+    expectRefusedNaming(base, {{stage, {{"replay", {{"fed_jitter", jitter}}}}}},
+                        std::string(stage) + ".replay.fed_jitter");
   const auto only = applyLearnerConfigJson(
       base, {{"simple", {{"probes", {{"only", {"grasp", "slap"}}}}}},
              {"causative", {{"probes", {{"only", {"door"}}}}}}});
@@ -79,13 +79,8 @@ TEST(LearnerConfigJson, UnknownKeysAndBadValuesAreRejected) {
             only.simple.probes.only);
   EXPECT_THROW(applyLearnerConfigJson(base, {{"simple", {{"probes", {{"only", {1}}}}}}}), BadInput);
   for (const auto& [stage, name] : {std::pair{"simple", "door"}, std::pair{"causative", "punch"}})
-    try {
-      applyLearnerConfigJson(base, {{stage, {{"probes", {{"only", {name}}}}}}});
-      ADD_FAILURE() << stage << " probes.only " << name << " accepted";
-    } catch (const BadInput& e) {
-      EXPECT_NE(std::string(e.what()).find(std::string(stage) + ".probes.only' names '" + name),
-                std::string::npos) << e.what();
-    }
+    expectRefusedNaming(base, {{stage, {{"probes", {{"only", {name}}}}}}},
+                        std::string(stage) + ".probes.only' names '" + name);
 }
 
 TEST(LearnerConfigJson, TrialSettingsArePerStageAndChecked) {
