@@ -68,6 +68,11 @@ struct ReplayParams {
   /// against 62.9, far grasp 36.9 against 50.7, seen grasp 51.7 against 60.0: alone not
   /// taken (with probes of grasps and slaps, the simple default: SimpleConfig::probes).
   double fedJitter = 0.0;
+  /// The replay store is balanced (ReplayStore): when full it drops the oldest item of its
+  /// largest group, (seen location, class or event) for the simple and causative stages,
+  /// instead of the oldest item. false is the paper's FIFO; the reach stage's items form one
+  /// group, so there it is the FIFO either way.
+  bool balancedStore = false;
 };
 
 /// The closed-loop trial a stage runs (paper §2.2; Appendix Algorithms 1–3). The paper

@@ -74,13 +74,14 @@ void writeProbes(std::ostream& out, int probeTrials, const std::deque<LocationPr
 }
 
 void writeStore(std::ostream& out, const ReplayStore& s) {
-  out << " replay-store " << s.capacity() << ' ' << s.size() << '\n';
+  out << " replay-store " << s.capacity() << ' ' << s.size() << ' ' << (s.isBalanced() ? 1 : 0)
+      << '\n';
   for (const ReplayItem& it : s) {
     out << "  item " << it.input.size();
     for (Eigen::Index i = 0; i < it.input.size(); ++i) out << ' ' << num(it.input[i]);
     out << ' ' << it.target.size();
     for (Eigen::Index i = 0; i < it.target.size(); ++i) out << ' ' << num(it.target[i]);
-    out << ' ' << num(it.score) << '\n';
+    out << ' ' << num(it.score) << ' ' << it.group << '\n';
   }
 }
 
@@ -263,12 +264,15 @@ Cascade readCascade(Reader& r, const std::string& where) {
   }
 }
 
-ReplayStore readStore(Reader& r, const std::string& where, long long inputs, long long targets) {
+ReplayStore readStore(Reader& r, const std::string& where, long long inputs, long long targets,
+                      int version) {
   r.expect("replay-store", where);
   const auto cap = static_cast<std::size_t>(r.integer("replay-store capacity of " + where, 1, 1000000));
   const auto n = static_cast<std::size_t>(
       r.integer("replay-store item count of " + where, 0, static_cast<long long>(cap)));
-  ReplayStore s(cap);
+  const bool balanced =
+      version >= 3 && r.integer("replay-store balance flag of " + where, 0, 1) == 1;
+  ReplayStore s(cap, balanced);
   for (std::size_t i = 0; i < n; ++i) {
     const std::string w = "item " + std::to_string(i) + " of " + where + " replay-store";
     r.expect("item", w);
@@ -276,6 +280,8 @@ ReplayStore readStore(Reader& r, const std::string& where, long long inputs, lon
     it.input = readValues(r, r.integer("input size of " + w, inputs, inputs), "input of " + w);
     it.target = readValues(r, r.integer("target size of " + w, targets, targets), "target of " + w);
     it.score = r.real("score of " + w);
+    if (version >= 3)
+      it.group = static_cast<int>(r.integer("group of " + w, 0, 2000000000));
     s.add(std::move(it));
   }
   return s;
@@ -319,7 +325,7 @@ void readClock(Reader& r, const std::string& where, int& trial, int& noiseStep,
   if (is.fail()) r.fail("rng state of " + where + " is not a valid std::mt19937_64 state");
 }
 
-ReachTrainerState readReach(Reader& r) {
+ReachTrainerState readReach(Reader& r, int version) {
   const std::string where = "reach-trainer";
   ReachTrainerState s;
   readClock(r, where, s.trial, s.noiseStep, s.rng);
@@ -334,7 +340,7 @@ ReachTrainerState readReach(Reader& r) {
   } catch (const std::invalid_argument& e) {
     r.fail(e.what());
   }
-  s.store = readStore(r, where, 3, 3);
+  s.store = readStore(r, where, 3, 3, version);
   r.expect("end-reach-trainer", where);
   return s;
 }
@@ -354,7 +360,7 @@ SimpleTrainerState readSimple(Reader& r, int version) {
     r.fail(e.what());
   }
   s.store = readStore(r, where, s.network.getCascade().getContextSize(),
-                      s.network.getCascade().getComponentCount());
+                      s.network.getCascade().getComponentCount(), version);
   r.expect("end-simple-trainer", where);
   return s;
 }
@@ -388,7 +394,7 @@ CausativeTrainerState readCausative(Reader& r, int version) {
       r.fail("a probe of " + where + " asks for object " + std::to_string(p.request) +
              " of " + std::to_string(s.plan.getCategories().size()));
   s.store = readStore(r, where, s.network.getCascade().getContextSize(),
-                      s.network.getCascade().getComponentCount());
+                      s.network.getCascade().getComponentCount(), version);
   r.expect("end-causative-trainer", where);
   return s;
 }
@@ -454,7 +460,8 @@ ModelFile readModelFile(std::istream& in) {
       throw std::runtime_error("causact-model: not a causact model file (first line is '" +
                                first.substr(0, 60) + "', expected 'causact-model " +
                                std::to_string(kModelFileVersion) + "')");
-    if (versionText == "1" || versionText == std::to_string(kModelFileVersion))
+    if (versionText == "1" || versionText == "2" ||
+        versionText == std::to_string(kModelFileVersion))
       version = std::stoi(versionText);
     else
       throw std::runtime_error("causact-model: unsupported format version '" + versionText +
@@ -469,7 +476,7 @@ ModelFile readModelFile(std::istream& in) {
   for (;;) {
     const std::string t = r.token("a section or 'end-model'");
     if (t == "end-model") break;
-    if (t == "reach-trainer" && !m.reach) m.reach = readReach(r);
+    if (t == "reach-trainer" && !m.reach) m.reach = readReach(r, version);
     else if (t == "simple-trainer" && !m.simple) m.simple = readSimple(r, version);
     else if (t == "causative-trainer" && !m.causative) m.causative = readCausative(r, version);
     else if (t == "reach-trainer" || t == "simple-trainer" || t == "causative-trainer")

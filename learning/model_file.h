@@ -12,9 +12,10 @@
 
 namespace causact::learning {
 
-/// Format version written by this build. It reads this one and version 1, which has no
-/// `probes` line (a simple trainer read from it has no probes).
-inline constexpr int kModelFileVersion = 2;
+/// Format version written by this build. It reads this one, version 2, whose replay stores
+/// have no balance flag and no item groups (read as a plain FIFO, every item in group 0), and
+/// version 1, which has no `probes` line either (a simple trainer read from it has no probes).
+inline constexpr int kModelFileVersion = 3;
 
 /// The stages trained so far, each as its full trainer state (networks, replay store,
 /// schedule clocks, RNG), so training resumes with identical results.
@@ -28,11 +29,11 @@ struct ModelFile {
   }
 };
 
-/// Writes `model` in the causact-model format, version 2 (plain text, whitespace-separated
+/// Writes `model` in the causact-model format, version 3 (plain text, whitespace-separated
 /// tokens; '#' starts a comment to the end of the line; doubles as %.17g, so a round trip is
 /// exact):
 ///
-///     causact-model 2
+///     causact-model 3
 ///     reach-trainer                       (each section optional, at most once, any order)
 ///       trial <int> noise-step <int>
 ///       rng <n> <n unsigned integers>     (std::mt19937_64 stream state)
@@ -64,8 +65,9 @@ struct ModelFile {
 ///                    w1 <hidden·inputs, row-major> b1 <hidden> w2 <outputs·hidden> b2 <outputs>
 ///   <cascade>      = cascade <context size> <components>
 ///                    then per component: code <lo> <hi> <buckets> <peak> <flank> <mlp>
-///   <replay-store> = replay-store <capacity> <count>
+///   <replay-store> = replay-store <capacity> <count> <balanced 0|1>  (flag not in 1, 2)
 ///                    then per item (oldest first): item <n> <input…> <m> <target…> <score>
+///                    <group>  (ReplayItem::group; not in versions 1 and 2)
 ///
 /// @throws std::invalid_argument if a category name is empty or holds whitespace or '#'.
 void writeModelFile(std::ostream& out, const ModelFile& model);

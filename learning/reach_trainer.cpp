@@ -54,7 +54,7 @@ ReachNetwork makeReachNetwork(const ReachConfig& c, std::mt19937_64& rng) {
 }
 
 ReachTrainerState makeReachTrainerState(const ReachConfig& c, std::uint64_t seed) {
-  ReachTrainerState s{ReachNetwork{}, ReplayStore(c.replay.storeCapacity), 0, 0,
+  ReachTrainerState s{ReachNetwork{}, ReplayStore(c.replay.storeCapacity, c.replay.balancedStore), 0, 0,
                       std::mt19937_64(seed)};
   s.network = makeReachNetwork(c, s.rng);
   return s;

@@ -1,17 +1,32 @@
 #include "learning/replay_store.h"
 
+#include <algorithm>
+#include <map>
 #include <stdexcept>
 
 #include "learning/random_draws.h"
 
 namespace causact::learning {
 
-ReplayStore::ReplayStore(std::size_t capacity) : capacity_(capacity) {
+ReplayStore::ReplayStore(std::size_t capacity, bool balanced)
+    : capacity_(capacity), balanced_(balanced) {
   if (capacity_ == 0) throw std::invalid_argument("ReplayStore: capacity must be at least 1");
 }
 
 void ReplayStore::add(ReplayItem item) {
-  if (items_.size() == capacity_) items_.pop_front();
+  if (items_.size() == capacity_) {
+    if (balanced_) {
+      std::map<int, std::size_t> counts;
+      std::size_t largest = 0;
+      for (const ReplayItem& it : items_) largest = std::max(largest, ++counts[it.group]);
+      // the first (oldest) item of a largest group: of equal groups, the oldest item's
+      items_.erase(std::find_if(items_.begin(), items_.end(), [&](const ReplayItem& it) {
+        return counts[it.group] == largest;
+      }));
+    } else {
+      items_.pop_front();
+    }
+  }
   items_.push_back(std::move(item));
 }
 

@@ -15,23 +15,29 @@ struct ReplayItem {
   Eigen::VectorXd input;   ///< network input (or context)
   Eigen::VectorXd target;  ///< network target (or target components)
   double score = 0;        ///< reward score; scales the item's learning rate
+  /// The stratum a balanced store keeps its share of (simple and causative stages: seen
+  /// location index × classes + class or event index); a plain FIFO ignores it.
+  int group = 0;
 
   bool operator==(const ReplayItem& o) const {
-    return score == o.score && input.size() == o.input.size() &&
+    return score == o.score && group == o.group && input.size() == o.input.size() &&
            target.size() == o.target.size() && input == o.input && target == o.target;
   }
 };
 
-/// Keeps the `capacity` most recent items (paper: 200); the oldest is dropped first.
-/// Iteration is in insertion order, oldest first.
+/// Keeps `capacity` logged items (paper: 200). A plain store is the paper's FIFO: the oldest
+/// item is dropped first. A balanced one, when full, drops the oldest item of the largest
+/// group (ReplayItem::group; of groups equally large, the one whose oldest item is oldest),
+/// so a rare group (a class seldom found at one location) keeps its items until it holds as
+/// many as the others. Iteration is in insertion order, oldest first.
 class ReplayStore {
  public:
   using const_iterator = std::deque<ReplayItem>::const_iterator;
 
   /// @throws std::invalid_argument if capacity is 0.
-  explicit ReplayStore(std::size_t capacity = 200);
+  explicit ReplayStore(std::size_t capacity = 200, bool balanced = false);
 
-  /// Appends `item`, dropping the oldest item when full.
+  /// Appends `item`; when full, drops the oldest item (balanced: of the largest group).
   void add(ReplayItem item);
   /// Appends `item`; when full, drops the oldest item whose input ends with the same
   /// `tailSize` values as item's (e.g. the same one-hot class), or the oldest item when
@@ -41,17 +47,19 @@ class ReplayStore {
   std::size_t size() const { return items_.size(); }
   bool empty() const { return items_.empty(); }
   std::size_t capacity() const { return capacity_; }
+  bool isBalanced() const { return balanced_; }
   /// i-th item, 0 = oldest. @throws std::out_of_range.
   const ReplayItem& at(std::size_t i) const { return items_.at(i); }
   const_iterator begin() const { return items_.begin(); }
   const_iterator end() const { return items_.end(); }
 
   bool operator==(const ReplayStore& o) const {
-    return capacity_ == o.capacity_ && items_ == o.items_;
+    return capacity_ == o.capacity_ && balanced_ == o.balanced_ && items_ == o.items_;
   }
 
  private:
   std::size_t capacity_;
+  bool balanced_ = false;
   std::deque<ReplayItem> items_;
 };
 

@@ -67,7 +67,7 @@ SimpleActionNetwork makeSimpleActionNetwork(const SimpleConfig& c, std::mt19937_
 }
 
 SimpleTrainerState makeSimpleTrainerState(const SimpleConfig& c, std::uint64_t seed) {
-  SimpleTrainerState s{SimpleActionNetwork{}, ReplayStore(c.replay.storeCapacity), 0, 0,
+  SimpleTrainerState s{SimpleActionNetwork{}, ReplayStore(c.replay.storeCapacity, c.replay.balancedStore), 0, 0,
                        std::mt19937_64(seed), {}, 0};
   s.network = makeSimpleActionNetwork(c, s.rng);
   return s;
@@ -126,7 +126,8 @@ TrialRecord learnFromSimpleTrial(const SimpleConfig& c, SimpleTrainerState& s,
     // the item maps the goal plus the class that *occurred* onto the perturbation applied
     Eigen::VectorXd target(3);
     target << plan.delta[0], plan.delta[1], plan.delta[2];
-    ReplayItem item{s.network.makeContext(r.goal, *res.richClass), target, res.score};
+    ReplayItem item{s.network.makeContext(r.goal, *res.richClass), target, res.score,
+                    static_cast<int>(plan.seenIndex) * 3 + static_cast<int>(*res.richClass)};
     if (plan.probe)  // the last 3 context units are the class
       logProbeAndRetrain(s.network.updCascade(), s.store, std::move(item), c.replay,
                          c.probes.inPlace, 3, s.rng);

@@ -20,6 +20,7 @@ json scheduleJson(const ReplayParams& r) {
           {"epochs_per_retrain", r.epochsPerRetrain},
           {"trials_per_update", r.trialsPerUpdate},
           {"fed_jitter", r.fedJitter},
+          {"balanced_store", r.balancedStore},
           {"noise",
            {{"initial", r.noise.initial},
             {"anneal_steps", r.noise.annealSteps},
@@ -96,6 +97,7 @@ void readSchedule(const json& j, ReplayParams& r, const std::string& path) {
   r.fedJitter = j.at("fed_jitter").get<double>();
   if (!(r.fedJitter >= 0.0 && r.fedJitter <= 1.0))
     throw BadInput("--config: '" + path + ".fed_jitter' must lie in [0, 1]");
+  r.balancedStore = j.at("balanced_store").get<bool>();
   const json& n = j.at("noise");
   r.noise.initial = n.at("initial").get<double>();
   r.noise.annealSteps = n.at("anneal_steps").get<int>();

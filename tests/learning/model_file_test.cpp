@@ -26,6 +26,8 @@ ModelFile trainedModel() {
   c.simple.replay.noise.annealSteps = 60;
   c.causative.replay.noise.annealSteps = 100;
   c.causative.replay.threshold = {0.0, 0.2, 100};
+  c.simple.replay.balancedStore = true;  // a store of each kind
+  c.simple.replay.storeCapacity = 12;    // full, so that balancing has dropped items
   FakeWorld world;
   ModelFile m;
   m.reach = makeReachTrainerState(c.reach, 1);
@@ -46,6 +48,27 @@ std::string toText(const ModelFile& m) {
 ModelFile fromText(const std::string& s) {
   std::istringstream is(s);
   return readModelFile(is);
+}
+
+/// A version-3 text as version 2 wrote it: without each store's balance flag and each
+/// item's group (their last tokens, which must be 0: a plain store, group 0).
+std::string toVersionTwo(const std::string& v3) {
+  std::istringstream lines(v3);
+  std::string v2;
+  int dropped = 0;
+  for (std::string line; std::getline(lines, line);) {
+    const std::size_t start = line.find_first_not_of(' ');
+    const std::string head = line.substr(start, line.find(' ', start) - start);
+    if (head == "replay-store" || head == "item") {
+      EXPECT_EQ(line.substr(line.size() - 2), " 0") << line;
+      line.erase(line.size() - 2);
+      ++dropped;
+    }
+    v2 += line + '\n';
+  }
+  EXPECT_GT(dropped, 3);
+  EXPECT_EQ(v2.rfind("causact-model 3\n", 0), 0u);
+  return v2.replace(0, std::string("causact-model 3").size(), "causact-model 2");
 }
 
 std::string errorOf(const std::string& text) {
@@ -72,7 +95,14 @@ TEST(ModelFile, RoundTripIsExact) {
   ASSERT_GT(m.simple->store.size(), 0u);
   ASSERT_GT(m.causative->store.size(), 0u);
   const std::string text = toText(m);
-  EXPECT_EQ(text.rfind("causact-model 2\n", 0), 0u);
+  EXPECT_EQ(text.rfind("causact-model 3\n", 0), 0u);
+  ASSERT_TRUE(m.simple->store.isBalanced());
+  ASSERT_EQ(m.simple->store.size(), 12u);
+  ASSERT_FALSE(m.causative->store.isBalanced());
+  bool grouped = false;  // the trainers set the groups: (seen location, class or event)
+  for (const auto* store : {&m.simple->store, &m.causative->store})
+    for (const ReplayItem& it : *store) grouped = grouped || it.group != 0;
+  ASSERT_TRUE(grouped);
   const ModelFile back = fromText(text);
   EXPECT_TRUE(back == m);
   EXPECT_EQ(toText(back), text);
@@ -131,12 +161,22 @@ TEST(ModelFile, SimpleProbesRoundTripAndResumeWithIdenticalResults) {
   EXPECT_NE(errorOf(bad).find("is not among its tried flags"), std::string::npos) << errorOf(bad);
 }
 
-TEST(ModelFile, VersionOneFilesReadWithoutProbes) {
+TEST(ModelFile, VersionTwoAndOneFilesReadAsPlainStoresWithoutProbes) {
   ModelFile m = trainedModel();
+  // a version-2 file holds plain stores whose items have no groups
+  for (auto* store : {&m.reach->store, &m.simple->store, &m.causative->store}) {
+    ReplayStore plain(store->capacity());
+    for (ReplayItem it : *store) {
+      it.group = 0;
+      plain.add(std::move(it));
+    }
+    *store = plain;
+  }
+  EXPECT_TRUE(fromText(toVersionTwo(toText(m))) == m);
   for (auto* probes : {&m.simple->probes, &m.causative->probes}) probes->clear();
   m.simple->probeTrials = 0;  // a version-1 file can hold no probes
   m.causative->probeTrials = 0;
-  std::string text = toText(m);
+  std::string text = toVersionTwo(toText(m));
   const std::string probes = " probes 0 0\n";
   int erased = 0;
   for (std::size_t at; (at = text.find(probes)) != std::string::npos; ++erased)
@@ -165,7 +205,7 @@ TEST(ModelFile, TruncatedFileThrowsWithAClearMessage) {
 TEST(ModelFile, CorruptFileThrowsNamingTheProblem) {
   const std::string text = toText(trainedModel());
   EXPECT_NE(errorOf("hello\n").find("not a causact model file"), std::string::npos);
-  EXPECT_NE(errorOf("causact-model 3\nend-model\n").find("unsupported format version"),
+  EXPECT_NE(errorOf("causact-model 4\nend-model\n").find("unsupported format version"),
             std::string::npos);
   // a number replaced by garbage
   std::string bad = text;

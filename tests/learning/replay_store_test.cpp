@@ -56,6 +56,39 @@ TEST(ReplayStore, InPlaceOfAlikeDropsTheOldestItemOfTheSameClass) {
   EXPECT_EQ(one.at(1).input[0], 2);
 }
 
+TEST(ReplayStore, BalancedDropsTheOldestItemOfTheLargestGroup) {
+  auto grouped = [](double v, int group) {
+    ReplayItem it = item(v);
+    it.group = group;
+    return it;
+  };
+  ReplayStore s(4, true);
+  EXPECT_TRUE(s.isBalanced());
+  EXPECT_FALSE(ReplayStore(4).isBalanced());
+  s.add(grouped(0, 7));  // group 7: the rare one
+  s.add(grouped(1, 1));
+  s.add(grouped(2, 1));
+  s.add(grouped(3, 1));
+  auto values = [&] {
+    std::vector<double> v;
+    for (const ReplayItem& it : s) v.push_back(it.input[0]);
+    return v;
+  };
+  s.add(grouped(4, 1));  // full: group 1 (3 items) loses its oldest, item 1; item 0 stays
+  EXPECT_EQ(values(), (std::vector<double>{0, 2, 3, 4}));
+  s.add(grouped(5, 7));  // group 1 is still the largest
+  EXPECT_EQ(values(), (std::vector<double>{0, 3, 4, 5}));
+  s.add(grouped(6, 7));  // groups of 2 and 2: the oldest item's group (7) loses item 0
+  EXPECT_EQ(values(), (std::vector<double>{3, 4, 5, 6}));
+  // with one group it is the FIFO
+  ReplayStore one(3, true), fifo(3);
+  for (int i = 0; i < 9; ++i) {
+    one.add(item(i));
+    fifo.add(item(i));
+  }
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(one.at(i), fifo.at(i));
+}
+
 TEST(ReplayStore, EpochOrderIsAPermutation) {
   std::mt19937_64 rng(1);
   auto order = drawEpochOrder(50, rng);

@@ -67,6 +67,12 @@ TEST(SimpleTrainer, LogsTheClassThatOccurred) {
       if (it.input[3 + k] > it.input[3 + cls]) cls = k;
     EXPECT_EQ(r.outcome, getName(static_cast<SimpleProgram>(cls)));
     for (int j = 0; j < 3; ++j) EXPECT_EQ(it.target[j], r.perturbation[j]);
+    // its group (a balanced store's stratum) is (seen location, class that occurred)
+    const auto seen = seenLocations();
+    const auto at = std::find_if(seen.begin(), seen.end(),
+                                 [&](const Location& l) { return l.name == r.location; });
+    ASSERT_NE(at, seen.end());
+    EXPECT_EQ(it.group, static_cast<int>(at - seen.begin()) * 3 + cls);
     ++checked;
   }
   EXPECT_GT(checked, 5u);

@@ -70,6 +70,13 @@ TEST(LearnerConfigJson, UnknownKeysAndBadValuesAreRejected) {
                                       std::pair{"reach", 0.5}})
     expectRefusedNaming(base, {{stage, {{"replay", {{"fed_jitter", jitter}}}}}},
                         std::string(stage) + ".replay.fed_jitter");
+  const auto balanced =
+      applyLearnerConfigJson(base, {{"simple", {{"replay", {{"balanced_store", true}}}}}});
+  EXPECT_TRUE(balanced.simple.replay.balancedStore);
+  EXPECT_EQ(balanced.causative.replay.balancedStore, base.causative.replay.balancedStore);
+  EXPECT_THROW(
+      applyLearnerConfigJson(base, {{"simple", {{"replay", {{"balanced_store", 1.5}}}}}}),
+      BadInput);
   const auto only = applyLearnerConfigJson(
       base, {{"simple", {{"probes", {{"only", {"grasp", "slap"}}}}}},
              {"causative", {{"probes", {{"only", {"door"}}}}}}});
