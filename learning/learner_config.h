@@ -50,7 +50,9 @@ struct ReplayParams {
   /// 77–127 of 672–746 logged items) did worse from the revision-7 reach models, seeds 1–4,
   /// seen (5 trials per cell) / 40 validation locations (3 per cell) [%]: 77.8/72.2,
   /// 87.8/75.6, 83.3/67.8, 85.6/71.7 against 80.0/69.4, 86.7/82.2, 84.4/78.9, 90.0/83.3
-  /// (means 83.6/71.8 against 85.3/78.5; grasp 78.3/50.8 against 61.7/54.6).
+  /// (means 83.6/71.8 against 85.3/78.5; grasp 78.3/50.8 against 61.7/54.6). A store
+  /// balanced over (seen location, class) instead, which caps the grasps at about a third,
+  /// is the simple default since the probes and fed jitter (balancedStore).
   std::size_t storeCapacity = 200;
   double learningRate = 0.5;        ///< SGD rate at score 1; an item's rate is rate × score [1]
   int epochsPerRetrain = 5;         ///< passes over the store after each logged trial
@@ -71,7 +73,18 @@ struct ReplayParams {
   /// The replay store is balanced (ReplayStore): when full it drops the oldest item of its
   /// largest group, (seen location, class or event) for the simple and causative stages,
   /// instead of the oldest item. false is the paper's FIFO; the reach stage's items form one
-  /// group, so there it is the FIFO either way.
+  /// group, so there it is the FIFO either way. Simple stage, with its probes and fed
+  /// jitter, from the world-revision-8 reach models, seeds 1–6, seen (5 trials per cell) /
+  /// the 40 far validation locations (3 per cell) [%]: 93.3/74.4, 91.1/81.1, 85.6/71.4,
+  /// 94.4/71.4, 86.7/73.1, 93.3/85.3 (means 90.7/76.1) against the FIFO's 85.6/70.0,
+  /// 93.3/85.6, 77.8/63.6, 84.4/76.1, 85.6/74.2, 87.8/73.9 (85.7/73.9): seen +5.0 points
+  /// (paired t ≈ 3.0), far +2.2 (t ≈ 0.8); far grasp 63.9 against 44.4, slap 72.1 against
+  /// 84.3, punch 92.4 against 92.9; seen grasp 79.4 against 67.2. At the end the FIFO held
+  /// 11–61 grasps of 200 (seed 1: none at three of the six seen locations, though 61 had been
+  /// logged), the balanced store 55–67. The simple default (SimpleConfig::replay); with probe
+  /// chain 5 as well, seeds 1–4 gave 74.4/85.0, 90.0/79.4, 87.8/61.4, 84.4/76.4 (means
+  /// 84.2/75.6 against 91.1/74.6 with chain 2; stopped there). The causative stage keeps
+  /// the FIFO (not measured).
   bool balancedStore = false;
 };
 
@@ -240,8 +253,9 @@ struct SimpleConfig {
   /// (mean 74.8/63.2 against 82.2/65.4). The logging threshold rises to 0.3; with slap
   /// and punch scored against 200 and 80 N (world revision 7) a final 0.5 logged 571 items
   /// instead of 674 and did worse at seed 1: 77.8/64.7 % against 80.0/69.4 % (not run further).
+  /// The store is balanced over (seen location, class) (ReplayParams::balancedStore).
   ReplayParams replay{200, 0.1, 20, {1.0, 1500, AnnealShape::Linear, 3.0, AnnealClock::Trial},
-                      {0.0, 0.3, 1500}, 2, 0.5};
+                      {0.0, 0.3, 1500}, 2, 0.5, true};
   // Measured and not taken: exploring, in half the trials, around the network's Δ for another
   // seen location's goal (drawn at random) instead of this one's, so that Δs that work at
   // several seen locations would be logged at each (seeds 1–4 as for `goalRanges`):

@@ -25,6 +25,7 @@ SimpleConfig testConfig() {
   c.replay.epochsPerRetrain = 2;
   c.probes = {};             // the paper's Algorithm 2; the probe tests set their own
   c.replay.fedJitter = 0.0;
+  c.replay.balancedStore = false;
   return c;
 }
 
