@@ -45,7 +45,7 @@ struct PerturbationRanges {
 /// How logged items are replayed (Appendix: "after each trial, the network is trained on all
 /// the logged training items").
 struct ReplayParams {
-  /// FIFO size (paper: 200) [items]. A class-balanced store for the simple stage (when full,
+  /// Store size (paper: 200) [items]. A class-balanced store for the simple stage (when full,
   /// drop the oldest item of the most numerous tactile class, so the store kept every grasp:
   /// 77–127 of 672–746 logged items) did worse from the revision-7 reach models, seeds 1–4,
   /// seen (5 trials per cell) / 40 validation locations (3 per cell) [%]: 77.8/72.2,
@@ -78,7 +78,7 @@ struct ReplayParams {
   /// the 40 far validation locations (3 per cell) [%]: 93.3/74.4, 91.1/81.1, 85.6/71.4,
   /// 94.4/71.4, 86.7/73.1, 93.3/85.3 (means 90.7/76.1) against the FIFO's 85.6/70.0,
   /// 93.3/85.6, 77.8/63.6, 84.4/76.1, 85.6/74.2, 87.8/73.9 (85.7/73.9): seen +5.0 points
-  /// (paired t ≈ 3.0), far +2.2 (t ≈ 0.8); far grasp 63.9 against 44.4, slap 72.1 against
+  /// (paired t ≈ 2.6), far +2.2 (t ≈ 0.8); far grasp 63.9 against 44.4, slap 72.1 against
   /// 84.3, punch 92.4 against 92.9; seen grasp 79.4 against 67.2. At the end the FIFO held
   /// 11–61 grasps of 200 (seed 1: none at three of the six seen locations, though 61 had been
   /// logged), the balanced store 55–67. The simple default (SimpleConfig::replay); with probe
@@ -174,7 +174,8 @@ struct ProbeParams {
   int chain = 0;
   /// A probe's item takes the place of the store's oldest item of the same class or event
   /// when the store is full, so probes do not change the store's mix of classes (which
-  /// exploration sets, as in the paper); false drops the oldest item, as for any item.
+  /// exploration sets, as in the paper); false drops the oldest item, as for any item. A
+  /// balanced store (ReplayParams::balancedStore) treats a probe's item as any other.
   bool inPlace = false;
   /// The classes (simple stage: grasp, slap, punch) or objects (causative stage) whose
   /// logged items are probed; empty: every one. Simple stage, chain 2, only grasp and slap

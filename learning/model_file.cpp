@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -281,7 +282,8 @@ ReplayStore readStore(Reader& r, const std::string& where, long long inputs, lon
     it.target = readValues(r, r.integer("target size of " + w, targets, targets), "target of " + w);
     it.score = r.real("score of " + w);
     if (version >= 3)
-      it.group = static_cast<int>(r.integer("group of " + w, 0, 2000000000));
+      it.group = static_cast<int>(r.integer("group of " + w, std::numeric_limits<int>::min(),
+                                            std::numeric_limits<int>::max()));
     s.add(std::move(it));
   }
   return s;

@@ -31,6 +31,7 @@ void ReplayStore::add(ReplayItem item) {
 }
 
 void ReplayStore::addInPlaceOfAlike(ReplayItem item, int tailSize) {
+  if (balanced_) return add(std::move(item));  // the groups already keep the mix
   if (items_.size() == capacity_) {
     auto victim = items_.begin();
     for (auto it = items_.begin(); it != items_.end(); ++it)

@@ -1,4 +1,5 @@
-// The FIFO of the most recent logged training items (paper Appendix, Algorithms 1–3).
+// The store of logged training items (paper Appendix, Algorithms 1–3): the paper's FIFO of the
+// most recent ones, or a store balanced over groups of items.
 #pragma once
 
 #include <cstddef>
@@ -41,7 +42,9 @@ class ReplayStore {
   void add(ReplayItem item);
   /// Appends `item`; when full, drops the oldest item whose input ends with the same
   /// `tailSize` values as item's (e.g. the same one-hot class), or the oldest item when
-  /// none does, so a full store keeps its mix of classes.
+  /// none does, so a full store keeps its mix of classes. A balanced store adds `item` as
+  /// add() does: its groups keep the mix already, and a same-class victim from another
+  /// location could be the last item of a rare group.
   void addInPlaceOfAlike(ReplayItem item, int tailSize);
   void clear() { items_.clear(); }
   std::size_t size() const { return items_.size(); }

@@ -186,6 +186,18 @@ TEST(CausativeTrainer, ProbesTryTheLoggedPerturbationsOnTheSameObjectElsewhere) 
     } else {
       EXPECT_EQ(s.trial, trialBefore + 1);
     }
+    if (r.logged) {  // explored or probe: its group is (seen location it ran at, event)
+      const ReplayItem& it = s.store.at(s.store.size() - 1);
+      const Eigen::Index n = it.input.size();  // the last 3 context units: the event's unit
+      int event = 0;
+      for (int k = 1; k < 3; ++k)
+        if (it.input[n - 3 + k] > it.input[n - 3 + event]) event = k;
+      const auto seen = seenLocations();
+      const auto at = std::find_if(seen.begin(), seen.end(),
+                                   [&](const Location& l) { return l.name == r.location; });
+      ASSERT_NE(at, seen.end());
+      EXPECT_EQ(it.group, static_cast<int>(at - seen.begin()) * 3 + event) << "trial " << i;
+    }
     logged = r.logged ? std::optional<TrialRecord>(r) : std::nullopt;
   }
   EXPECT_EQ(s.probeTrials, probes);

@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 #include <string>
@@ -33,7 +34,10 @@ ModelFile trainedModel() {
   m.reach = makeReachTrainerState(c.reach, 1);
   trainReach(c.reach, *m.reach, world, c.reach.trials);
   m.simple = makeSimpleTrainerState(c.simple, 2);
-  trainSimple(c.simple, *m.simple, m.reach->network, world, seenLocations(), 80);
+  const auto simple = trainSimple(c.simple, *m.simple, m.reach->network, world, seenLocations(), 80);
+  const auto logged = std::count_if(simple.begin(), simple.end(),
+                                    [](const TrialRecord& r) { return r.logged; });
+  EXPECT_GT(logged, 12);
   m.causative = makeCausativeTrainerState(c.causative, 3);
   trainCausative(c.causative, *m.causative, m.reach->network, world, seenLocations(), 120);
   return m;
@@ -205,6 +209,14 @@ TEST(ModelFile, TruncatedFileThrowsWithAClearMessage) {
 TEST(ModelFile, CorruptFileThrowsNamingTheProblem) {
   const std::string text = toText(trainedModel());
   EXPECT_NE(errorOf("hello\n").find("not a causact model file"), std::string::npos);
+  {  // a store's balance flag other than 0 or 1
+    std::string flag = text;
+    const std::size_t at = flag.find(" replay-store ");
+    const std::size_t end = flag.find('\n', at);
+    flag.replace(end - 1, 1, "2");
+    const std::string e = errorOf(flag);
+    EXPECT_NE(e.find("balance flag"), std::string::npos) << e;
+  }
   EXPECT_NE(errorOf("causact-model 4\nend-model\n").find("unsupported format version"),
             std::string::npos);
   // a number replaced by garbage

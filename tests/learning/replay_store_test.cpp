@@ -1,4 +1,5 @@
-// FIFO of logged items (paper Appendix: the most recent 200) and score-weighted replay.
+// The store of logged items (paper Appendix: the most recent 200; or balanced over groups) and
+// score-weighted replay.
 #include "learning/replay_store.h"
 
 #include <gtest/gtest.h>
@@ -80,6 +81,26 @@ TEST(ReplayStore, BalancedDropsTheOldestItemOfTheLargestGroup) {
   EXPECT_EQ(values(), (std::vector<double>{0, 3, 4, 5}));
   s.add(grouped(6, 7));  // groups of 2 and 2: the oldest item's group (7) loses item 0
   EXPECT_EQ(values(), (std::vector<double>{3, 4, 5, 6}));
+  // a tie between groups 1 = {10, 12} and 7 = {11, 13}: group 1's item is the oldest, group 7
+  // the higher id and the newest item; only "the oldest item's group" drops item 10
+  ReplayStore tie(4, true);
+  tie.add(grouped(10, 1));
+  tie.add(grouped(11, 7));
+  tie.add(grouped(12, 1));
+  tie.add(grouped(13, 7));
+  tie.add(grouped(14, 3));
+  std::vector<double> kept;
+  for (const ReplayItem& it : tie) kept.push_back(it.input[0]);
+  EXPECT_EQ(kept, (std::vector<double>{11, 12, 13, 14}));
+  // in place of alike, a balanced store adds as add() does: the oldest item of the largest
+  // group goes (20), not the item alike (21, which a plain store would drop)
+  ReplayStore inPlace(2, true);
+  inPlace.add(grouped(20, 5));
+  inPlace.add(grouped(21, 5));
+  inPlace.addInPlaceOfAlike(grouped(21, 6), 1);
+  EXPECT_EQ(inPlace.at(0).input[0], 21);
+  EXPECT_EQ(inPlace.at(0).group, 5);
+  EXPECT_EQ(inPlace.at(1).group, 6);
   // with one group it is the FIFO
   ReplayStore one(3, true), fifo(3);
   for (int i = 0; i < 9; ++i) {

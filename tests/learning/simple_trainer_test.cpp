@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "fake_worlds.h"
+#include "learning/causative_trainer.h"
 #include "learning/motor_programs.h"
 
 using namespace causact::learning;
@@ -77,6 +78,12 @@ TEST(SimpleTrainer, LogsTheClassThatOccurred) {
     ++checked;
   }
   EXPECT_GT(checked, 5u);
+}
+
+TEST(SimpleTrainer, TheDefaultStoreIsBalancedAndTheOtherStagesKeepTheFifo) {
+  EXPECT_TRUE(makeSimpleTrainerState(SimpleConfig{}, 1).store.isBalanced());
+  EXPECT_FALSE(makeCausativeTrainerState(CausativeConfig{}, 1).store.isBalanced());
+  EXPECT_FALSE(makeReachTrainerState(ReachConfig{}, 1).store.isBalanced());
 }
 
 TEST(SimpleTrainer, SameSeedSameCurve) {

@@ -70,10 +70,14 @@ TEST(LearnerConfigJson, UnknownKeysAndBadValuesAreRejected) {
                                       std::pair{"reach", 0.5}})
     expectRefusedNaming(base, {{stage, {{"replay", {{"fed_jitter", jitter}}}}}},
                         std::string(stage) + ".replay.fed_jitter");
-  const auto balanced =
-      applyLearnerConfigJson(base, {{"simple", {{"replay", {{"balanced_store", true}}}}}});
-  EXPECT_TRUE(balanced.simple.replay.balancedStore);
-  EXPECT_EQ(balanced.causative.replay.balancedStore, base.causative.replay.balancedStore);
+  ASSERT_TRUE(base.simple.replay.balancedStore);  // the defaults: simple balanced, causative not
+  ASSERT_FALSE(base.causative.replay.balancedStore);
+  const auto flipped = applyLearnerConfigJson(
+      base, {{"simple", {{"replay", {{"balanced_store", false}}}}},
+             {"causative", {{"replay", {{"balanced_store", true}}}}}});
+  EXPECT_FALSE(flipped.simple.replay.balancedStore);
+  EXPECT_TRUE(flipped.causative.replay.balancedStore);
+  EXPECT_FALSE(flipped.reach.replay.balancedStore);
   EXPECT_THROW(
       applyLearnerConfigJson(base, {{"simple", {{"replay", {{"balanced_store", 1.5}}}}}}),
       BadInput);
