@@ -81,7 +81,8 @@ struct ReplayParams {
   /// (paired t ≈ 2.6), far +2.2 (t ≈ 0.8); far grasp 63.9 against 44.4, slap 72.1 against
   /// 84.3, punch 92.4 against 92.9; seen grasp 79.4 against 67.2. At the end the FIFO held
   /// 11–61 grasps of 200 (seed 1: none at three of the six seen locations, though 61 had been
-  /// logged), the balanced store 55–67. The simple default (SimpleConfig::replay); with probe
+  /// logged), the balanced store 55–67. (The FIFO's figures drew their validation jitter
+  /// differently; its seed-2 model evaluated as these were gives 87.8/79.7.) The simple default (SimpleConfig::replay); with probe
   /// chain 5 as well, seeds 1–4 gave 74.4/85.0, 90.0/79.4, 87.8/61.4, 84.4/76.4 (means
   /// 84.2/75.6 against 91.1/74.6 with chain 2; stopped there). The causative stage keeps
   /// the FIFO (not measured).
