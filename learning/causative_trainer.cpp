@@ -70,8 +70,8 @@ CausativeActionNetwork makeCausativeActionNetwork(const CausativeConfig& c, std:
 CausativeTrainerState makeCausativeTrainerState(const CausativeConfig& c, std::uint64_t seed) {
   if (c.objects.empty()) throw std::invalid_argument("CausativeConfig: no objects");
   CausativeTrainerState s{CausativeActionNetwork{}, PlanActivationNetwork{},
-                          ReplayStore(c.replay.storeCapacity, c.replay.balancedStore), 0, 0, std::mt19937_64(seed),
-                          {}, 0};
+                          ReplayStore(c.replay.storeCapacity, c.replay.balancedStore), 0, 0,
+                          std::mt19937_64(seed), {}, 0};
   s.network = makeCausativeActionNetwork(c, s.rng);
   PlanActivationParams pp;
   pp.categories.clear();
@@ -146,7 +146,7 @@ TrialRecord learnFromCausativeTrial(const CausativeConfig& c, CausativeTrainerSt
       for (int k = 0; k < 6; ++k) target[k] = r.perturbation[k];
       ReplayItem item{s.network.makeContext(r.goal, CausativeActionNetwork::makePlanningInput(a)),
                       target, res.score,
-                      static_cast<int>(plan.seenIndex) * 3 + static_cast<int>(a)};
+                      makeStoreGroup(plan.seenIndex, static_cast<int>(a))};
       if (plan.probe)  // the last 3 context units are the event's planning unit
         logProbeAndRetrain(s.network.updCascade(), s.store, std::move(item), c.replay,
                            c.probes.inPlace, 3, s.rng);

@@ -82,10 +82,10 @@ struct ReplayParams {
   /// 84.3, punch 92.4 against 92.9; seen grasp 79.4 against 67.2. At the end the FIFO held
   /// 11–61 grasps of 200 (seed 1: none at three of the six seen locations, though 61 had been
   /// logged), the balanced store 55–67. (The FIFO's figures drew their validation jitter
-  /// differently; its seed-2 model evaluated as these were gives 87.8/79.7.) The simple default (SimpleConfig::replay); with probe
-  /// chain 5 as well, seeds 1–4 gave 74.4/85.0, 90.0/79.4, 87.8/61.4, 84.4/76.4 (means
-  /// 84.2/75.6 against 91.1/74.6 with chain 2; stopped there). The causative stage keeps
-  /// the FIFO (not measured).
+  /// differently; its seed-2 model evaluated as these were gives 87.8/79.7.) The simple
+  /// default (SimpleConfig::replay); with probe chain 5 as well, seeds 1–4 gave 74.4/85.0,
+  /// 90.0/79.4, 87.8/61.4, 84.4/76.4 (means 84.2/75.6 against 91.1/74.6 with chain 2;
+  /// stopped there). The causative stage keeps the FIFO (not measured).
   bool balancedStore = false;
 };
 

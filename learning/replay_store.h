@@ -26,6 +26,12 @@ struct ReplayItem {
   }
 };
 
+/// The group of an item logged at seen location `seenIndex` for class or event `kind`, one of
+/// `kinds` (simple and causative stages: 3).
+inline int makeStoreGroup(std::size_t seenIndex, int kind, int kinds = 3) {
+  return static_cast<int>(seenIndex) * kinds + kind;
+}
+
 /// Keeps `capacity` logged items (paper: 200). A plain store is the paper's FIFO: the oldest
 /// item is dropped first. A balanced one, when full, drops the oldest item of the largest
 /// group (ReplayItem::group; of groups equally large, the one whose oldest item is oldest),

@@ -127,7 +127,7 @@ TrialRecord learnFromSimpleTrial(const SimpleConfig& c, SimpleTrainerState& s,
     Eigen::VectorXd target(3);
     target << plan.delta[0], plan.delta[1], plan.delta[2];
     ReplayItem item{s.network.makeContext(r.goal, *res.richClass), target, res.score,
-                    static_cast<int>(plan.seenIndex) * 3 + static_cast<int>(*res.richClass)};
+                    makeStoreGroup(plan.seenIndex, static_cast<int>(*res.richClass))};
     if (plan.probe)  // the last 3 context units are the class
       logProbeAndRetrain(s.network.updCascade(), s.store, std::move(item), c.replay,
                          c.probes.inPlace, 3, s.rng);
