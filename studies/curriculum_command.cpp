@@ -122,11 +122,26 @@ void runCurriculum(const CurriculumRequest& r) {
 
   const auto t0 = std::chrono::steady_clock::now();
   json timings = json::object();
-  for (const std::string& stage : stages) {
-    const StageRun run = trainStage(stage, config, r.seed, seen, model, r.threads);
-    put(out / ("learning_" + stage + ".csv"), learningCurveCsv(run));
-    put(models / "model.causact", modelFileText(model));  // checkpoint after every stage
-    timings[stage] = stageRunJson(run);
+  auto record = [&](const StageRun& run, const learning::ModelFile& trained) {
+    put(out / ("learning_" + run.stage + ".csv"), learningCurveCsv(run));
+    put(models / "model.causact", modelFileText(trained));  // checkpoint after every stage
+    timings[run.stage] = stageRunJson(run);
+  };
+  // the stages after reach read only its network: they train side by side, with the same
+  // records and networks as one after another
+  std::vector<std::string> sideBySide;
+  for (const std::string& stage : stages)
+    if (readsOnlyTheReachNetwork(stage)) sideBySide.push_back(stage);
+  if (stages.front() == "reach") {
+    const StageRun run = trainStage("reach", config, r.seed, seen, model, r.threads);
+    record(run, model);
+  }
+  if (sideBySide.size() == 1) {
+    const StageRun run = trainStage(sideBySide.front(), config, r.seed, seen, model, r.threads);
+    record(run, model);
+  } else if (sideBySide.size() > 1) {
+    trainStagesSideBySide(sideBySide, config, r.seed, seen, model, r.threads, record);
+    timings["side_by_side"] = sideBySide;
   }
 
   EvaluationOptions options;
@@ -163,6 +178,7 @@ void runCurriculum(const CurriculumRequest& r) {
             << total << " s in all";
   for (const std::string& stage : stages)
     std::cout << ", " << stage << " " << timings[stage]["wall_s"].get<double>() << " s";
+  if (timings.contains("side_by_side")) std::cout << " (side by side)";
   std::cout << ", evaluation " << e.wallSeconds << " s\nwrote " << r.out << "\n";
 }
 

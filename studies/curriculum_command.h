@@ -19,7 +19,10 @@ struct CurriculumRequest {
   int trials = 5;                   ///< evaluation trials per cell (repeats jittered by ≤ 1 cm)
 };
 
-/// Trains the requested stages in curriculum order (each with `seed`), checkpointing
+/// Trains the requested stages in curriculum order (each with `seed`); simple and causative,
+/// which read only the reach network, train side by side (trainStagesSideBySide: the same
+/// records and networks, `threads` worlds each; run.json's timings name them under
+/// "side_by_side", and each one's wall time is then its time alongside the other), checkpointing
 /// `out`/models/ (model.causact, config.json, locations.csv, world.json: usable by `evaluate --models`)
 /// and writing `out`/learning_<stage>.csv after each stage; then evaluates every trained
 /// stage and writes `out`/summary.json, `out`/evaluation.csv, `out`/figure7.png (via

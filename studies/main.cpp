@@ -158,14 +158,16 @@ int run(int argc, char** argv) {
   std::string curriculumStages;
   CLI::App* curriculumCmd = app.add_subcommand(
       "curriculum",
-      "Train reach, simple and causative in order, evaluate them, draw Figure 7 (the main job)");
+      "Train reach, then simple and causative side by side, evaluate them, draw Figure 7 (the main "
+      "job)");
   curriculumCmd->add_option("--out", curriculum.out, "Directory to create")->required();
   curriculumCmd->add_option("--config", curriculum.config,
                             "Learner configuration: default, smoke, or a JSON file")
       ->capture_default_str();
   curriculumCmd->add_option("--seed", curriculum.seed, "Random seed")->capture_default_str();
   curriculumCmd->add_option("--threads", curriculum.threads,
-                            "Worlds for training batches and evaluation (results do not depend on it)")
+                            "Worlds per training stage and evaluation threads (results do not "
+                            "depend on it)")
       ->capture_default_str();
   curriculumCmd->add_option("--trials", curriculum.trials, "Evaluation trials per cell")
       ->capture_default_str();

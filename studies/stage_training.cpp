@@ -1,9 +1,13 @@
 #include "studies/stage_training.h"
 
 #include <chrono>
+#include <exception>
 #include <iostream>
 #include <memory>
+#include <mutex>
+#include <sstream>
 #include <string>
+#include <thread>
 #include <utility>
 
 #include "learning/causative_trainer.h"
@@ -32,10 +36,16 @@ class ProgressReport {
     if (explored_ - lastExplored_ < kEvery && explored_ < trials_) return;
     const double rate = learning::calcSuccessRate(records, reported_, records.size());
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
-    std::cerr << stage_ << ": trial " << explored_ << "/" << trials_ << ", success " << rate
-              << " over the last " << records.size() - reported_ << ", noise "
-              << records.back().noise << ", store " << records.back().storeSize << ", " << s
-              << " s\n";
+    std::ostringstream line;
+    line << stage_ << ": trial " << explored_ << "/" << trials_ << ", success " << rate
+         << " over the last " << records.size() - reported_ << ", noise " << records.back().noise
+         << ", store " << records.back().storeSize << ", " << s << " s\n";
+    {
+      // stages that train side by side report through one stream, a whole line at a time
+      static std::mutex lineLock;
+      std::lock_guard<std::mutex> lock(lineLock);
+      std::cerr << line.str() << std::flush;
+    }
     reported_ = records.size();
     lastExplored_ = explored_;
   }
@@ -100,6 +110,42 @@ StageRun trainStage(const std::string& stage, const learning::LearnerConfig& con
   run.failedTrials = simulated.failureCount();
   run.fallbackTrials = simulated.fallbackCount();
   return run;
+}
+
+bool readsOnlyTheReachNetwork(const std::string& stage) {
+  return stage == "simple" || stage == "causative";
+}
+
+void trainStagesSideBySide(const std::vector<std::string>& stages,
+                           const learning::LearnerConfig& config, std::uint64_t seed,
+                           const std::vector<learning::Location>& seen,
+                           learning::ModelFile& model, int threads, const StageDone& done) {
+  for (const std::string& stage : stages)
+    if (!readsOnlyTheReachNetwork(stage))
+      throw BadInput("stage '" + stage + "' cannot train side by side with others");
+  if (!model.reach) throw BadInput("--models: side-by-side stages need a trained reach network");
+  // each stage trains into its own model holding the reach network only
+  std::vector<learning::ModelFile> own(stages.size());
+  for (learning::ModelFile& m : own) m.reach = model.reach;
+  std::mutex lock;
+  std::exception_ptr error;
+  std::vector<std::thread> workers;
+  for (std::size_t i = 0; i < stages.size(); ++i)
+    workers.emplace_back([&, i] {
+      const std::string& stage = stages[i];
+      try {
+        StageRun run = trainStage(stage, config, seed, seen, own[i], threads);
+        std::lock_guard<std::mutex> hold(lock);
+        if (stage == "simple") model.simple = std::move(own[i].simple);
+        if (stage == "causative") model.causative = std::move(own[i].causative);
+        if (done) done(run, model);
+      } catch (...) {
+        std::lock_guard<std::mutex> hold(lock);
+        if (!error) error = std::current_exception();
+      }
+    });
+  for (std::thread& t : workers) t.join();
+  if (error) std::rethrow_exception(error);
 }
 
 }  // namespace causact

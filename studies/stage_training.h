@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -45,5 +46,25 @@ void requireStagePlacementsInside(const std::string& stage, const learning::Lear
 StageRun trainStage(const std::string& stage, const learning::LearnerConfig& config,
                     std::uint64_t seed, const std::vector<learning::Location>& seen,
                     learning::ModelFile& model, int threads = 1);
+
+/// Whether `stage` reads only the reach network of the earlier stages (simple, causative), so
+/// that it can train side by side with another such stage.
+bool readsOnlyTheReachNetwork(const std::string& stage);
+
+/// Called as each stage of trainStagesSideBySide ends, one call at a time, with its run and
+/// the model holding every stage stored so far.
+using StageDone = std::function<void(const StageRun& run, const learning::ModelFile& model)>;
+
+/// Trains `stages` (each readsOnlyTheReachNetwork) at once, one thread per stage, each with
+/// `threads` worlds, as trainStage would one after another: each trainer starts from `seed`
+/// and `model`'s reach network, so the records and networks are the same as in curriculum
+/// order (a stage's wall time is then its time alongside the others). As each stage ends its
+/// state is stored into `model` and `done` is called (under a lock, on that stage's thread).
+/// If a stage throws, the others run to their end first; then the first error is rethrown.
+/// @throws BadInput as trainStage, or if a stage does not read only the reach network.
+void trainStagesSideBySide(const std::vector<std::string>& stages,
+                           const learning::LearnerConfig& config, std::uint64_t seed,
+                           const std::vector<learning::Location>& seen,
+                           learning::ModelFile& model, int threads, const StageDone& done);
 
 }  // namespace causact

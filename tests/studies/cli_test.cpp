@@ -375,6 +375,25 @@ TEST(Cli, SmokeCurriculumWritesEveryFileOfTheContract) {
     EXPECT_TRUE(run["timings"][t]["wall_s"].is_number()) << t;
   EXPECT_TRUE(r.out.find("causative") != std::string::npos);  // the results table
 
+  // simple and causative trained side by side (run.json names them) give the records and
+  // networks that `train` gives for each alone, from the curriculum's reach network
+  EXPECT_EQ(run["timings"]["side_by_side"], nlohmann::json({"simple", "causative"}));
+  for (const std::string stage : {"simple", "causative"}) {
+    const fs::path alone = dir / ("alone_" + stage);
+    ASSERT_EQ(causact("train " + stage + " --config smoke --seed 3 --threads 1 --models " +
+                      (out / "models").string() + " --out " + alone.string())
+                  .code,
+              0)
+        << stage;
+    EXPECT_EQ(slurpFile(alone / ("learning_" + stage + ".csv")),
+              slurpFile(out / ("learning_" + stage + ".csv")))
+        << stage;
+    const auto trained = causact::learning::loadModelFile((alone / "model.causact").string());
+    EXPECT_TRUE(trained.reach == model.reach);
+    if (stage == "simple") EXPECT_TRUE(trained.simple == model.simple);
+    if (stage == "causative") EXPECT_TRUE(trained.causative == model.causative);
+  }
+
   // the models directory is self-contained: evaluating it (one thread this time) gives the
   // curriculum's evaluation exactly
   const fs::path eval = dir / "eval";
