@@ -186,9 +186,19 @@ struct ProbeParams {
   /// default: SimpleConfig::probes). Seed 5's far punches fell to 38 %: the
   /// network gave seen4's slapping Δ between seen4 and seen5 (README).
   std::vector<std::string> only;
+  /// Simple stage: the classes whose explored items are swept instead of chained
+  /// (makeSweepProbe: tried at every other seen location, whether or not the class recurs),
+  /// and whose items, when their sweep ends, have their score scaled by
+  /// (1 − coverageWeight) + coverageWeight · k / n, k of the n seen locations being those
+  /// where the class recurred: a Δ that works at more seen locations weighs more.
+  std::vector<std::string> sweep;
+  double coverageWeight = 0.0;  ///< in [0, 1]; 0 leaves the scores as they were
 
   bool covers(const std::string& name) const {
     return only.empty() || std::find(only.begin(), only.end(), name) != only.end();
+  }
+  bool sweeps(const std::string& name) const {
+    return std::find(sweep.begin(), sweep.end(), name) != sweep.end();
   }
 };
 

@@ -54,4 +54,30 @@ std::optional<LocationProbe> makeFollowUpProbe(const std::optional<LocationProbe
   return next;
 }
 
+std::optional<LocationProbe> makeSweepProbe(const std::optional<LocationProbe>& from,
+                                            std::size_t seenIndex, std::size_t seenCount,
+                                            int request, std::vector<double> perturbation,
+                                            int recurred, std::mt19937_64& rng) {
+  LocationProbe next;
+  if (from) {
+    next.tried = from->tried;
+  } else {
+    if (seenIndex >= seenCount)
+      throw std::invalid_argument("makeSweepProbe: location index out of range");
+    next.tried.assign(seenCount, false);
+    next.tried[seenIndex] = true;
+  }
+  std::vector<std::size_t> untried;
+  for (std::size_t i = 0; i < next.tried.size(); ++i)
+    if (!next.tried[i]) untried.push_back(i);
+  if (untried.empty()) return std::nullopt;
+  next.location = untried[drawIndex(rng, untried.size())];
+  next.tried[next.location] = true;
+  next.request = request;
+  next.perturbation = std::move(perturbation);
+  next.sweep = true;
+  next.recurred = recurred;
+  return next;
+}
+
 }  // namespace causact::learning

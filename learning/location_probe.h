@@ -23,10 +23,15 @@ struct LocationProbe {
   std::vector<double> perturbation;///< Δ (3) or Δ1, Δ2 (6) [rad]
   std::vector<bool> tried;         ///< seen locations it was logged at or tried, by index
   int chainLeft = 0;               ///< follow-up probes it may still have
+  /// Part of a sweep (makeSweepProbe): it goes on to every seen location, whatever happens.
+  bool sweep = false;
+  /// Sweep: the seen locations where the class recurred so far, the logged one included.
+  int recurred = 0;
 
   bool operator==(const LocationProbe& o) const {
     return location == o.location && request == o.request && perturbation == o.perturbation &&
-           tried == o.tried && chainLeft == o.chainLeft;
+           tried == o.tried && chainLeft == o.chainLeft && sweep == o.sweep &&
+           recurred == o.recurred;
   }
 };
 
@@ -50,5 +55,16 @@ std::optional<LocationProbe> makeFollowUpProbe(const std::optional<LocationProbe
                                                int chain, int request,
                                                std::vector<double> perturbation,
                                                std::mt19937_64& rng);
+
+/// The next probe of a sweep, or none when every seen location has been tried: `from` is the
+/// sweep probe just run (none for the explored item that starts a sweep at seen location
+/// `seenIndex` of `seenCount`), `recurred` the seen locations where the class recurred so
+/// far (1 when a sweep starts). Unlike a chain, a sweep goes on after a miss, so each swept
+/// Δ is tried at every seen location. The next location is drawn uniformly from `rng` among
+/// those not yet tried.
+std::optional<LocationProbe> makeSweepProbe(const std::optional<LocationProbe>& from,
+                                            std::size_t seenIndex, std::size_t seenCount,
+                                            int request, std::vector<double> perturbation,
+                                            int recurred, std::mt19937_64& rng);
 
 }  // namespace causact::learning

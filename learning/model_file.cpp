@@ -70,7 +70,7 @@ void writeProbes(std::ostream& out, int probeTrials, const std::deque<LocationPr
     for (double v : p.perturbation) out << ' ' << num(v);
     out << ' ' << p.chainLeft << ' ' << p.tried.size();
     for (bool t : p.tried) out << ' ' << (t ? 1 : 0);
-    out << '\n';
+    out << ' ' << (p.sweep ? 1 : 0) << ' ' << p.recurred << '\n';
   }
 }
 
@@ -290,7 +290,7 @@ ReplayStore readStore(Reader& r, const std::string& where, long long inputs, lon
 }
 
 void readProbes(Reader& r, const std::string& where, int requests, int perturbationSize,
-                int& probeTrials, std::deque<LocationProbe>& probes) {
+                int version, int& probeTrials, std::deque<LocationProbe>& probes) {
   r.expect("probes", where);
   probeTrials = static_cast<int>(r.integer("probe trials of " + where, 0, 2000000000));
   const long long n = r.integer("probe count of " + where, 0, 1000000);
@@ -305,6 +305,10 @@ void readProbes(Reader& r, const std::string& where, int requests, int perturbat
     p.chainLeft = static_cast<int>(r.integer("chain-left of " + w, 0, 1000000));
     const long long t = r.integer("tried count of " + w, 1, 1000000);
     for (long long k = 0; k < t; ++k) p.tried.push_back(r.integer("tried flag of " + w, 0, 1) == 1);
+    if (version >= 4) {
+      p.sweep = r.integer("sweep flag of " + w, 0, 1) == 1;
+      p.recurred = static_cast<int>(r.integer("recurred count of " + w, 0, t));
+    }
     if (p.location >= p.tried.size() || !p.tried[p.location])
       r.fail("location of " + w + " is not among its tried flags, or not flagged as tried");
     probes.push_back(std::move(p));
@@ -351,7 +355,7 @@ SimpleTrainerState readSimple(Reader& r, int version) {
   const std::string where = "simple-trainer";
   SimpleTrainerState s;
   readClock(r, where, s.trial, s.noiseStep, s.rng);
-  if (version >= 2) readProbes(r, where, 3, 3, s.probeTrials, s.probes);
+  if (version >= 2) readProbes(r, where, 3, 3, version, s.probeTrials, s.probes);
   r.expect("simple-network", where);
   JointRanges g;
   readRanges(r, "goal-ranges", "simple-network", g.lo, g.hi);
@@ -371,7 +375,7 @@ CausativeTrainerState readCausative(Reader& r, int version) {
   const std::string where = "causative-trainer";
   CausativeTrainerState s;
   readClock(r, where, s.trial, s.noiseStep, s.rng);
-  if (version >= 2) readProbes(r, where, 1000, 6, s.probeTrials, s.probes);
+  if (version >= 2) readProbes(r, where, 1000, 6, version, s.probeTrials, s.probes);
   r.expect("causative-network", where);
   JointRanges g;
   readRanges(r, "goal-ranges", "causative-network", g.lo, g.hi);
@@ -462,7 +466,7 @@ ModelFile readModelFile(std::istream& in) {
       throw std::runtime_error("causact-model: not a causact model file (first line is '" +
                                first.substr(0, 60) + "', expected 'causact-model " +
                                std::to_string(kModelFileVersion) + "')");
-    if (versionText == "1" || versionText == "2" ||
+    if (versionText == "1" || versionText == "2" || versionText == "3" ||
         versionText == std::to_string(kModelFileVersion))
       version = std::stoi(versionText);
     else

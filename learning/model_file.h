@@ -12,10 +12,12 @@
 
 namespace causact::learning {
 
-/// Format version written by this build. It reads this one, version 2, whose replay stores
-/// have no balance flag and no item groups (read as a plain FIFO, every item in group 0), and
-/// version 1, which has no `probes` line either (a simple trainer read from it has no probes).
-inline constexpr int kModelFileVersion = 3;
+/// Format version written by this build. It reads this one, version 3, whose probes have no
+/// sweep flag and count (read as chained probes, not sweeps), version 2, whose replay stores
+/// have no balance flag and no item groups either (read as a plain FIFO, every item in group
+/// 0), and version 1, which has no `probes` line either (a simple trainer read from it has no
+/// probes).
+inline constexpr int kModelFileVersion = 4;
 
 /// The stages trained so far, each as its full trainer state (networks, replay store,
 /// schedule clocks, RNG), so training resumes with identical results.
@@ -29,11 +31,11 @@ struct ModelFile {
   }
 };
 
-/// Writes `model` in the causact-model format, version 3 (plain text, whitespace-separated
+/// Writes `model` in the causact-model format, version 4 (plain text, whitespace-separated
 /// tokens; '#' starts a comment to the end of the line; doubles as %.17g, so a round trip is
 /// exact):
 ///
-///     causact-model 3
+///     causact-model 4
 ///     reach-trainer                       (each section optional, at most once, any order)
 ///       trial <int> noise-step <int>
 ///       rng <n> <n unsigned integers>     (std::mt19937_64 stream state)
@@ -48,6 +50,7 @@ struct ModelFile {
 ///       probes <probe trials run> <count>  (ProbeParams; not in version 1)
 ///         then per waiting probe, first to run first: probe <seen-location index>
 ///         <class 0 grasp, 1 slap, 2 punch> 3 <Δ [rad] ×3> <chain left> <n> <tried 0|1 ×n>
+///         <sweep 0|1> <locations where the class recurred>  (LocationProbe; not in 1–3)
 ///       simple-network  goal-ranges <lo hi> ×3  <cascade>
 ///       <replay-store>
 ///     end-simple-trainer
@@ -55,6 +58,7 @@ struct ModelFile {
 ///       trial … rng …
 ///       probes … as above, each probe: probe <seen-location index> <object index, the
 ///         plan network's category order> 6 <Δ1, Δ2 [rad] ×6> <chain left> <n> <tried…>
+///         <sweep 0|1> <recurred>
 ///       causative-network  goal-ranges <lo hi> ×3  <cascade>
 ///       plan-network <n> <category names>  <mlp>
 ///       <replay-store>

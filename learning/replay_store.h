@@ -52,6 +52,18 @@ class ReplayStore {
   /// add() does: its groups keep the mix already, and a same-class victim from another
   /// location could be the last item of a rare group.
   void addInPlaceOfAlike(ReplayItem item, int tailSize);
+  /// Multiplies the score of every item for which which(item) holds by `factor`; returns
+  /// how many.
+  template <class Which>
+  std::size_t scaleScores(Which which, double factor) {
+    std::size_t n = 0;
+    for (ReplayItem& item : items_)
+      if (which(item)) {
+        item.score *= factor;
+        ++n;
+      }
+    return n;
+  }
   void clear() { items_.clear(); }
   std::size_t size() const { return items_.size(); }
   bool empty() const { return items_.empty(); }

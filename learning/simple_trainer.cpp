@@ -118,6 +118,33 @@ SimpleTrialPlan planSimpleTrial(const SimpleConfig& c, SimpleTrainerState& s,
   return plan;
 }
 
+namespace {
+
+/// After a sweep probe (ProbeParams::sweep): the next one, or, when every seen location has
+/// been tried, the items of the swept Δ and class scaled by their coverage.
+void continueSweep(const ProbeParams& p, SimpleTrainerState& s, const LocationProbe& probe,
+                   const SimpleResult& res) {
+  const bool recurred = !res.failed && res.richClass &&
+                        static_cast<int>(*res.richClass) == probe.request;
+  const int k = probe.recurred + (recurred ? 1 : 0);
+  if (auto next = makeSweepProbe(probe, probe.location, probe.tried.size(), probe.request,
+                                 probe.perturbation, k, s.rng)) {
+    s.probes.push_back(std::move(*next));
+    return;
+  }
+  const double n = static_cast<double>(probe.tried.size());
+  const double factor = (1.0 - p.coverageWeight) + p.coverageWeight * k / n;
+  Eigen::VectorXd delta(3);
+  delta << probe.perturbation[0], probe.perturbation[1], probe.perturbation[2];
+  s.store.scaleScores(
+      [&](const ReplayItem& item) {
+        return item.group % 3 == probe.request && item.target == delta;
+      },
+      factor);
+}
+
+}  // namespace
+
 TrialRecord learnFromSimpleTrial(const SimpleConfig& c, SimpleTrainerState& s,
                                  const SimpleTrialPlan& plan, const SimpleResult& res) {
   TrialRecord r = plan.record;
@@ -135,12 +162,19 @@ TrialRecord learnFromSimpleTrial(const SimpleConfig& c, SimpleTrainerState& s,
       logAndRetrain(s.network.updCascade(), s.store, std::move(item), c.replay, s.rng,
                     s.noiseStep);
     r.logged = true;
-    if (c.probes.covers(getName(*res.richClass)))
+    const std::string name = getName(*res.richClass);
+    if (!plan.probe && c.probes.sweeps(name)) {
+      if (auto next = makeSweepProbe(std::nullopt, plan.seenIndex, plan.seenCount,
+                                     static_cast<int>(*res.richClass), r.perturbation, 1, s.rng))
+        s.probes.push_back(std::move(*next));
+    } else if (c.probes.covers(name) && !(plan.probe && plan.probe->sweep)) {
       if (auto next = makeFollowUpProbe(plan.probe, plan.seenIndex, plan.seenCount,
                                         c.probes.chain, static_cast<int>(*res.richClass),
                                         r.perturbation, s.rng))
         s.probes.push_back(std::move(*next));
+    }
   }
+  if (plan.probe && plan.probe->sweep) continueSweep(c.probes, s, *plan.probe, res);
   r.storeSize = s.store.size();
   return r;
 }

@@ -128,29 +128,48 @@ void readRanges(const json& j, std::array<double, 3>& lo, std::array<double, 3>&
 }
 
 json probesJson(const ProbeParams& p) {
-  return {{"chain", p.chain}, {"in_place", p.inPlace}, {"only", p.only}};
+  return {{"chain", p.chain},
+          {"in_place", p.inPlace},
+          {"only", p.only},
+          {"sweep", p.sweep},
+          {"coverage_weight", p.coverageWeight}};
 }
 
-/// Reads {"chain": int in [0, 16], "in_place": bool, "only": [names]}; `names`: what
-/// `only` may list, the stage's `noun` (classes or objects, listed in the message).
+/// Reads {"chain": int in [0, 16], "in_place": bool, "only": [names], "sweep": [names],
+/// "coverage_weight": number in [0, 1]}; `names`: what `only` and `sweep` may list, the
+/// stage's `noun` (classes or objects, listed in the message); `sweeps`: whether the stage
+/// has sweeps (simple only; else `sweep` must be empty and `coverage_weight` 0).
 void readProbes(const json& j, ProbeParams& p, const std::string& path,
-                const std::vector<std::string>& names, const std::string& noun) {
+                const std::vector<std::string>& names, const std::string& noun, bool sweeps) {
   p.chain = j.at("chain").get<int>();
   p.inPlace = j.at("in_place").get<bool>();
   if (p.chain < 0 || p.chain > 16)
     throw BadInput("--config: '" + path + ".chain' must lie in [0, 16]");
   std::string known;
   for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
-  const json& only = j.at("only");
-  if (!only.is_array() ||
-      !std::all_of(only.begin(), only.end(), [](const json& e) { return e.is_string(); }))
-    throw BadInput("--config: '" + path + ".only' must be a list of the stage's " + noun + " (" +
-                   known + ")");
-  p.only = only.get<std::vector<std::string>>();
-  for (const std::string& n : p.only)
-    if (std::find(names.begin(), names.end(), n) == names.end())
-      throw BadInput("--config: '" + path + ".only' names '" + n + "', not one of the stage's " +
-                     noun + " (" + known + ")");
+  auto readNames = [&](const char* key) {
+    const json& list = j.at(key);
+    if (!list.is_array() ||
+        !std::all_of(list.begin(), list.end(), [](const json& e) { return e.is_string(); }))
+      throw BadInput("--config: '" + path + "." + key + "' must be a list of the stage's " + noun +
+                     " (" + known + ")");
+    const auto out = list.get<std::vector<std::string>>();
+    for (const std::string& n : out)
+      if (std::find(names.begin(), names.end(), n) == names.end())
+        throw BadInput("--config: '" + path + "." + key + "' names '" + n +
+                       "', not one of the stage's " + noun + " (" + known + ")");
+    return out;
+  };
+  p.only = readNames("only");
+  p.sweep = readNames("sweep");
+  if (!sweeps && !p.sweep.empty())
+    throw BadInput("--config: '" + path + ".sweep' must be empty (only the simple stage sweeps)");
+  const json& w = j.at("coverage_weight");
+  if (!w.is_number() || !(w.get<double>() >= 0.0 && w.get<double>() <= 1.0))
+    throw BadInput("--config: '" + path + ".coverage_weight' must be a number in [0, 1]");
+  p.coverageWeight = w.get<double>();
+  if (!sweeps && p.coverageWeight != 0.0)
+    throw BadInput("--config: '" + path + ".coverage_weight' must be 0 (only the simple stage sweeps)");
 }
 
 }  // namespace
@@ -226,7 +245,7 @@ LearnerConfig applyLearnerConfigJson(LearnerConfig c, const json& overrides) {
                "simple.perturbation_rad");
     c.simple.placementJitter = s.at("placement_jitter_m").get<double>();
     readProbes(s.at("probes"), c.simple.probes, "simple.probes", {"grasp", "slap", "punch"},
-               "classes");
+               "classes", true);
     readSchedule(s.at("replay"), c.simple.replay, "simple.replay");
     const json& k = merged["causative"];
     c.causative.trials = k.at("trials").get<int>();
@@ -247,7 +266,8 @@ LearnerConfig applyLearnerConfigJson(LearnerConfig c, const json& overrides) {
     c.causative.placementJitter = k.at("placement_jitter_m").get<double>();
     std::vector<std::string> objectNames;
     for (const CausativeObject& o : c.causative.objects) objectNames.push_back(o.name);
-    readProbes(k.at("probes"), c.causative.probes, "causative.probes", objectNames, "objects");
+    readProbes(k.at("probes"), c.causative.probes, "causative.probes", objectNames, "objects",
+               false);
     readSchedule(k.at("replay"), c.causative.replay, "causative.replay");
   } catch (const json::exception& e) {
     throw BadInput(std::string("--config: ") + e.what());

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 
 using namespace causact::learning;
@@ -42,6 +43,30 @@ TEST(LocationProbe, ChainsEndWhenSpentOrWhenEveryLocationWasTried) {
   EXPECT_FALSE(makeFollowUpProbe(once, once->location, 5, 1, 0, {0, 0, 0}, rng));
   EXPECT_THROW(makeFollowUpProbe(std::nullopt, 5, 5, 1, 0, {0, 0, 0}, rng),
                std::invalid_argument);
+}
+
+TEST(LocationProbe, ASweepVisitsEveryOtherLocationOnceWhateverHappensAndThenEnds) {
+  std::mt19937_64 rng(4);
+  for (int run = 0; run < 50; ++run) {
+    auto p = makeSweepProbe(std::nullopt, 3, 5, 0, {0.4, -0.1, 0.2}, 1, rng);
+    std::vector<std::size_t> visited;
+    int recurred = 1;
+    while (p) {
+      EXPECT_TRUE(p->sweep);
+      EXPECT_EQ(p->request, 0);  // the swept class, not what a probe produced
+      EXPECT_EQ(p->perturbation, (std::vector<double>{0.4, -0.1, 0.2}));
+      EXPECT_EQ(p->recurred, recurred);
+      EXPECT_EQ(p->chainLeft, 0);  // it does not chain
+      EXPECT_TRUE(p->tried[p->location]);
+      visited.push_back(p->location);
+      recurred += run % 2;  // a hit in odd runs, a miss in even ones: the sweep goes on
+      p = makeSweepProbe(p, p->location, 5, 0, p->perturbation, recurred, rng);
+    }
+    std::sort(visited.begin(), visited.end());
+    EXPECT_EQ(visited, (std::vector<std::size_t>{0, 1, 2, 4})) << "run " << run;
+  }
+  EXPECT_FALSE(makeSweepProbe(std::nullopt, 0, 1, 0, {0, 0, 0}, 1, rng));  // one location
+  EXPECT_THROW(makeSweepProbe(std::nullopt, 5, 5, 0, {0, 0, 0}, 1, rng), std::invalid_argument);
 }
 
 TEST(LocationProbe, ATrialStartsAtTheFirstWaitingProbeOrADrawnLocation) {

@@ -54,10 +54,26 @@ ModelFile fromText(const std::string& s) {
   return readModelFile(is);
 }
 
-/// A version-3 text as version 2 wrote it: without each store's balance flag and each
-/// item's group (their last tokens, which must be 0: a plain store, group 0).
-std::string toVersionTwo(const std::string& v3) {
-  std::istringstream lines(v3);
+/// A version-4 text as version 3 wrote it: without each probe's sweep flag and count (its
+/// last two tokens, which must be 0 0: a chained probe).
+std::string toVersionThree(const std::string& v4) {
+  std::istringstream lines(v4);
+  std::string v3;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("  probe ", 0) == 0) {
+      EXPECT_EQ(line.substr(line.size() - 4), " 0 0") << line;
+      line.erase(line.size() - 4);
+    }
+    v3 += line + '\n';
+  }
+  EXPECT_EQ(v3.rfind("causact-model 4\n", 0), 0u);
+  return v3.replace(0, std::string("causact-model 4").size(), "causact-model 3");
+}
+
+/// A version-4 text as version 2 wrote it: as version 3, and without each store's balance
+/// flag and each item's group (their last tokens, which must be 0: a plain store, group 0).
+std::string toVersionTwo(const std::string& v4) {
+  std::istringstream lines(toVersionThree(v4));
   std::string v2;
   int dropped = 0;
   for (std::string line; std::getline(lines, line);) {
@@ -99,7 +115,7 @@ TEST(ModelFile, RoundTripIsExact) {
   ASSERT_GT(m.simple->store.size(), 0u);
   ASSERT_GT(m.causative->store.size(), 0u);
   const std::string text = toText(m);
-  EXPECT_EQ(text.rfind("causact-model 3\n", 0), 0u);
+  EXPECT_EQ(text.rfind("causact-model 4\n", 0), 0u);
   ASSERT_TRUE(m.simple->store.isBalanced());
   ASSERT_EQ(m.simple->store.size(), 12u);
   ASSERT_FALSE(m.causative->store.isBalanced());
@@ -158,6 +174,18 @@ TEST(ModelFile, SimpleProbesRoundTripAndResumeWithIdenticalResults) {
   EXPECT_EQ(trainSimple(c, s, m.reach->network, w1, seenLocations(), 30),
             trainSimple(c, resumed, m.reach->network, w2, seenLocations(), 30));
   EXPECT_EQ(resumed, s);
+  // version 3 held no sweeps: its probes read as chained ones
+  EXPECT_TRUE(fromText(toVersionThree(text)) == m);
+  // a waiting sweep probe (ProbeParams::sweep) keeps its flag and count
+  ModelFile swept = m;
+  LocationProbe& first = swept.simple->probes.front();
+  first.sweep = true;
+  first.chainLeft = 0;
+  first.recurred = 2;
+  const std::string sweptText = toText(swept);
+  EXPECT_NE(sweptText.find(" 1 2\n"), std::string::npos);
+  EXPECT_TRUE(fromText(sweptText) == swept);
+  EXPECT_FALSE(fromText(sweptText) == m);
   // a probe whose location is not among its tried flags is refused
   std::string bad = text;
   const std::size_t p = bad.find("  probe ") + 8;
@@ -217,7 +245,7 @@ TEST(ModelFile, CorruptFileThrowsNamingTheProblem) {
     const std::string e = errorOf(flag);
     EXPECT_NE(e.find("balance flag"), std::string::npos) << e;
   }
-  EXPECT_NE(errorOf("causact-model 4\nend-model\n").find("unsupported format version"),
+  EXPECT_NE(errorOf("causact-model 5\nend-model\n").find("unsupported format version"),
             std::string::npos);
   // a number replaced by garbage
   std::string bad = text;

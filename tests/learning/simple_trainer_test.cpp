@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "fake_worlds.h"
 #include "learning/causative_trainer.h"
@@ -29,6 +30,21 @@ SimpleConfig testConfig() {
   c.replay.balancedStore = false;
   return c;
 }
+
+/// The fake world, but at s4 (x 0.50 m) a Δ grasps only with its pitch at or below −0.3 rad,
+/// so some grasping Δs grasp at every seen location and others at three of the four.
+struct PatchyGraspWorld : FakeWorld {
+  SimpleResult simpleAction(const Location& at, const std::string& object,
+                            const std::array<double, 3>& goal,
+                            const std::array<double, 3>& delta) override {
+    SimpleResult r = FakeWorld::simpleAction(at, object, goal, delta);
+    if (r.richClass == SimpleProgram::Grasp && at.x > 0.48 && delta[1] > -0.3) {
+      r.richClass.reset();
+      r.score = 0;
+    }
+    return r;
+  }
+};
 
 ReachNetwork someReach() {
   std::mt19937_64 rng(5);
@@ -178,6 +194,62 @@ TEST(SimpleTrainer, ProbesTryTheLoggedDeltaAtAnotherSeenLocationWithoutNoise) {
   EXPECT_GT(probes, 20);
   EXPECT_GT(chained, 3);
   EXPECT_GT(explored, 200);
+}
+
+TEST(SimpleTrainer, SweptGraspsAreTriedEverywhereAndWeighedByWhereTheyRecurred) {
+  SimpleConfig c = testConfig();
+  c.replay.trialsPerUpdate = 1;  // a sweep's probes are the trials right after its item
+  c.replay.storeCapacity = 100000;  // nothing is dropped, so every item can be checked
+  c.probes.chain = 2;
+  c.probes.only = {"slap"};
+  c.probes.sweep = {"grasp"};
+  c.probes.coverageWeight = 0.75;
+  PatchyGraspWorld world;
+  const ReachNetwork reach = someReach();
+  SimpleTrainerState s = makeSimpleTrainerState(c, 6);
+  const auto seen = seenLocations();
+  const double n = static_cast<double>(seen.size());
+  const auto curve = trainSimple(c, s, reach, world, seen, 400);
+  // the expected score of every grasp item: its own score, scaled once its sweep ended
+  std::vector<std::pair<std::vector<double>, double>> expected;  // (Δ, score) per grasp item
+  int sweeps = 0, partial = 0;
+  for (std::size_t i = 0; i < curve.size(); ++i) {
+    const TrialRecord& r = curve[i];
+    if (r.probe || !r.logged || r.outcome != "grasp") {
+      // grasp probes come only in the sweeps, which the loop steps over
+      if (r.probe) EXPECT_NE(r.request, "grasp") << "trial " << r.trial;
+      continue;
+    }
+    if (i + seen.size() > curve.size()) break;  // its sweep may not have ended: not checked
+    ++sweeps;
+    std::vector<std::string> at{r.location};
+    int k = 1;
+    std::vector<double> scores{r.score};
+    for (std::size_t j = 1; j < seen.size(); ++j) {
+      const TrialRecord& p = curve[i + j];
+      ASSERT_TRUE(p.probe) << "trial " << p.trial;
+      EXPECT_EQ(p.request, "grasp");
+      EXPECT_EQ(p.perturbation, r.perturbation);
+      EXPECT_EQ(std::count(at.begin(), at.end(), p.location), 0);
+      at.push_back(p.location);
+      if (p.outcome == "grasp") ++k;
+      if (p.outcome == "grasp" && p.logged) scores.push_back(p.score);
+    }
+    if (k > 1 && k < static_cast<int>(seen.size())) ++partial;
+    const double factor = 0.25 + 0.75 * k / n;
+    for (double sc : scores) expected.push_back({r.perturbation, sc * factor});
+    i += seen.size() - 1;
+  }
+  EXPECT_GT(sweeps, 10);
+  EXPECT_GT(partial, 2);  // some Δs grasp at three seen locations of the four
+  ASSERT_FALSE(expected.empty());
+  for (const auto& [delta, score] : expected) {
+    const Eigen::Vector3d d(delta[0], delta[1], delta[2]);
+    const bool found = std::any_of(s.store.begin(), s.store.end(), [&](const ReplayItem& item) {
+      return item.group % 3 == 0 && item.target == d && std::abs(item.score - score) < 1e-12;
+    });
+    EXPECT_TRUE(found) << "no grasp item of Δ az " << delta[0] << " scored " << score;
+  }
 }
 
 TEST(SimpleTrainer, ProbesComeOnTopOfTheExplorationTrialsAndChainZeroHasNone) {

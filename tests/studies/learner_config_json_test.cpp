@@ -92,6 +92,27 @@ TEST(LearnerConfigJson, UnknownKeysAndBadValuesAreRejected) {
   for (const auto& [stage, name] : {std::pair{"simple", "door"}, std::pair{"causative", "punch"}})
     expectRefusedNaming(base, {{stage, {{"probes", {{"only", {name}}}}}}},
                         std::string(stage) + ".probes.only' names '" + name);
+  // sweeps and their coverage weight: the simple stage only, weight in [0, 1]
+  ASSERT_TRUE(base.simple.probes.sweep.empty());
+  ASSERT_EQ(base.simple.probes.coverageWeight, 0.0);
+  const auto swept = applyLearnerConfigJson(
+      base, {{"simple", {{"probes", {{"sweep", {"grasp"}}, {"coverage_weight", 0.75}}}}}});
+  EXPECT_EQ(swept.simple.probes.sweep, std::vector<std::string>{"grasp"});
+  EXPECT_EQ(swept.simple.probes.coverageWeight, 0.75);
+  EXPECT_TRUE(swept.simple.probes.sweeps("grasp"));
+  EXPECT_FALSE(swept.simple.probes.sweeps("slap"));
+  const auto again = applyLearnerConfigJson(base, learnerConfigJson(swept));
+  EXPECT_EQ(again.simple.probes.sweep, swept.simple.probes.sweep);
+  EXPECT_EQ(again.simple.probes.coverageWeight, 0.75);
+  expectRefusedNaming(base, {{"simple", {{"probes", {{"sweep", {"door"}}}}}}},
+                      "simple.probes.sweep' names 'door");
+  for (double w : {-0.1, 1.5})
+    expectRefusedNaming(base, {{"simple", {{"probes", {{"coverage_weight", w}}}}}},
+                        "simple.probes.coverage_weight");
+  expectRefusedNaming(base, {{"causative", {{"probes", {{"sweep", {"door"}}}}}}},
+                      "causative.probes.sweep");
+  expectRefusedNaming(base, {{"causative", {{"probes", {{"coverage_weight", 0.5}}}}}},
+                      "causative.probes.coverage_weight");
 }
 
 TEST(LearnerConfigJson, TrialSettingsArePerStageAndChecked) {
