@@ -81,9 +81,11 @@ struct ReplayParams {
   /// (paired t ≈ 2.6), far +2.2 (t ≈ 0.8); far grasp 63.9 against 44.4, slap 72.1 against
   /// 84.3, punch 92.4 against 92.9; seen grasp 79.4 against 67.2. At the end the FIFO held
   /// 11–61 grasps of 200 (seed 1: none at three of the six seen locations, though 61 had been
-  /// logged), the balanced store 55–67. (The FIFO's figures drew their validation jitter
-  /// differently; its seed-2 model evaluated as these were gives 87.8/79.7.) The simple
-  /// default (SimpleConfig::replay); with probe chain 5 as well, seeds 1–4 gave 74.4/85.0,
+  /// logged), the balanced store 55–67. (Those FIFO figures drew their validation jitter
+  /// differently. The FIFO re-trained and evaluated as these were, seeds 1–4: 85.6/69.2,
+  /// 87.8/79.7, 75.6/54.7, 78.9/78.1, means 81.9/70.4 against 91.1/74.6: seen +9.2 points
+  /// (paired t 3.6), far +4.2 (t 0.9); far grasp +26.2 (t 5.2), slap −6.0, punch −7.7.) The
+  /// simple default (SimpleConfig::replay); with probe chain 5 as well, seeds 1–4 gave 74.4/85.0,
   /// 90.0/79.4, 87.8/61.4, 84.4/76.4 (means 84.2/75.6 against 91.1/74.6 with chain 2;
   /// stopped there). The causative stage keeps the FIFO (not measured).
   bool balancedStore = false;
