@@ -192,7 +192,16 @@ struct ProbeParams {
   /// (makeSweepProbe: tried at every other seen location, whether or not the class recurs),
   /// and whose items, when their sweep ends, have their score scaled by
   /// (1 − coverageWeight) + coverageWeight · k / n, k of the n seen locations being those
-  /// where the class recurred: a Δ that works at more seen locations weighs more.
+  /// where the class recurred: a Δ that works at more seen locations weighs more. Off by
+  /// default. The unseen grasps follow such Δs: in the six balanced-store models (above),
+  /// the share of grasp probes that grasped (9, 32, 11, 21, 7, 11 %) goes with their unseen
+  /// grasp rates (10, 83, 30, 50, 27, 30 %; rank correlation 0.94). Sweeping grasps (weight 0.75,
+  /// slaps chained as before), from the world-revision-8 reach models, seeds 1–4, seen (5
+  /// trials per cell) / the 40 far validation locations (3 per cell) [%]: 75.6/79.2,
+  /// 87.8/84.7, 71.1/89.4, 78.9/62.8 (means 78.3/79.0) against 91.1/74.6 for the default:
+  /// far +4.4 points (paired t 0.8; grasp +8.5), seen −12.8 (t −4.0; grasp −31.7, 50.8 %):
+  /// where no Δ grasps at several seen locations, the weight starves the grasps that work at
+  /// one. 640–909 probe trials instead of 420–484. Not taken; stopped after four seeds.
   std::vector<std::string> sweep;
   double coverageWeight = 0.0;  ///< in [0, 1]; 0 leaves the scores as they were
 

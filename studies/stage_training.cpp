@@ -1,5 +1,11 @@
 #include "studies/stage_training.h"
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <exception>
 #include <iostream>
@@ -112,6 +118,19 @@ StageRun trainStage(const std::string& stage, const learning::LearnerConfig& con
   return run;
 }
 
+namespace {
+
+/// Lowers the calling thread's scheduling priority by `niceness` (Linux: nice is per thread,
+/// and the threads it starts inherit it). Best effort: a refusal leaves it as it was.
+void lowerThisThreadsPriority(int niceness) {
+  const auto tid = static_cast<id_t>(syscall(SYS_gettid));
+  errno = 0;
+  const int now = getpriority(PRIO_PROCESS, tid);
+  if (errno == 0) setpriority(PRIO_PROCESS, tid, now + niceness);
+}
+
+}  // namespace
+
 bool readsOnlyTheReachNetwork(const std::string& stage) {
   return stage == "simple" || stage == "causative";
 }
@@ -133,6 +152,11 @@ void trainStagesSideBySide(const std::vector<std::string>& stages,
   for (std::size_t i = 0; i < stages.size(); ++i)
     workers.emplace_back([&, i] {
       const std::string& stage = stages[i];
+      // the causative stage takes longest: the others yield to it, taking the cores it
+      // leaves idle while each of its batches waits for its slower trial
+      const bool lead = stage == "causative" ||
+                        std::find(stages.begin(), stages.end(), "causative") == stages.end();
+      if (!lead) lowerThisThreadsPriority(10);
       try {
         StageRun run = trainStage(stage, config, seed, seen, own[i], threads);
         std::lock_guard<std::mutex> hold(lock);

@@ -58,7 +58,9 @@ using StageDone = std::function<void(const StageRun& run, const learning::ModelF
 /// Trains `stages` (each readsOnlyTheReachNetwork) at once, one thread per stage, each with
 /// `threads` worlds, as trainStage would one after another: each trainer starts from `seed`
 /// and `model`'s reach network, so the records and networks are the same as in curriculum
-/// order (a stage's wall time is then its time alongside the others). As each stage ends its
+/// order (a stage's wall time is then its time alongside the others). The causative stage,
+/// the longest, keeps its scheduling priority; the others run at nice +10 (Linux, per
+/// thread), so they take the cores it leaves idle and do not slow it. As each stage ends its
 /// state is stored into `model` and `done` is called (under a lock, on that stage's thread).
 /// If a stage throws, the others run to their end first; then the first error is rethrown.
 /// @throws BadInput as trainStage, or if a stage does not read only the reach network.
