@@ -188,7 +188,8 @@ struct ProbeParams {
   /// default: SimpleConfig::probes). Seed 5's far punches fell to 38 %: the
   /// network gave seen4's slapping Δ between seen4 and seen5 (README).
   std::vector<std::string> only;
-  /// Simple stage: the classes whose explored items are swept instead of chained
+  /// Simple stage: the classes whose explored items are swept and never chained (not even
+  /// when a chained probe of another class produces them)
   /// (makeSweepProbe: tried at every other seen location, whether or not the class recurs),
   /// and whose items, when their sweep ends, have their score scaled by
   /// (1 − coverageWeight) + coverageWeight · k / n, k of the n seen locations being those

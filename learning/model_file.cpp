@@ -1,5 +1,6 @@
 #include "learning/model_file.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -290,7 +291,7 @@ ReplayStore readStore(Reader& r, const std::string& where, long long inputs, lon
 }
 
 void readProbes(Reader& r, const std::string& where, int requests, int perturbationSize,
-                int version, int& probeTrials, std::deque<LocationProbe>& probes) {
+                int version, bool sweeps, int& probeTrials, std::deque<LocationProbe>& probes) {
   r.expect("probes", where);
   probeTrials = static_cast<int>(r.integer("probe trials of " + where, 0, 2000000000));
   const long long n = r.integer("probe count of " + where, 0, 1000000);
@@ -307,7 +308,12 @@ void readProbes(Reader& r, const std::string& where, int requests, int perturbat
     for (long long k = 0; k < t; ++k) p.tried.push_back(r.integer("tried flag of " + w, 0, 1) == 1);
     if (version >= 4) {
       p.sweep = r.integer("sweep flag of " + w, 0, 1) == 1;
-      p.recurred = static_cast<int>(r.integer("recurred count of " + w, 0, t));
+      const long long set = std::count(p.tried.begin(), p.tried.end(), true);
+      p.recurred = static_cast<int>(r.integer("recurred count of " + w, 0, set));
+      if (p.sweep && (!sweeps || p.chainLeft != 0 || p.recurred < 1))
+        r.fail(w + " is a sweep where none can be (only the simple stage sweeps, with no chain "
+                   "left and at least the location it was logged at)");
+      if (!p.sweep && p.recurred != 0) r.fail("recurred count of " + w + " is set, but it is no sweep");
     }
     if (p.location >= p.tried.size() || !p.tried[p.location])
       r.fail("location of " + w + " is not among its tried flags, or not flagged as tried");
@@ -355,7 +361,7 @@ SimpleTrainerState readSimple(Reader& r, int version) {
   const std::string where = "simple-trainer";
   SimpleTrainerState s;
   readClock(r, where, s.trial, s.noiseStep, s.rng);
-  if (version >= 2) readProbes(r, where, 3, 3, version, s.probeTrials, s.probes);
+  if (version >= 2) readProbes(r, where, 3, 3, version, true, s.probeTrials, s.probes);
   r.expect("simple-network", where);
   JointRanges g;
   readRanges(r, "goal-ranges", "simple-network", g.lo, g.hi);
@@ -375,7 +381,7 @@ CausativeTrainerState readCausative(Reader& r, int version) {
   const std::string where = "causative-trainer";
   CausativeTrainerState s;
   readClock(r, where, s.trial, s.noiseStep, s.rng);
-  if (version >= 2) readProbes(r, where, 1000, 6, version, s.probeTrials, s.probes);
+  if (version >= 2) readProbes(r, where, 1000, 6, version, false, s.probeTrials, s.probes);
   r.expect("causative-network", where);
   JointRanges g;
   readRanges(r, "goal-ranges", "causative-network", g.lo, g.hi);

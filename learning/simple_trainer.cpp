@@ -167,7 +167,8 @@ TrialRecord learnFromSimpleTrial(const SimpleConfig& c, SimpleTrainerState& s,
       if (auto next = makeSweepProbe(std::nullopt, plan.seenIndex, plan.seenCount,
                                      static_cast<int>(*res.richClass), r.perturbation, 1, s.rng))
         s.probes.push_back(std::move(*next));
-    } else if (c.probes.covers(name) && !(plan.probe && plan.probe->sweep)) {
+    } else if (c.probes.covers(name) && !c.probes.sweeps(name) &&
+               !(plan.probe && plan.probe->sweep)) {
       if (auto next = makeFollowUpProbe(plan.probe, plan.seenIndex, plan.seenCount,
                                         c.probes.chain, static_cast<int>(*res.richClass),
                                         r.perturbation, s.rng))

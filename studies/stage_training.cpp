@@ -149,26 +149,34 @@ void trainStagesSideBySide(const std::vector<std::string>& stages,
   std::mutex lock;
   std::exception_ptr error;
   std::vector<std::thread> workers;
-  for (std::size_t i = 0; i < stages.size(); ++i)
-    workers.emplace_back([&, i] {
-      const std::string& stage = stages[i];
-      // the causative stage takes longest: the others yield to it, taking the cores it
-      // leaves idle while each of its batches waits for its slower trial
-      const bool lead = stage == "causative" ||
-                        std::find(stages.begin(), stages.end(), "causative") == stages.end();
-      if (!lead) lowerThisThreadsPriority(10);
-      try {
-        StageRun run = trainStage(stage, config, seed, seen, own[i], threads);
-        std::lock_guard<std::mutex> hold(lock);
-        if (stage == "simple") model.simple = std::move(own[i].simple);
-        if (stage == "causative") model.causative = std::move(own[i].causative);
-        if (done) done(run, model);
-      } catch (...) {
-        std::lock_guard<std::mutex> hold(lock);
-        if (!error) error = std::current_exception();
-      }
-    });
-  for (std::thread& t : workers) t.join();
+  auto joinAll = [&] {
+    for (std::thread& t : workers) t.join();
+  };
+  try {
+    for (std::size_t i = 0; i < stages.size(); ++i)
+      workers.emplace_back([&, i] {
+        const std::string& stage = stages[i];
+        // the causative stage takes longest: the others yield to it, taking the cores it
+        // leaves idle while each of its batches waits for its slower trial
+        const bool lead = stage == "causative" ||
+                          std::find(stages.begin(), stages.end(), "causative") == stages.end();
+        if (!lead) lowerThisThreadsPriority(10);
+        try {
+          StageRun run = trainStage(stage, config, seed, seen, own[i], threads);
+          std::lock_guard<std::mutex> hold(lock);
+          if (stage == "simple") model.simple = std::move(own[i].simple);
+          if (stage == "causative") model.causative = std::move(own[i].causative);
+          if (done) done(run, model);
+        } catch (...) {
+          std::lock_guard<std::mutex> hold(lock);
+          if (!error) error = std::current_exception();
+        }
+      });
+  } catch (...) {  // a thread could not start: let the started ones end first
+    joinAll();
+    throw;
+  }
+  joinAll();
   if (error) std::rethrow_exception(error);
 }
 

@@ -186,6 +186,17 @@ TEST(ModelFile, SimpleProbesRoundTripAndResumeWithIdenticalResults) {
   EXPECT_NE(sweptText.find(" 1 2\n"), std::string::npos);
   EXPECT_TRUE(fromText(sweptText) == swept);
   EXPECT_FALSE(fromText(sweptText) == m);
+  // … and a sweep flag or count that cannot be is refused
+  auto withFirstProbeEnd = [](std::string t, const std::string& end) {
+    const std::size_t line = t.find("  probe ");
+    const std::size_t eol = t.find('\n', line);
+    return t.replace(eol - 4, 4, end);
+  };
+  for (const char* end : {" 1 0", " 0 1"}) {
+    const std::string e = errorOf(withFirstProbeEnd(sweptText, end));
+    EXPECT_NE(e.find("probe 0 of simple-trainer"), std::string::npos) << end << ": " << e;
+  }
+  EXPECT_EQ(errorOf(withFirstProbeEnd(sweptText, " 1 2")), "");
   // a probe whose location is not among its tried flags is refused
   std::string bad = text;
   const std::size_t p = bad.find("  probe ") + 8;

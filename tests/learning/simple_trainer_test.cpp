@@ -46,6 +46,19 @@ struct PatchyGraspWorld : FakeWorld {
   }
 };
 
+/// As PatchyGraspWorld, but at s2 (x 0.35 m) a slap is a grasp, so chained slap probes
+/// produce grasps there.
+struct SlapsGraspAtS2World : PatchyGraspWorld {
+  SimpleResult simpleAction(const Location& at, const std::string& object,
+                            const std::array<double, 3>& goal,
+                            const std::array<double, 3>& delta) override {
+    SimpleResult r = PatchyGraspWorld::simpleAction(at, object, goal, delta);
+    if (r.richClass == SimpleProgram::Slap && std::abs(at.x - 0.35) < 0.02)
+      r.richClass = SimpleProgram::Grasp;
+    return r;
+  }
+};
+
 ReachNetwork someReach() {
   std::mt19937_64 rng(5);
   return makeReachNetwork(ReachConfig{}, rng);
@@ -201,10 +214,10 @@ TEST(SimpleTrainer, SweptGraspsAreTriedEverywhereAndWeighedByWhereTheyRecurred) 
   c.replay.trialsPerUpdate = 1;  // a sweep's probes are the trials right after its item
   c.replay.storeCapacity = 100000;  // nothing is dropped, so every item can be checked
   c.probes.chain = 2;
-  c.probes.only = {"slap"};
+  c.probes.only = {"grasp", "slap"};  // grasps are swept, never chained
   c.probes.sweep = {"grasp"};
   c.probes.coverageWeight = 0.75;
-  PatchyGraspWorld world;
+  SlapsGraspAtS2World world;
   const ReachNetwork reach = someReach();
   SimpleTrainerState s = makeSimpleTrainerState(c, 6);
   const auto seen = seenLocations();
@@ -212,9 +225,10 @@ TEST(SimpleTrainer, SweptGraspsAreTriedEverywhereAndWeighedByWhereTheyRecurred) 
   const auto curve = trainSimple(c, s, reach, world, seen, 400);
   // the expected score of every grasp item: its own score, scaled once its sweep ended
   std::vector<std::pair<std::vector<double>, double>> expected;  // (Δ, score) per grasp item
-  int sweeps = 0, partial = 0;
+  int sweeps = 0, partial = 0, slapProbesThatGrasped = 0;
   for (std::size_t i = 0; i < curve.size(); ++i) {
     const TrialRecord& r = curve[i];
+    if (r.probe && r.request == "slap" && r.outcome == "grasp" && r.logged) ++slapProbesThatGrasped;
     if (r.probe || !r.logged || r.outcome != "grasp") {
       // grasp probes come only in the sweeps, which the loop steps over
       if (r.probe) EXPECT_NE(r.request, "grasp") << "trial " << r.trial;
@@ -241,6 +255,7 @@ TEST(SimpleTrainer, SweptGraspsAreTriedEverywhereAndWeighedByWhereTheyRecurred) 
     i += seen.size() - 1;
   }
   EXPECT_GT(sweeps, 10);
+  EXPECT_GT(slapProbesThatGrasped, 0);  // and no chained grasp probe followed them
   EXPECT_GT(partial, 2);  // some Δs grasp at three seen locations of the four
   ASSERT_FALSE(expected.empty());
   for (const auto& [delta, score] : expected) {
