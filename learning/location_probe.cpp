@@ -25,23 +25,23 @@ TrialStart startTrial(std::deque<LocationProbe>& probes, std::size_t seenCount,
   return start;
 }
 
-std::optional<LocationProbe> makeFollowUpProbe(const std::optional<LocationProbe>& from,
-                                               std::size_t seenIndex, std::size_t seenCount,
-                                               int chain, int request,
-                                               std::vector<double> perturbation,
-                                               std::mt19937_64& rng) {
-  if (chain <= 0) return std::nullopt;
-  LocationProbe next;
+namespace {
+
+/// `next`, its tried flags copied from `from` or, for a first probe, set at `seenIndex` of
+/// `seenCount` alone, placed at an untried seen location drawn uniformly from `rng`; none
+/// when every one was tried. `who` names the caller in the error.
+std::optional<LocationProbe> placeAtUntried(LocationProbe next,
+                                            const std::optional<LocationProbe>& from,
+                                            std::size_t seenIndex, std::size_t seenCount,
+                                            int request, std::vector<double> perturbation,
+                                            std::mt19937_64& rng, const char* who) {
   if (from) {
-    if (from->chainLeft <= 0) return std::nullopt;
     next.tried = from->tried;
-    next.chainLeft = from->chainLeft - 1;
   } else {
     if (seenIndex >= seenCount)
-      throw std::invalid_argument("makeFollowUpProbe: location index out of range");
+      throw std::invalid_argument(std::string(who) + ": location index out of range");
     next.tried.assign(seenCount, false);
     next.tried[seenIndex] = true;
-    next.chainLeft = chain - 1;
   }
   std::vector<std::size_t> untried;
   for (std::size_t i = 0; i < next.tried.size(); ++i)
@@ -54,30 +54,30 @@ std::optional<LocationProbe> makeFollowUpProbe(const std::optional<LocationProbe
   return next;
 }
 
+}  // namespace
+
+std::optional<LocationProbe> makeFollowUpProbe(const std::optional<LocationProbe>& from,
+                                               std::size_t seenIndex, std::size_t seenCount,
+                                               int chain, int request,
+                                               std::vector<double> perturbation,
+                                               std::mt19937_64& rng) {
+  if (chain <= 0) return std::nullopt;
+  if (from && from->chainLeft <= 0) return std::nullopt;
+  LocationProbe next;
+  next.chainLeft = from ? from->chainLeft - 1 : chain - 1;
+  return placeAtUntried(std::move(next), from, seenIndex, seenCount, request,
+                        std::move(perturbation), rng, "makeFollowUpProbe");
+}
+
 std::optional<LocationProbe> makeSweepProbe(const std::optional<LocationProbe>& from,
                                             std::size_t seenIndex, std::size_t seenCount,
                                             int request, std::vector<double> perturbation,
                                             int recurred, std::mt19937_64& rng) {
   LocationProbe next;
-  if (from) {
-    next.tried = from->tried;
-  } else {
-    if (seenIndex >= seenCount)
-      throw std::invalid_argument("makeSweepProbe: location index out of range");
-    next.tried.assign(seenCount, false);
-    next.tried[seenIndex] = true;
-  }
-  std::vector<std::size_t> untried;
-  for (std::size_t i = 0; i < next.tried.size(); ++i)
-    if (!next.tried[i]) untried.push_back(i);
-  if (untried.empty()) return std::nullopt;
-  next.location = untried[drawIndex(rng, untried.size())];
-  next.tried[next.location] = true;
-  next.request = request;
-  next.perturbation = std::move(perturbation);
   next.sweep = true;
   next.recurred = recurred;
-  return next;
+  return placeAtUntried(std::move(next), from, seenIndex, seenCount, request,
+                        std::move(perturbation), rng, "makeSweepProbe");
 }
 
 }  // namespace causact::learning

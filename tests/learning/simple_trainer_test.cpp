@@ -32,7 +32,8 @@ SimpleConfig testConfig() {
 }
 
 /// The fake world, but at s4 (x 0.50 m) a Δ grasps only with its pitch at or below −0.3 rad,
-/// so some grasping Δs grasp at every seen location and others at three of the four.
+/// so some grasping Δs grasp at every seen location and others at three of the four; and at
+/// s2 (x 0.35 m) a slap is a grasp, so chained slap probes produce grasps there.
 struct PatchyGraspWorld : FakeWorld {
   SimpleResult simpleAction(const Location& at, const std::string& object,
                             const std::array<double, 3>& goal,
@@ -42,17 +43,6 @@ struct PatchyGraspWorld : FakeWorld {
       r.richClass.reset();
       r.score = 0;
     }
-    return r;
-  }
-};
-
-/// As PatchyGraspWorld, but at s2 (x 0.35 m) a slap is a grasp, so chained slap probes
-/// produce grasps there.
-struct SlapsGraspAtS2World : PatchyGraspWorld {
-  SimpleResult simpleAction(const Location& at, const std::string& object,
-                            const std::array<double, 3>& goal,
-                            const std::array<double, 3>& delta) override {
-    SimpleResult r = PatchyGraspWorld::simpleAction(at, object, goal, delta);
     if (r.richClass == SimpleProgram::Slap && std::abs(at.x - 0.35) < 0.02)
       r.richClass = SimpleProgram::Grasp;
     return r;
@@ -217,7 +207,7 @@ TEST(SimpleTrainer, SweptGraspsAreTriedEverywhereAndWeighedByWhereTheyRecurred) 
   c.probes.only = {"grasp", "slap"};  // grasps are swept, never chained
   c.probes.sweep = {"grasp"};
   c.probes.coverageWeight = 0.75;
-  SlapsGraspAtS2World world;
+  PatchyGraspWorld world;
   const ReachNetwork reach = someReach();
   SimpleTrainerState s = makeSimpleTrainerState(c, 6);
   const auto seen = seenLocations();
