@@ -259,7 +259,7 @@ struct SimpleConfig {
   /// (means 85.7/73.9) against 76.7/55.6, 84.4/83.6, 86.7/56.9, 91.1/69.2, 87.8/72.8,
   /// 78.9/76.9 (84.3/69.2): far +4.7 points (paired t ≈ 1.9), seen +1.4; far grasp 44.4,
   /// slap 84.3, punch 92.9 %; 419–499 probe trials on top of the 1500.
-  ProbeParams probes{2, false, {"grasp", "slap"}};
+  ProbeParams probes{2, false, {"grasp", "slap"}, {}, 0.0};
   /// As for the reach stage, noise and threshold reach their end at the last trial; 20
   /// passes per retrain (the reach network under-fitted with 5; not measured separately here).
   /// Two trials per update, so two worlds run them at once; a batch waits for its slower
@@ -346,7 +346,7 @@ struct CausativeConfig {
   /// seed (door 93.8 against 81.7, lever 85.6 against 84.6, plates 98.3 against 85.6), with
   /// 1280–1473 probe trials on top of the 1500 (measured in calls of 100 exploration
   /// trials, before a stage became one call; README).
-  ProbeParams probes{2, false, {}};
+  ProbeParams probes{2, false, {}, {}, 0.0};
   /// Two trials per update, as for the simple stage. Learning rate 0.3: 0.1 (seeds 1, 2,
   /// from one simple model) fitted the seen locations better, 84.4 and 78.9 % against 58.9
   /// and 74.4 %, but carried over worse to the 40 validation locations, 53.3 and 67.5 %

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <mutex>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -120,6 +121,41 @@ void runCurriculum(const CurriculumRequest& r) {
   put(models / "locations.csv", locationsCsv(locations));
   put(models / "world.json", worldRecordText());
 
+  // every stage the model will hold is evaluated: those trained here and those it was given
+  std::vector<std::string> evaluated;
+  const std::vector<std::string> given = trainedStages(model);
+  for (const std::string& stage : stageNames())
+    if (std::find(stages.begin(), stages.end(), stage) != stages.end() ||
+        std::find(given.begin(), given.end(), stage) != given.end())
+      evaluated.push_back(stage);
+  EvaluationOptions options;
+  options.trials = r.trials;
+  options.seed = r.seed;
+  options.threads = r.threads;
+  options.setFromConfig(config);
+  // planned in full now, run stage by stage as each is ready: the same trials and results as
+  // evaluating the finished model
+  EvaluationRun evaluation(evaluated, locations, options);
+  std::mutex evaluationLock;
+  std::vector<std::string> evaluationStarted;
+  json evaluationWalls = json::object();
+  auto evaluate = [&](const std::string& stage, const learning::ModelFile& holding) {
+    {
+      std::lock_guard<std::mutex> hold(evaluationLock);
+      if (std::find(evaluationStarted.begin(), evaluationStarted.end(), stage) !=
+          evaluationStarted.end())
+        return;
+      evaluationStarted.push_back(stage);
+      std::ostringstream line;  // one write: training progress may be printed meanwhile
+      line << "evaluating " << stage << " at " << locations.size() << " locations on "
+           << r.threads << " thread(s)\n";
+      std::cerr << line.str() << std::flush;
+    }
+    const double wall = evaluation.runStage(stage, holding);
+    std::lock_guard<std::mutex> hold(evaluationLock);
+    evaluationWalls[stage] = wall;
+  };
+
   const auto t0 = std::chrono::steady_clock::now();
   json timings = json::object();
   auto record = [&](const StageRun& run, const learning::ModelFile& trained) {
@@ -128,7 +164,8 @@ void runCurriculum(const CurriculumRequest& r) {
     timings[run.stage] = stageRunJson(run);
   };
   // the stages after reach read only its network: they train side by side, with the same
-  // records and networks as one after another
+  // records and networks as one after another; as each ends, it (and reach) is evaluated on
+  // its thread while the other trains on
   std::vector<std::string> sideBySide;
   for (const std::string& stage : stages)
     if (readsOnlyTheReachNetwork(stage)) sideBySide.push_back(stage);
@@ -140,18 +177,20 @@ void runCurriculum(const CurriculumRequest& r) {
     const StageRun run = trainStage(sideBySide.front(), config, r.seed, seen, model, r.threads);
     record(run, model);
   } else if (sideBySide.size() > 1) {
-    trainStagesSideBySide(sideBySide, config, r.seed, seen, model, r.threads, record);
+    trainStagesSideBySide(sideBySide, config, r.seed, seen, model, r.threads, record,
+                          [&](const std::string& stage, const learning::ModelFile& holding) {
+                            evaluate("reach", holding);
+                            evaluate(stage, holding);
+                          });
     timings["side_by_side"] = sideBySide;
   }
-
-  EvaluationOptions options;
-  options.trials = r.trials;
-  options.seed = r.seed;
-  options.threads = r.threads;
-  options.setFromConfig(config);
-  std::cerr << "evaluating " << trainedStages(model).size() << " stages at " << locations.size()
-            << " locations on " << r.threads << " thread(s)\n";
-  Evaluation e = evaluateModel(model, locations, options);
+  const auto trained = std::chrono::steady_clock::now();
+  std::vector<std::string> afterTraining;
+  for (const std::string& stage : evaluation.stages())
+    if (!evaluationWalls.contains(stage)) afterTraining.push_back(stage);
+  for (const std::string& stage : afterTraining) evaluate(stage, model);
+  Evaluation e = evaluation.finish();
+  const double tail = std::chrono::duration<double>(std::chrono::steady_clock::now() - trained).count();
   e.summary["paper_figure7"] = paperFigure7();
   put(out / "evaluation.csv", e.csv);
   put(out / "summary.json", e.summary.dump(2) + "\n");
@@ -159,7 +198,11 @@ void runCurriculum(const CurriculumRequest& r) {
   if (!figureProblem.empty()) std::cerr << "warning: figure7.png not drawn: " << figureProblem << "\n";
 
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  timings["evaluation"] = {{"wall_s", e.wallSeconds},
+  // wall_s: what the evaluation added after the last stage was trained; per stage: each
+  // stage's own evaluation time, most of it alongside training when side by side
+  timings["evaluation"] = {{"wall_s", tail},
+                           {"stages_wall_s", evaluationWalls},
+                           {"after_training", afterTraining},
                            {"threads", r.threads},
                            {"simulated_trials", e.summary["simulated_trials"]},
                            {"failed_trials", e.summary["failed_trials"]},
@@ -179,7 +222,7 @@ void runCurriculum(const CurriculumRequest& r) {
   for (const std::string& stage : stages)
     std::cout << ", " << stage << " " << timings[stage]["wall_s"].get<double>() << " s";
   if (timings.contains("side_by_side")) std::cout << " (side by side)";
-  std::cout << ", evaluation " << e.wallSeconds << " s\nwrote " << r.out << "\n";
+  std::cout << ", evaluation " << tail << " s after training\nwrote " << r.out << "\n";
 }
 
 }  // namespace causact

@@ -24,8 +24,12 @@ struct CurriculumRequest {
 /// records and networks, `threads` worlds each; run.json's timings name them under
 /// "side_by_side", and each one's wall time is then its time alongside the other), checkpointing
 /// `out`/models/ (model.causact, config.json, locations.csv, world.json: usable by `evaluate --models`)
-/// and writing `out`/learning_<stage>.csv after each stage; then evaluates every trained
-/// stage and writes `out`/summary.json, `out`/evaluation.csv, `out`/figure7.png (via
+/// and writing `out`/learning_<stage>.csv after each stage. Every stage the model holds is
+/// evaluated (EvaluationRun: planned up front, so the results are those of `evaluate` on the
+/// finished model): side-by-side stages and reach as soon as each side-by-side stage ends, on
+/// its thread while the other trains on; the rest after training (run.json's
+/// timings.evaluation: wall_s is the time after training, stages_wall_s each stage's own).
+/// Then writes `out`/summary.json, `out`/evaluation.csv, `out`/figure7.png (via
 /// notebooks_data/figure7.py and /usr/bin/python3; skipped with a warning if that fails),
 /// `out`/config.json, `out`/locations.csv and `out`/run.json (version, seed, stage and
 /// evaluation timings); prints a results table.

@@ -28,19 +28,8 @@ namespace {
 
 constexpr double kJitter = 0.01;  ///< largest location offset of repeated trials [m]
 
-/// One planned evaluation trial.
-struct Task {
-  std::string stage, request;
-  NamedLocation where;
-  std::optional<learning::SimpleProgram> program;
-  std::optional<learning::CausativeObject> object;
-};
-
-struct Row {
-  std::string stage, request;
-  NamedLocation where;
-  learning::TrialRecord record;
-};
+using Task = EvaluationRun::Task;
+using Row = EvaluationRun::Row;
 
 /// Mean over locations of each location's success fraction, per set; also the
 /// per-location fractions (for the t-tests).
@@ -145,32 +134,51 @@ std::vector<std::string> trainedStages(const learning::ModelFile& model) {
   return s;
 }
 
-Evaluation evaluateModel(const learning::ModelFile& model,
-                         const std::vector<NamedLocation>& locations,
-                         const EvaluationOptions& o) {
+namespace {
+
+/// Throws unless `options` are in range and `locations` is not empty.
+void requireEvaluable(const std::vector<NamedLocation>& locations, const EvaluationOptions& o) {
   if (o.trials < 1 || o.trials > 1000) throw BadInput("--trials: must lie in [1, 1000]");
   if (o.threads < 1 || o.threads > 64) throw BadInput("--threads: must lie in [1, 64]");
-  const std::vector<std::string> available = trainedStages(model);
-  std::vector<std::string> stages = o.stages.empty() ? available : o.stages;
-  for (const std::string& s : stages) {
+  if (locations.empty()) throw BadInput("--locations: no locations to evaluate at");
+}
+
+}  // namespace
+
+EvaluationRun::EvaluationRun(std::vector<std::string> stages, std::vector<NamedLocation> locations,
+                             EvaluationOptions options)
+    : stages_(std::move(stages)), locations_(std::move(locations)), options_(std::move(options)) {
+  requireEvaluable(locations_, options_);
+  for (const std::string& s : stages_)
     if (std::find(stageNames().begin(), stageNames().end(), s) == stageNames().end())
       throw BadInput("--stages: unknown stage '" + s + "' (reach, simple, causative)");
-    if (std::find(available.begin(), available.end(), s) == available.end())
-      throw BadInput("--stages: the model holds no trained '" + s + "' network");
-  }
-  if (stages.empty()) throw BadInput("--models: the model holds no trained network");
-  if (locations.empty()) throw BadInput("--locations: no locations to evaluate at");
+  tasks_ = planTasks(stages_, locations_, options_);
+  rows_.resize(tasks_.size());
+}
 
-  // Every trial is planned first (locations jittered in a fixed order), then run on
-  // `threads` workers, each with its own world; results land in plan order, so they do
-  // not depend on the thread count.
-  const std::vector<Task> tasks = planTasks(stages, locations, o);
+double EvaluationRun::runStage(const std::string& stage, const learning::ModelFile& model) {
+  {
+    std::lock_guard<std::mutex> hold(lock_);
+    if (std::find(stages_.begin(), stages_.end(), stage) == stages_.end())
+      throw BadInput("evaluation: stage '" + stage + "' was not planned");
+    if (std::find(ran_.begin(), ran_.end(), stage) != ran_.end())
+      throw BadInput("evaluation: stage '" + stage + "' already ran");
+    const std::vector<std::string> available = trainedStages(model);
+    if (std::find(available.begin(), available.end(), stage) == available.end())
+      throw BadInput("--stages: the model holds no trained '" + stage + "' network");
+    ran_.push_back(stage);
+  }
+  // this stage's planned trials, run on `threads` workers, each with its own world; each
+  // result lands at its task's index (distinct stages write distinct rows)
+  std::vector<std::size_t> mine;
+  for (std::size_t i = 0; i < tasks_.size(); ++i)
+    if (tasks_[i].stage == stage) mine.push_back(i);
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<Row> rows(tasks.size());
-  const SimulatedWorlds worlds(o.threads, o.trialSettings);
+  const SimulatedWorlds worlds(options_.threads, options_.trialSettings);
+  const EvaluationOptions& o = options_;
   try {
-    learning::runOnWorlds(tasks.size(), worlds.pointers(), [&](std::size_t i, learning::StageWorld& world) {
-      const Task& t = tasks[i];
+    learning::runOnWorlds(mine.size(), worlds.pointers(), [&](std::size_t k, learning::StageWorld& world) {
+      const Task& t = tasks_[mine[k]];
       learning::TrialRecord rec;
       if (t.program)
         rec = learning::runSimpleEvaluationTrial(model.reach->network, model.simple->network,
@@ -181,23 +189,44 @@ Evaluation evaluateModel(const learning::ModelFile& model,
                                                     t.where.at);
       else
         rec = learning::runReachEvaluationTrial(model.reach->network, o.reachObject, world, t.where.at);
-      rows[i] = {t.stage, t.request, t.where, rec};
+      rows_[mine[k]] = {t.stage, t.request, t.where, rec};
     });
   } catch (const std::exception& e) {
     throw std::runtime_error(std::string("evaluation: ") + e.what());
   }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::lock_guard<std::mutex> hold(lock_);
+  wallSeconds_ += wall;
+  simulatedTrials_ += worlds.trialCount();
+  failedTrials_ += worlds.failureCount();
+  fallbackTrials_ += worlds.fallbackCount();
+  return wall;
+}
 
+Evaluation EvaluationRun::finish() const {
+  std::vector<std::string> ran;
+  {
+    std::lock_guard<std::mutex> hold(lock_);
+    ran = ran_;
+  }
+  for (const std::string& stage : stages_)
+    if (std::find(ran.begin(), ran.end(), stage) == ran.end())
+      throw std::logic_error("evaluation: stage '" + stage + "' has not run");
+  std::lock_guard<std::mutex> hold(lock_);
+  const std::vector<Row>& rows = rows_;
+  const EvaluationOptions& o = options_;
+  const std::vector<std::string>& stages = stages_;
   Evaluation out;
-  out.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.wallSeconds = wallSeconds_;
   out.csv = evaluationCsv(rows);
   json& summary = out.summary;
   summary = {{"version", kVersion},
              {"seed", o.seed},
              {"trials_per_cell", o.trials},
              {"location_jitter_m", kJitter},
-             {"simulated_trials", worlds.trialCount()},
-             {"failed_trials", worlds.failureCount()},
-             {"fallback_trials", worlds.fallbackCount()}};
+             {"simulated_trials", simulatedTrials_},
+             {"failed_trials", failedTrials_},
+             {"fallback_trials", fallbackTrials_}};
   json pValues = {{"reach_seen_gt_unseen", nullptr},
                   {"simple_seen_gt_unseen", nullptr},
                   {"causative_seen_gt_unseen", nullptr},
@@ -225,6 +254,24 @@ Evaluation evaluateModel(const learning::ModelFile& model,
         calcUnpairedTTest(all["simple"].allLocations, all["causative"].allLocations).pTwoSided;
   summary["p_values"] = pValues;
   return out;
+}
+
+Evaluation evaluateModel(const learning::ModelFile& model,
+                         const std::vector<NamedLocation>& locations,
+                         const EvaluationOptions& o) {
+  requireEvaluable(locations, o);
+  const std::vector<std::string> available = trainedStages(model);
+  const std::vector<std::string> stages = o.stages.empty() ? available : o.stages;
+  for (const std::string& s : stages) {
+    if (std::find(stageNames().begin(), stageNames().end(), s) == stageNames().end())
+      throw BadInput("--stages: unknown stage '" + s + "' (reach, simple, causative)");
+    if (std::find(available.begin(), available.end(), s) == available.end())
+      throw BadInput("--stages: the model holds no trained '" + s + "' network");
+  }
+  if (stages.empty()) throw BadInput("--models: the model holds no trained network");
+  EvaluationRun run(stages, locations, o);
+  for (const std::string& s : run.stages()) run.runStage(s, model);
+  return run.finish();
 }
 
 }  // namespace causact

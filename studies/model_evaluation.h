@@ -3,6 +3,8 @@
 #pragma once
 
 #include <cstdint>
+#include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,6 +12,8 @@
 
 #include "learning/learner_config.h"
 #include "learning/model_file.h"
+#include "learning/stage_world.h"
+#include "learning/trial_record.h"
 #include "studies/locations.h"
 #include "studies/simulated_stage_world.h"
 
@@ -50,12 +54,62 @@ struct Evaluation {
 /// The stages `model` holds, in curriculum order.
 std::vector<std::string> trainedStages(const learning::ModelFile& model);
 
+/// An evaluation planned in full up front and run one stage at a time, so that a stage can be
+/// evaluated as soon as it is trained (`causact curriculum` evaluates reach and simple while
+/// causative still trains). Every trial is planned at construction, stage by stage in the
+/// order given (locations jittered in that fixed order), and results land in plan order, so
+/// they do not depend on which stages run when, in which order, or on the thread count.
+class EvaluationRun {
+ public:
+  /// Plans the trials of `stages`, in that order (evaluateModel: as the user named them, or
+  /// trainedStages).
+  /// @throws BadInput if a stage is unknown, options are out of range or `locations` is empty.
+  EvaluationRun(std::vector<std::string> stages, std::vector<NamedLocation> locations,
+                EvaluationOptions options);
+
+  /// Runs the planned trials of `stage` with `model`'s networks on options.threads worlds;
+  /// returns its wall time [s]. Calls for distinct stages may run at once on several threads.
+  /// @throws BadInput if the stage was not planned, already ran or is not in `model`.
+  double runStage(const std::string& stage, const learning::ModelFile& model);
+
+  /// The evaluation of every planned stage; wallSeconds is the sum of the stages' wall times.
+  /// @throws std::logic_error if a planned stage has not run.
+  Evaluation finish() const;
+
+  const std::vector<std::string>& stages() const { return stages_; }
+
+  /// One planned trial; program set for simple, object for causative, neither for reach.
+  struct Task {
+    std::string stage, request;
+    NamedLocation where;
+    std::optional<learning::SimpleProgram> program;
+    std::optional<learning::CausativeObject> object;
+  };
+  struct Row {
+    std::string stage, request;
+    NamedLocation where;
+    learning::TrialRecord record;
+  };
+
+ private:
+  std::vector<std::string> stages_;
+  std::vector<NamedLocation> locations_;
+  EvaluationOptions options_;
+  std::vector<Task> tasks_;
+  std::vector<Row> rows_;
+  mutable std::mutex lock_;  ///< guards the fields below
+  std::vector<std::string> ran_;
+  double wallSeconds_ = 0;
+  int simulatedTrials_ = 0, failedTrials_ = 0, fallbackTrials_ = 0;
+};
+
 /// Runs every planned trial: reach (touch), simple (grasp, slap, punch each) and causative
 /// (each object) at each location; repeated trials in a cell move the object by a seeded
 /// uniform offset of up to 1 cm (the first is exact). Rates are the mean over locations of
 /// each location's success fraction, per set, with per-program and per-object rates; p-values:
 /// seen > unseen one-sided per stage, simple vs causative two-sided (Student's unpaired t-tests
-/// over per-location rates of all sets, as in the paper).
+/// over per-location rates of all sets, as in the paper). options.stages empty: every stage
+/// `model` holds (trainedStages). One EvaluationRun, every stage run in turn.
 /// @throws BadInput if a requested stage is not in `model` or options are out of range.
 Evaluation evaluateModel(const learning::ModelFile& model,
                          const std::vector<NamedLocation>& locations,

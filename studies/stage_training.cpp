@@ -138,7 +138,8 @@ bool readsOnlyTheReachNetwork(const std::string& stage) {
 void trainStagesSideBySide(const std::vector<std::string>& stages,
                            const learning::LearnerConfig& config, std::uint64_t seed,
                            const std::vector<learning::Location>& seen,
-                           learning::ModelFile& model, int threads, const StageDone& done) {
+                           learning::ModelFile& model, int threads, const StageDone& done,
+                           const StageTrained& then) {
   for (const std::string& stage : stages)
     if (!readsOnlyTheReachNetwork(stage))
       throw BadInput("stage '" + stage + "' cannot train side by side with others");
@@ -163,10 +164,13 @@ void trainStagesSideBySide(const std::vector<std::string>& stages,
         if (!lead) lowerThisThreadsPriority(10);
         try {
           StageRun run = trainStage(stage, config, seed, seen, own[i], threads);
-          std::lock_guard<std::mutex> hold(lock);
-          if (stage == "simple") model.simple = std::move(own[i].simple);
-          if (stage == "causative") model.causative = std::move(own[i].causative);
-          if (done) done(run, model);
+          {
+            std::lock_guard<std::mutex> hold(lock);
+            if (stage == "simple") model.simple = own[i].simple;
+            if (stage == "causative") model.causative = own[i].causative;
+            if (done) done(run, model);
+          }
+          if (then) then(stage, own[i]);
         } catch (...) {
           std::lock_guard<std::mutex> hold(lock);
           if (!error) error = std::current_exception();

@@ -55,6 +55,11 @@ bool readsOnlyTheReachNetwork(const std::string& stage);
 /// the model holding every stage stored so far.
 using StageDone = std::function<void(const StageRun& run, const learning::ModelFile& model)>;
 
+/// Called on a side-by-side stage's thread once it is stored, with the stage and a model
+/// holding the reach network and that stage.
+using StageTrained =
+    std::function<void(const std::string& stage, const learning::ModelFile& stageModel)>;
+
 /// Trains `stages` (each readsOnlyTheReachNetwork) at once, one thread per stage, each with
 /// `threads` worlds, as trainStage would one after another: each trainer starts from `seed`
 /// and `model`'s reach network, so the records and networks are the same as in curriculum
@@ -62,11 +67,15 @@ using StageDone = std::function<void(const StageRun& run, const learning::ModelF
 /// the longest, keeps its scheduling priority; the others run at nice +10 (Linux, per
 /// thread), so they take the cores it leaves idle and do not slow it. As each stage ends its
 /// state is stored into `model` and `done` is called (under a lock, on that stage's thread).
-/// If a stage throws, the others run to their end first; then the first error is rethrown.
+/// Then, on the same thread but outside the lock (so the others go on training and storing),
+/// `then` is called with the stage's name and a model holding the reach network and that
+/// stage (`causact curriculum` evaluates it there). If a stage or its `then` throws, the
+/// others run to their end first; then the first error is rethrown.
 /// @throws BadInput as trainStage, or if a stage does not read only the reach network.
 void trainStagesSideBySide(const std::vector<std::string>& stages,
                            const learning::LearnerConfig& config, std::uint64_t seed,
                            const std::vector<learning::Location>& seen,
-                           learning::ModelFile& model, int threads, const StageDone& done);
+                           learning::ModelFile& model, int threads, const StageDone& done,
+                           const StageTrained& then = {});
 
 }  // namespace causact

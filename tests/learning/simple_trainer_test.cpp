@@ -221,7 +221,9 @@ TEST(SimpleTrainer, SweptGraspsAreTriedEverywhereAndWeighedByWhereTheyRecurred) 
     if (r.probe && r.request == "slap" && r.outcome == "grasp" && r.logged) ++slapProbesThatGrasped;
     if (r.probe || !r.logged || r.outcome != "grasp") {
       // grasp probes come only in the sweeps, which the loop steps over
-      if (r.probe) EXPECT_NE(r.request, "grasp") << "trial " << r.trial;
+      if (r.probe) {
+        EXPECT_NE(r.request, "grasp") << "trial " << r.trial;
+      }
       continue;
     }
     if (i + seen.size() > curve.size()) break;  // its sweep may not have ended: not checked

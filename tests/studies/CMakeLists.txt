@@ -7,3 +7,4 @@ causact_add_test(studies_learner_config_json_test SOURCES learner_config_json_te
 causact_add_test(studies_simulated_stage_world_test SOURCES simulated_stage_world_test.cpp LIBS causact_studies)
 causact_add_test(studies_locations_test SOURCES locations_test.cpp LIBS causact_studies)
 causact_add_test(studies_trial_frame_test SOURCES trial_frame_test.cpp LIBS causact_studies)
+causact_add_test(studies_model_evaluation_test SOURCES model_evaluation_test.cpp LIBS causact_studies)

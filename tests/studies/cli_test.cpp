@@ -390,18 +390,33 @@ TEST(Cli, SmokeCurriculumWritesEveryFileOfTheContract) {
         << stage;
     const auto trained = causact::learning::loadModelFile((alone / "model.causact").string());
     EXPECT_TRUE(trained.reach == model.reach);
-    if (stage == "simple") EXPECT_TRUE(trained.simple == model.simple);
-    if (stage == "causative") EXPECT_TRUE(trained.causative == model.causative);
+    if (stage == "simple") {
+      EXPECT_TRUE(trained.simple == model.simple);
+    } else {
+      EXPECT_TRUE(trained.causative == model.causative);
+    }
   }
 
   // the models directory is self-contained: evaluating it (one thread this time) gives the
-  // curriculum's evaluation exactly
+  // curriculum's evaluation exactly, though the curriculum evaluated reach and each
+  // side-by-side stage as soon as it was trained
+  EXPECT_EQ(run["timings"]["evaluation"]["after_training"], nlohmann::json::array());
+  for (const char* stage : {"reach", "simple", "causative"})
+    EXPECT_TRUE(run["timings"]["evaluation"]["stages_wall_s"][stage].is_number()) << stage;
   const fs::path eval = dir / "eval";
-  ASSERT_EQ(causact("evaluate --seed 3 --models " + (out / "models").string() + " --out " +
-                    eval.string())
+  ASSERT_EQ(causact("evaluate --seed 3 --trials 1 --models " + (out / "models").string() +
+                    " --out " + eval.string())
                 .code,
             0);
   EXPECT_EQ(slurpFile(eval / "evaluation.csv"), slurpFile(out / "evaluation.csv"));
+  std::ifstream evalSummaryFile(eval / "summary.json");
+  auto evalSummary = nlohmann::json::parse(evalSummaryFile);
+  auto curriculumSummary = summary;
+  for (auto* s : {&evalSummary, &curriculumSummary}) {
+    s->erase("models");
+    s->erase("paper_figure7");
+  }
+  EXPECT_EQ(evalSummary, curriculumSummary);
   // evaluate takes the trained objects from the directory's config.json: a corrupt one is
   // refused (exit 2) before anything is written
   const fs::path corrupt = dir / "corrupt";

@@ -1,0 +1,76 @@
+// An evaluation run stage by stage, in any order and on any number of threads, is the
+// evaluation of the whole model (what `causact curriculum` relies on to evaluate each stage
+// as soon as it is trained).
+#include "studies/model_evaluation.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "learning/causative_trainer.h"
+#include "learning/reach_trainer.h"
+#include "learning/simple_trainer.h"
+#include "studies/cli_errors.h"
+#include "studies/learner_config_json.h"
+
+namespace causact {
+namespace {
+
+/// Untrained networks of every stage (their trials still run, succeed or fail).
+learning::ModelFile makeUntrainedModel(const learning::LearnerConfig& c) {
+  learning::ModelFile m;
+  m.reach = learning::makeReachTrainerState(c.reach, 11);
+  m.simple = learning::makeSimpleTrainerState(c.simple, 12);
+  m.causative = learning::makeCausativeTrainerState(c.causative, 13);
+  return m;
+}
+
+/// One seen and one unseen built-in location.
+std::vector<NamedLocation> twoLocations() {
+  std::vector<NamedLocation> all = defaultLocations(), two;
+  for (const char* set : {"seen", "unseen"})
+    for (const NamedLocation& l : all)
+      if (l.set == set) {
+        two.push_back(l);
+        break;
+      }
+  return two;
+}
+
+TEST(EvaluationRun, StagesRunInAnyOrderGiveTheWholeModelsEvaluation) {
+  const learning::LearnerConfig config = resolveLearnerConfig("smoke");
+  const learning::ModelFile model = makeUntrainedModel(config);
+  EvaluationOptions o;
+  o.trials = 2;  // the second trial of a cell is jittered: the plan's draws must line up
+  o.seed = 5;
+  o.setFromConfig(config);
+  const std::vector<NamedLocation> locations = twoLocations();
+  ASSERT_EQ(locations.size(), 2u);
+  const Evaluation whole = evaluateModel(model, locations, o);
+
+  o.threads = 2;
+  EvaluationRun run({"reach", "simple", "causative"}, locations, o);
+  EXPECT_THROW(run.finish(), std::logic_error);  // nothing has run yet
+  for (const char* stage : {"causative", "reach", "simple"}) EXPECT_GT(run.runStage(stage, model), 0);
+  EXPECT_THROW(run.runStage("reach", model), BadInput);  // already ran
+  const Evaluation staged = run.finish();
+  EXPECT_EQ(staged.csv, whole.csv);
+  EXPECT_EQ(staged.summary, whole.summary);
+  EXPECT_EQ(whole.summary["simulated_trials"], 2 * 2 * (1 + 3 + 3));
+}
+
+TEST(EvaluationRun, RefusesStagesNotPlannedOrNotInTheModel) {
+  const learning::LearnerConfig config = resolveLearnerConfig("smoke");
+  learning::ModelFile model = makeUntrainedModel(config);
+  EvaluationOptions o;
+  o.setFromConfig(config);
+  EvaluationRun run({"reach", "simple"}, twoLocations(), o);
+  EXPECT_THROW(run.runStage("causative", model), BadInput);  // not planned
+  model.simple.reset();
+  EXPECT_THROW(run.runStage("simple", model), BadInput);  // not in the model
+  EXPECT_THROW(EvaluationRun({"grasping"}, twoLocations(), o), BadInput);
+  EXPECT_THROW(EvaluationRun({"reach"}, {}, o), BadInput);
+}
+
+}  // namespace
+}  // namespace causact
