@@ -158,7 +158,9 @@ void runCurriculum(const CurriculumRequest& r) {
 
   const auto t0 = std::chrono::steady_clock::now();
   json timings = json::object();
+  auto trainingEnded = t0;  // when the last stage to end did (evaluations may run after it)
   auto record = [&](const StageRun& run, const learning::ModelFile& trained) {
+    trainingEnded = std::max(trainingEnded, std::chrono::steady_clock::now());
     put(out / ("learning_" + run.stage + ".csv"), learningCurveCsv(run));
     put(models / "model.causact", modelFileText(trained));  // checkpoint after every stage
     timings[run.stage] = stageRunJson(run);
@@ -184,13 +186,10 @@ void runCurriculum(const CurriculumRequest& r) {
                           });
     timings["side_by_side"] = sideBySide;
   }
-  const auto trained = std::chrono::steady_clock::now();
-  std::vector<std::string> afterTraining;
-  for (const std::string& stage : evaluation.stages())
-    if (!evaluationWalls.contains(stage)) afterTraining.push_back(stage);
-  for (const std::string& stage : afterTraining) evaluate(stage, model);
+  for (const std::string& stage : evaluation.stages()) evaluate(stage, model);  // those left
   Evaluation e = evaluation.finish();
-  const double tail = std::chrono::duration<double>(std::chrono::steady_clock::now() - trained).count();
+  const double tail =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - trainingEnded).count();
   e.summary["paper_figure7"] = paperFigure7();
   put(out / "evaluation.csv", e.csv);
   put(out / "summary.json", e.summary.dump(2) + "\n");
@@ -198,11 +197,11 @@ void runCurriculum(const CurriculumRequest& r) {
   if (!figureProblem.empty()) std::cerr << "warning: figure7.png not drawn: " << figureProblem << "\n";
 
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  // wall_s: what the evaluation added after the last stage was trained; per stage: each
-  // stage's own evaluation time, most of it alongside training when side by side
+  // wall_s: what the evaluation added after the last stage to end was trained; per stage:
+  // each stage's own evaluation time (side by side, reach's and the first stage's run while
+  // the other trains)
   timings["evaluation"] = {{"wall_s", tail},
                            {"stages_wall_s", evaluationWalls},
-                           {"after_training", afterTraining},
                            {"threads", r.threads},
                            {"simulated_trials", e.summary["simulated_trials"]},
                            {"failed_trials", e.summary["failed_trials"]},

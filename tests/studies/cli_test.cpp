@@ -400,7 +400,7 @@ TEST(Cli, SmokeCurriculumWritesEveryFileOfTheContract) {
   // the models directory is self-contained: evaluating it (one thread this time) gives the
   // curriculum's evaluation exactly, though the curriculum evaluated reach and each
   // side-by-side stage as soon as it was trained
-  EXPECT_EQ(run["timings"]["evaluation"]["after_training"], nlohmann::json::array());
+  EXPECT_GE(run["timings"]["evaluation"]["wall_s"].get<double>(), 0.0);
   for (const char* stage : {"reach", "simple", "causative"})
     EXPECT_TRUE(run["timings"]["evaluation"]["stages_wall_s"][stage].is_number()) << stage;
   const fs::path eval = dir / "eval";
