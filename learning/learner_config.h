@@ -191,20 +191,25 @@ struct ProbeParams {
   /// Simple stage: the classes whose explored items are swept and never chained (not even
   /// when a chained probe of another class produces them)
   /// (makeSweepProbe: tried at every other seen location, whether or not the class recurs),
-  /// and whose items, when their sweep ends, have their score scaled by
-  /// (1 − coverageWeight) + coverageWeight · k / n, k of the n seen locations being those
-  /// where the class recurred: a Δ that works at more seen locations weighs more. Off by
-  /// default. The unseen grasps follow such Δs: in the six balanced-store models (above),
-  /// the share of grasp probes that grasped (9, 32, 11, 21, 7, 11 %) goes with their unseen
-  /// grasp rates (10, 83, 30, 50, 27, 30 %; rank correlation 0.94). Sweeping grasps (weight 0.75,
-  /// slaps chained as before), from the world-revision-8 reach models, seeds 1–4, seen (5
-  /// trials per cell) / the 40 far validation locations (3 per cell) [%]: 75.6/79.2,
-  /// 87.8/84.7, 71.1/89.4, 78.9/62.8 (means 78.3/79.0) against 91.1/74.6 for the default:
-  /// far +4.4 points (paired t 0.8; grasp +8.5), seen −12.8 (t −4.0; grasp −31.7, 50.8 %):
-  /// where no Δ grasps at several seen locations, the weight starves the grasps that work at
-  /// one. 640–909 probe trials instead of 420–484. Not taken; stopped after four seeds.
+  /// and whose items, when their sweep ends, record k, the seen locations where the class
+  /// recurred (ReplayItem::coverage), and weigh (1 − coverageWeight) + coverageWeight · k /
+  /// k_max in retraining, k_max being the largest coverage among the items of their (seen
+  /// location, class) group (ReplayItem::weight, a factor on the score): of the Δs that
+  /// grasp at a location, those that grasp at more seen locations weigh more, and a location
+  /// where none grasps elsewhere keeps its own at full weight. Off by default. The unseen
+  /// grasps follow such Δs: in the six balanced-store models (above), the share of grasp
+  /// probes that grasped (9, 32, 11, 21, 7, 11 %) goes with their unseen grasp rates (10, 83,
+  /// 30, 50, 27, 30 %; rank correlation 0.94). Sweeping grasps (weight 0.75, slaps chained as
+  /// before), from the world-revision-8 reach models, seeds 1–6, seen (5 trials per
+  /// cell) / the 40 far validation locations (3 per cell) [%]: 78.9/79.4, 81.1/88.1, 88.9/78.1,
+  /// 85.6/73.1, 67.8/71.4, 85.6/81.1 (means 81.3/78.5) against 90.7/76.1 for the default:
+  /// far +2.4 points (paired t 1.3; grasp +9.4, t 2.1; seeds 1–4 +5.1, t 4.2), seen −9.4
+  /// (t −3.1; grasp −15.6); 748–984 probe trials instead of 420–484.
+  /// Not taken: it loses the seen target. Scaling the scores by k / n instead of k / k_max
+  /// (n seen locations), seeds 1–4, gave 78.3/79.0 (far +4.4, t 0.8; seen −12.8, t −4.0):
+  /// where no Δ grasps at several seen locations, that starved the grasps that work at one.
   std::vector<std::string> sweep;
-  double coverageWeight = 0.0;  ///< in [0, 1]; 0 leaves the scores as they were
+  double coverageWeight = 0.0;  ///< in [0, 1]; 0: every item weighs 1
 
   bool covers(const std::string& name) const {
     return only.empty() || std::find(only.begin(), only.end(), name) != only.end();

@@ -83,7 +83,8 @@ void writeStore(std::ostream& out, const ReplayStore& s) {
     for (Eigen::Index i = 0; i < it.input.size(); ++i) out << ' ' << num(it.input[i]);
     out << ' ' << it.target.size();
     for (Eigen::Index i = 0; i < it.target.size(); ++i) out << ' ' << num(it.target[i]);
-    out << ' ' << num(it.score) << ' ' << it.group << '\n';
+    out << ' ' << num(it.score) << ' ' << it.group << ' ' << it.coverage << ' ' << num(it.weight)
+        << '\n';
   }
 }
 
@@ -285,6 +286,14 @@ ReplayStore readStore(Reader& r, const std::string& where, long long inputs, lon
     if (version >= 3)
       it.group = static_cast<int>(r.integer("group of " + w, std::numeric_limits<int>::min(),
                                             std::numeric_limits<int>::max()));
+    if (version >= 5) {
+      it.coverage = static_cast<int>(r.integer("coverage of " + w, 0, 1000000));
+      it.weight = r.real("weight of " + w);
+      if (!(it.weight > 0 && it.weight <= 1))
+        r.fail("weight of " + w + ": must lie in (0, 1]");
+      if (it.coverage == 0 && it.weight != 1)
+        r.fail("weight of " + w + ": an item no sweep weighed (coverage 0) has weight 1");
+    }
     s.add(std::move(it));
   }
   return s;
@@ -472,7 +481,7 @@ ModelFile readModelFile(std::istream& in) {
       throw std::runtime_error("causact-model: not a causact model file (first line is '" +
                                first.substr(0, 60) + "', expected 'causact-model " +
                                std::to_string(kModelFileVersion) + "')");
-    if (versionText == "1" || versionText == "2" || versionText == "3" ||
+    if (versionText == "1" || versionText == "2" || versionText == "3" || versionText == "4" ||
         versionText == std::to_string(kModelFileVersion))
       version = std::stoi(versionText);
     else

@@ -12,12 +12,13 @@
 
 namespace causact::learning {
 
-/// Format version written by this build. It reads this one, version 3, whose probes have no
+/// Format version written by this build. It reads this one, version 4, whose replay items
+/// have no coverage and weight (read as 0 and 1: not swept), version 3, whose probes have no
 /// sweep flag and count (read as chained probes, not sweeps), version 2, whose replay stores
 /// have no balance flag and no item groups either (read as a plain FIFO, every item in group
 /// 0), and version 1, which has no `probes` line either (a simple trainer read from it has no
 /// probes).
-inline constexpr int kModelFileVersion = 4;
+inline constexpr int kModelFileVersion = 5;
 
 /// The stages trained so far, each as its full trainer state (networks, replay store,
 /// schedule clocks, RNG), so training resumes with identical results.
@@ -31,11 +32,11 @@ struct ModelFile {
   }
 };
 
-/// Writes `model` in the causact-model format, version 4 (plain text, whitespace-separated
+/// Writes `model` in the causact-model format, version 5 (plain text, whitespace-separated
 /// tokens; '#' starts a comment to the end of the line; doubles as %.17g, so a round trip is
 /// exact):
 ///
-///     causact-model 4
+///     causact-model 5
 ///     reach-trainer                       (each section optional, at most once, any order)
 ///       trial <int> noise-step <int>
 ///       rng <n> <n unsigned integers>     (std::mt19937_64 stream state)
@@ -72,6 +73,7 @@ struct ModelFile {
 ///   <replay-store> = replay-store <capacity> <count> <balanced 0|1>  (flag not in 1, 2)
 ///                    then per item (oldest first): item <n> <input…> <m> <target…> <score>
 ///                    <group>  (ReplayItem::group; not in versions 1 and 2)
+///                    <coverage> <weight>  (ReplayItem; not in versions 1–4)
 ///
 /// @throws std::invalid_argument if a category name is empty or holds whitespace or '#'.
 void writeModelFile(std::ostream& out, const ModelFile& model);

@@ -19,9 +19,14 @@ struct ReplayItem {
   /// The stratum a balanced store keeps its share of (simple and causative stages: seen
   /// location index × classes + class or event index); a plain FIFO ignores it.
   int group = 0;
+  /// Seen locations at which the item's Δ and class recurred in its sweep (ProbeParams::sweep);
+  /// 0: not swept.
+  int coverage = 0;
+  /// Factor on the score in retraining; 1 unless a sweep weighed the item by its coverage.
+  double weight = 1.0;
 
   bool operator==(const ReplayItem& o) const {
-    return score == o.score && group == o.group && input.size() == o.input.size() &&
+    return score == o.score && group == o.group && coverage == o.coverage && weight == o.weight && input.size() == o.input.size() &&
            target.size() == o.target.size() && input == o.input && target == o.target;
   }
 };
@@ -52,17 +57,10 @@ class ReplayStore {
   /// add() does: its groups keep the mix already, and a same-class victim from another
   /// location could be the last item of a rare group.
   void addInPlaceOfAlike(ReplayItem item, int tailSize);
-  /// Multiplies the score of every item for which which(item) holds by `factor`; returns
-  /// how many.
-  template <class Which>
-  std::size_t scaleScores(Which which, double factor) {
-    std::size_t n = 0;
-    for (ReplayItem& item : items_)
-      if (which(item)) {
-        item.score *= factor;
-        ++n;
-      }
-    return n;
+  /// Calls change(item) on every item, oldest first.
+  template <class Change>
+  void updateItems(Change change) {
+    for (ReplayItem& item : items_) change(item);
   }
   void clear() { items_.clear(); }
   std::size_t size() const { return items_.size(); }

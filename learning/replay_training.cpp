@@ -9,7 +9,7 @@ void retrainOnStore(Mlp& net, const ReplayStore& store, double learningRate, int
   for (int e = 0; e < epochs; ++e)
     for (std::size_t i : drawEpochOrder(store.size(), rng)) {
       const ReplayItem& item = store.at(i);
-      net.train(item.input, item.target, learningRate, item.score);
+      net.train(item.input, item.target, learningRate, item.score * item.weight);
     }
 }
 
@@ -19,7 +19,7 @@ void retrainOnStore(Cascade& cascade, const ReplayStore& store, double learningR
     for (std::size_t i : drawEpochOrder(store.size(), rng)) {
       const ReplayItem& item = store.at(i);
       const std::vector<double> t(item.target.data(), item.target.data() + item.target.size());
-      cascade.train(item.input, t, learningRate, item.score, fedJitter, &rng);
+      cascade.train(item.input, t, learningRate, item.score * item.weight, fedJitter, &rng);
     }
 }
 

@@ -132,15 +132,27 @@ void continueSweep(const ProbeParams& p, SimpleTrainerState& s, const LocationPr
     s.probes.push_back(std::move(*next));
     return;
   }
-  const double n = static_cast<double>(probe.tried.size());
-  const double factor = (1.0 - p.coverageWeight) + p.coverageWeight * k / n;
   Eigen::VectorXd delta(3);
   delta << probe.perturbation[0], probe.perturbation[1], probe.perturbation[2];
-  s.store.scaleScores(
-      [&](const ReplayItem& item) {
-        return item.group % 3 == probe.request && item.target == delta;
-      },
-      factor);
+  auto swept = [&](const ReplayItem& item) {
+    return item.group % 3 == probe.request && item.target == delta;
+  };
+  std::vector<int> groups;
+  s.store.updateItems([&](ReplayItem& item) {
+    if (!swept(item)) return;
+    item.coverage = k;
+    groups.push_back(item.group);
+  });
+  // within each (location, class) group, an item weighs (1 − w) + w · k / (largest k there)
+  for (int g : groups) {
+    int most = 0;
+    for (const ReplayItem& item : s.store)
+      if (item.group == g) most = std::max(most, item.coverage);
+    s.store.updateItems([&](ReplayItem& item) {
+      if (item.group == g && item.coverage > 0)
+        item.weight = (1.0 - p.coverageWeight) + p.coverageWeight * item.coverage / most;
+    });
+  }
 }
 
 }  // namespace

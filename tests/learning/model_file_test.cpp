@@ -54,10 +54,26 @@ ModelFile fromText(const std::string& s) {
   return readModelFile(is);
 }
 
-/// A version-4 text as version 3 wrote it: without each probe's sweep flag and count (its
-/// last two tokens, which must be 0 0: a chained probe).
-std::string toVersionThree(const std::string& v4) {
-  std::istringstream lines(v4);
+/// A version-5 text as version 4 wrote it: without each replay item's coverage and weight
+/// (its last two tokens, which must be 0 1: no sweep weighed it).
+std::string toVersionFour(const std::string& v5) {
+  std::istringstream lines(v5);
+  std::string v4;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("  item ", 0) == 0) {
+      EXPECT_EQ(line.substr(line.size() - 4), " 0 1") << line;
+      line.erase(line.size() - 4);
+    }
+    v4 += line + '\n';
+  }
+  EXPECT_EQ(v4.rfind("causact-model 5\n", 0), 0u);
+  return v4.replace(0, std::string("causact-model 5").size(), "causact-model 4");
+}
+
+/// A version-5 text as version 3 wrote it: as version 4, and without each probe's sweep flag
+/// and count (its last two tokens, which must be 0 0: a chained probe).
+std::string toVersionThree(const std::string& v5) {
+  std::istringstream lines(toVersionFour(v5));
   std::string v3;
   for (std::string line; std::getline(lines, line);) {
     if (line.rfind("  probe ", 0) == 0) {
@@ -70,10 +86,10 @@ std::string toVersionThree(const std::string& v4) {
   return v3.replace(0, std::string("causact-model 4").size(), "causact-model 3");
 }
 
-/// A version-4 text as version 2 wrote it: as version 3, and without each store's balance
+/// A version-5 text as version 2 wrote it: as version 3, and without each store's balance
 /// flag and each item's group (their last tokens, which must be 0: a plain store, group 0).
-std::string toVersionTwo(const std::string& v4) {
-  std::istringstream lines(toVersionThree(v4));
+std::string toVersionTwo(const std::string& v5) {
+  std::istringstream lines(toVersionThree(v5));
   std::string v2;
   int dropped = 0;
   for (std::string line; std::getline(lines, line);) {
@@ -115,7 +131,7 @@ TEST(ModelFile, RoundTripIsExact) {
   ASSERT_GT(m.simple->store.size(), 0u);
   ASSERT_GT(m.causative->store.size(), 0u);
   const std::string text = toText(m);
-  EXPECT_EQ(text.rfind("causact-model 4\n", 0), 0u);
+  EXPECT_EQ(text.rfind("causact-model 5\n", 0), 0u);
   ASSERT_TRUE(m.simple->store.isBalanced());
   ASSERT_EQ(m.simple->store.size(), 12u);
   ASSERT_FALSE(m.causative->store.isBalanced());
@@ -129,6 +145,36 @@ TEST(ModelFile, RoundTripIsExact) {
   ModelFile partial;
   partial.reach = m.reach;
   EXPECT_TRUE(fromText(toText(partial)) == partial);
+  // version 4 held no coverage weights: its items read as unswept
+  EXPECT_TRUE(fromText(toVersionFour(text)) == m);
+}
+
+TEST(ModelFile, ItemsASweepWeighedKeepTheirCoverageAndWeight) {
+  ModelFile m = trainedModel();
+  int n = 0;
+  m.simple->store.updateItems([&](ReplayItem& it) {
+    if (n++ % 2 == 0) return;
+    it.coverage = n % 5 + 1;
+    it.weight = 0.25 + 0.75 * it.coverage / 5.0;
+  });
+  const std::string text = toText(m);
+  const ModelFile back = fromText(text);
+  EXPECT_TRUE(back == m);
+  EXPECT_FALSE(back == trainedModel());
+  // a weight out of (0, 1], or other than 1 on an unswept item, is refused
+  auto withFirstItemEnd = [&](const std::string& end) {
+    std::string t = text;
+    const std::size_t line = t.find("  item ", t.find("simple-trainer"));
+    const std::size_t eol = t.find('\n', line);
+    const std::size_t cut = t.rfind(' ', t.rfind(' ', eol - 1) - 1);
+    return t.replace(cut, eol - cut, end);
+  };
+  EXPECT_EQ(errorOf(withFirstItemEnd(" 0 1")), "");
+  EXPECT_EQ(errorOf(withFirstItemEnd(" 2 0.5")), "");
+  for (const char* end : {" 0 0.5", " 3 0", " 3 1.5", " -1 1"}) {
+    const std::string e = errorOf(withFirstItemEnd(end));
+    EXPECT_NE(e.find("item 0 of simple-trainer"), std::string::npos) << end << ": " << e;
+  }
 }
 
 TEST(ModelFile, ResumeGivesIdenticalResults) {
@@ -256,7 +302,7 @@ TEST(ModelFile, CorruptFileThrowsNamingTheProblem) {
     const std::string e = errorOf(flag);
     EXPECT_NE(e.find("balance flag"), std::string::npos) << e;
   }
-  EXPECT_NE(errorOf("causact-model 5\nend-model\n").find("unsupported format version"),
+  EXPECT_NE(errorOf("causact-model 6\nend-model\n").find("unsupported format version"),
             std::string::npos);
   // a number replaced by garbage
   std::string bad = text;

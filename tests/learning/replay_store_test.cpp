@@ -139,4 +139,14 @@ TEST(ReplayStore, ScoreWeightsTheLearningRate) {
   const Eigen::VectorXd d2 = c.getParameters() - start.getParameters();
   EXPECT_GT(d1.norm(), 0);
   EXPECT_LT((d2 - 2 * d1).norm(), 1e-12 * d1.norm());
+  // a coverage weight (ReplayItem::weight) multiplies the score: score 0.8 at weight 0.5
+  // takes score 0.4's step
+  ReplayStore weighed;
+  ReplayItem half = item(0.3, 0.8);
+  half.weight = 0.5;
+  weighed.add(half);
+  Mlp w = start;
+  std::mt19937_64 r3(1);
+  retrainOnStore(w, weighed, 0.5, 1, r3);
+  EXPECT_LT((w.getParameters() - b.getParameters()).norm(), 1e-15);
 }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 
 #include "fake_worlds.h"
@@ -31,15 +32,17 @@ SimpleConfig testConfig() {
   return c;
 }
 
-/// The fake world, but at s4 (x 0.50 m) a Δ grasps only with its pitch at or below −0.3 rad,
-/// so some grasping Δs grasp at every seen location and others at three of the four; and at
-/// s2 (x 0.35 m) a slap is a grasp, so chained slap probes produce grasps there.
+/// The fake world, but at s4 (x 0.50 m) a Δ grasps only with its pitch at or below −0.3 rad
+/// and at s1 (x 0.30 m) only above it, so no grasping Δ grasps at every seen location: some
+/// at three of the four, others at two; and at s2 (x 0.35 m) a slap is a grasp, so chained
+/// slap probes produce grasps there.
 struct PatchyGraspWorld : FakeWorld {
   SimpleResult simpleAction(const Location& at, const std::string& object,
                             const std::array<double, 3>& goal,
                             const std::array<double, 3>& delta) override {
     SimpleResult r = FakeWorld::simpleAction(at, object, goal, delta);
-    if (r.richClass == SimpleProgram::Grasp && at.x > 0.48 && delta[1] > -0.3) {
+    if (r.richClass == SimpleProgram::Grasp &&
+        ((at.x > 0.48 && delta[1] > -0.3) || (at.x < 0.32 && delta[1] <= -0.3))) {
       r.richClass.reset();
       r.score = 0;
     }
@@ -211,10 +214,21 @@ TEST(SimpleTrainer, SweptGraspsAreTriedEverywhereAndWeighedByWhereTheyRecurred) 
   const ReachNetwork reach = someReach();
   SimpleTrainerState s = makeSimpleTrainerState(c, 6);
   const auto seen = seenLocations();
-  const double n = static_cast<double>(seen.size());
   const auto curve = trainSimple(c, s, reach, world, seen, 400);
-  // the expected score of every grasp item: its own score, scaled once its sweep ended
-  std::vector<std::pair<std::vector<double>, double>> expected;  // (Δ, score) per grasp item
+  auto groupAt = [&](const std::string& name) {
+    for (std::size_t i = 0; i < seen.size(); ++i)
+      if (seen[i].name == name) return makeStoreGroup(i, 0);  // grasp
+    ADD_FAILURE() << "not a seen location: " << name;
+    return -1;
+  };
+  // every grasp item of an ended sweep: (Δ, group, score, the sweep's k)
+  struct Expected {
+    std::vector<double> delta;
+    int group;
+    double score;
+    int k;
+  };
+  std::vector<Expected> expected;
   int sweeps = 0, partial = 0, slapProbesThatGrasped = 0;
   for (std::size_t i = 0; i < curve.size(); ++i) {
     const TrialRecord& r = curve[i];
@@ -230,7 +244,7 @@ TEST(SimpleTrainer, SweptGraspsAreTriedEverywhereAndWeighedByWhereTheyRecurred) 
     ++sweeps;
     std::vector<std::string> at{r.location};
     int k = 1;
-    std::vector<double> scores{r.score};
+    std::vector<std::pair<int, double>> items{{groupAt(r.location), r.score}};
     for (std::size_t j = 1; j < seen.size(); ++j) {
       const TrialRecord& p = curve[i + j];
       ASSERT_TRUE(p.probe) << "trial " << p.trial;
@@ -239,24 +253,38 @@ TEST(SimpleTrainer, SweptGraspsAreTriedEverywhereAndWeighedByWhereTheyRecurred) 
       EXPECT_EQ(std::count(at.begin(), at.end(), p.location), 0);
       at.push_back(p.location);
       if (p.outcome == "grasp") ++k;
-      if (p.outcome == "grasp" && p.logged) scores.push_back(p.score);
+      if (p.outcome == "grasp" && p.logged) items.push_back({groupAt(p.location), p.score});
     }
     if (k > 1 && k < static_cast<int>(seen.size())) ++partial;
-    const double factor = 0.25 + 0.75 * k / n;
-    for (double sc : scores) expected.push_back({r.perturbation, sc * factor});
+    for (const auto& [group, score] : items) expected.push_back({r.perturbation, group, score, k});
     i += seen.size() - 1;
   }
   EXPECT_GT(sweeps, 10);
   EXPECT_GT(slapProbesThatGrasped, 0);  // and no chained grasp probe followed them
-  EXPECT_GT(partial, 2);  // some Δs grasp at three seen locations of the four
+  EXPECT_GT(partial, 2);  // Δs grasp at two or three seen locations of the four
   ASSERT_FALSE(expected.empty());
-  for (const auto& [delta, score] : expected) {
-    const Eigen::Vector3d d(delta[0], delta[1], delta[2]);
+  // each keeps its score and weighs 0.25 + 0.75 k / (the largest k in its group)
+  std::map<int, int> most;
+  for (const Expected& e : expected) most[e.group] = std::max(most[e.group], e.k);
+  int belowOne = 0;
+  for (const Expected& e : expected) {
+    const Eigen::Vector3d d(e.delta[0], e.delta[1], e.delta[2]);
+    const double weight = 0.25 + 0.75 * e.k / most[e.group];
+    belowOne += weight < 1 ? 1 : 0;
     const bool found = std::any_of(s.store.begin(), s.store.end(), [&](const ReplayItem& item) {
-      return item.group % 3 == 0 && item.target == d && std::abs(item.score - score) < 1e-12;
+      return item.group == e.group && item.target == d && item.score == e.score &&
+             item.coverage == e.k && std::abs(item.weight - weight) < 1e-12;
     });
-    EXPECT_TRUE(found) << "no grasp item of Δ az " << delta[0] << " scored " << score;
+    EXPECT_TRUE(found) << "no grasp item of Δ az " << e.delta[0] << " in group " << e.group
+                       << " with coverage " << e.k << " and weight " << weight;
   }
+  EXPECT_GT(belowOne, 0);  // the formula is exercised, not only k = k_max
+  for (const auto& [group, k] : most) EXPECT_LT(k, static_cast<int>(seen.size())) << group;
+  // items no sweep weighed (slaps, punches, grasps whose sweep had not ended) weigh 1
+  for (const ReplayItem& item : s.store)
+    if (item.coverage == 0) {
+      EXPECT_EQ(item.weight, 1.0);
+    }
 }
 
 TEST(SimpleTrainer, ProbesComeOnTopOfTheExplorationTrialsAndChainZeroHasNone) {
