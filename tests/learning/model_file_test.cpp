@@ -54,36 +54,32 @@ ModelFile fromText(const std::string& s) {
   return readModelFile(is);
 }
 
+/// `text` (format version `from`) as version from − 1 wrote it: `end` (which every line
+/// starting with `linePrefix` must end with) dropped from those lines.
+std::string dropLineEnds(const std::string& text, const std::string& linePrefix,
+                         const std::string& end, int from) {
+  std::istringstream lines(text);
+  std::string older;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind(linePrefix, 0) == 0) {
+      EXPECT_EQ(line.substr(line.size() - end.size()), end) << line;
+      line.erase(line.size() - end.size());
+    }
+    older += line + '\n';
+  }
+  const std::string header = "causact-model " + std::to_string(from);
+  EXPECT_EQ(older.rfind(header + "\n", 0), 0u);
+  return older.replace(0, header.size(), "causact-model " + std::to_string(from - 1));
+}
+
 /// A version-5 text as version 4 wrote it: without each replay item's coverage and weight
 /// (its last two tokens, which must be 0 1: no sweep weighed it).
-std::string toVersionFour(const std::string& v5) {
-  std::istringstream lines(v5);
-  std::string v4;
-  for (std::string line; std::getline(lines, line);) {
-    if (line.rfind("  item ", 0) == 0) {
-      EXPECT_EQ(line.substr(line.size() - 4), " 0 1") << line;
-      line.erase(line.size() - 4);
-    }
-    v4 += line + '\n';
-  }
-  EXPECT_EQ(v4.rfind("causact-model 5\n", 0), 0u);
-  return v4.replace(0, std::string("causact-model 5").size(), "causact-model 4");
-}
+std::string toVersionFour(const std::string& v5) { return dropLineEnds(v5, "  item ", " 0 1", 5); }
 
 /// A version-5 text as version 3 wrote it: as version 4, and without each probe's sweep flag
 /// and count (its last two tokens, which must be 0 0: a chained probe).
 std::string toVersionThree(const std::string& v5) {
-  std::istringstream lines(toVersionFour(v5));
-  std::string v3;
-  for (std::string line; std::getline(lines, line);) {
-    if (line.rfind("  probe ", 0) == 0) {
-      EXPECT_EQ(line.substr(line.size() - 4), " 0 0") << line;
-      line.erase(line.size() - 4);
-    }
-    v3 += line + '\n';
-  }
-  EXPECT_EQ(v3.rfind("causact-model 4\n", 0), 0u);
-  return v3.replace(0, std::string("causact-model 4").size(), "causact-model 3");
+  return dropLineEnds(toVersionFour(v5), "  probe ", " 0 0", 4);
 }
 
 /// A version-5 text as version 2 wrote it: as version 3, and without each store's balance
