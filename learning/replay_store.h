@@ -26,7 +26,8 @@ struct ReplayItem {
   double weight = 1.0;
 
   bool operator==(const ReplayItem& o) const {
-    return score == o.score && group == o.group && coverage == o.coverage && weight == o.weight && input.size() == o.input.size() &&
+    return score == o.score && group == o.group && coverage == o.coverage &&
+           weight == o.weight && input.size() == o.input.size() &&
            target.size() == o.target.size() && input == o.input && target == o.target;
   }
 };

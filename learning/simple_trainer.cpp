@@ -144,6 +144,8 @@ void continueSweep(const ProbeParams& p, SimpleTrainerState& s, const LocationPr
     groups.push_back(item.group);
   });
   // within each (location, class) group, an item weighs (1 − w) + w · k / (largest k there)
+  std::sort(groups.begin(), groups.end());
+  groups.erase(std::unique(groups.begin(), groups.end()), groups.end());
   for (int g : groups) {
     int most = 0;
     for (const ReplayItem& item : s.store)

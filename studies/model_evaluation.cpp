@@ -145,14 +145,15 @@ void requireEvaluable(const std::vector<NamedLocation>& locations, const Evaluat
 
 }  // namespace
 
-EvaluationRun::EvaluationRun(std::vector<std::string> stages, std::vector<NamedLocation> locations,
+EvaluationRun::EvaluationRun(std::vector<std::string> stages,
+                             const std::vector<NamedLocation>& locations,
                              EvaluationOptions options)
-    : stages_(std::move(stages)), locations_(std::move(locations)), options_(std::move(options)) {
-  requireEvaluable(locations_, options_);
+    : stages_(std::move(stages)), options_(std::move(options)) {
+  requireEvaluable(locations, options_);
   for (const std::string& s : stages_)
     if (std::find(stageNames().begin(), stageNames().end(), s) == stageNames().end())
       throw BadInput("--stages: unknown stage '" + s + "' (reach, simple, causative)");
-  tasks_ = planTasks(stages_, locations_, options_);
+  tasks_ = planTasks(stages_, locations, options_);
   rows_.resize(tasks_.size());
 }
 
@@ -204,15 +205,10 @@ double EvaluationRun::runStage(const std::string& stage, const learning::ModelFi
 }
 
 Evaluation EvaluationRun::finish() const {
-  std::vector<std::string> ran;
-  {
-    std::lock_guard<std::mutex> hold(lock_);
-    ran = ran_;
-  }
-  for (const std::string& stage : stages_)
-    if (std::find(ran.begin(), ran.end(), stage) == ran.end())
-      throw std::logic_error("evaluation: stage '" + stage + "' has not run");
   std::lock_guard<std::mutex> hold(lock_);
+  for (const std::string& stage : stages_)
+    if (std::find(ran_.begin(), ran_.end(), stage) == ran_.end())
+      throw std::logic_error("evaluation: stage '" + stage + "' has not run");
   const std::vector<Row>& rows = rows_;
   const EvaluationOptions& o = options_;
   const std::vector<std::string>& stages = stages_;
@@ -259,17 +255,14 @@ Evaluation EvaluationRun::finish() const {
 Evaluation evaluateModel(const learning::ModelFile& model,
                          const std::vector<NamedLocation>& locations,
                          const EvaluationOptions& o) {
-  requireEvaluable(locations, o);
   const std::vector<std::string> available = trainedStages(model);
   const std::vector<std::string> stages = o.stages.empty() ? available : o.stages;
-  for (const std::string& s : stages) {
-    if (std::find(stageNames().begin(), stageNames().end(), s) == stageNames().end())
-      throw BadInput("--stages: unknown stage '" + s + "' (reach, simple, causative)");
+  EvaluationRun run(stages, locations, o);  // checks the options, locations and stage names
+  // every stage is checked before any runs (runStage would refuse it only when its turn came)
+  for (const std::string& s : stages)
     if (std::find(available.begin(), available.end(), s) == available.end())
       throw BadInput("--stages: the model holds no trained '" + s + "' network");
-  }
   if (stages.empty()) throw BadInput("--models: the model holds no trained network");
-  EvaluationRun run(stages, locations, o);
   for (const std::string& s : run.stages()) run.runStage(s, model);
   return run.finish();
 }

@@ -64,7 +64,7 @@ class EvaluationRun {
   /// Plans the trials of `stages`, in that order (evaluateModel: as the user named them, or
   /// trainedStages).
   /// @throws BadInput if a stage is unknown, options are out of range or `locations` is empty.
-  EvaluationRun(std::vector<std::string> stages, std::vector<NamedLocation> locations,
+  EvaluationRun(std::vector<std::string> stages, const std::vector<NamedLocation>& locations,
                 EvaluationOptions options);
 
   /// Runs the planned trials of `stage` with `model`'s networks on options.threads worlds;
@@ -93,7 +93,6 @@ class EvaluationRun {
 
  private:
   std::vector<std::string> stages_;
-  std::vector<NamedLocation> locations_;
   EvaluationOptions options_;
   std::vector<Task> tasks_;
   std::vector<Row> rows_;
