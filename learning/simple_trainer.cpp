@@ -163,7 +163,8 @@ TrialRecord learnFromSimpleTrial(const SimpleConfig& c, SimpleTrainerState& s,
                                  const SimpleTrialPlan& plan, const SimpleResult& res) {
   TrialRecord r = plan.record;
   fillSimpleOutcome(r, res, plan.program);
-  if (!res.failed && res.richClass && res.score >= r.threshold) {
+  const bool mayLog = !(plan.probe && plan.probe->sweep && !c.probes.sweepLogs);
+  if (mayLog && !res.failed && res.richClass && res.score >= r.threshold) {
     // the item maps the goal plus the class that *occurred* onto the perturbation applied
     Eigen::VectorXd target(3);
     target << plan.delta[0], plan.delta[1], plan.delta[2];

@@ -132,13 +132,15 @@ json probesJson(const ProbeParams& p) {
           {"in_place", p.inPlace},
           {"only", p.only},
           {"sweep", p.sweep},
-          {"coverage_weight", p.coverageWeight}};
+          {"coverage_weight", p.coverageWeight},
+          {"sweep_logs", p.sweepLogs}};
 }
 
 /// Reads {"chain": int in [0, 16], "in_place": bool, "only": [names], "sweep": [names],
-/// "coverage_weight": number in [0, 1]}; `names`: what `only` and `sweep` may list, the
+/// "coverage_weight": number in [0, 1], "sweep_logs": bool}; `names`: what `only` and `sweep` may list, the
 /// stage's `noun` (classes or objects, listed in the message); `sweeps`: whether the stage
-/// has sweeps (simple only; else `sweep` must be empty and `coverage_weight` 0).
+/// has sweeps (simple only; else `sweep` must be empty, `coverage_weight` 0 and
+/// `sweep_logs` true).
 void readProbes(const json& j, ProbeParams& p, const std::string& path,
                 const std::vector<std::string>& names, const std::string& noun, bool sweeps) {
   p.chain = j.at("chain").get<int>();
@@ -170,6 +172,12 @@ void readProbes(const json& j, ProbeParams& p, const std::string& path,
   p.coverageWeight = w.get<double>();
   if (!sweeps && p.coverageWeight != 0.0)
     throw BadInput("--config: '" + path + ".coverage_weight' must be 0 (only the simple stage sweeps)");
+  const json& logs = j.at("sweep_logs");
+  if (!logs.is_boolean())
+    throw BadInput("--config: '" + path + ".sweep_logs' must be true or false");
+  p.sweepLogs = logs.get<bool>();
+  if (!sweeps && !p.sweepLogs)
+    throw BadInput("--config: '" + path + ".sweep_logs' must be true (only the simple stage sweeps)");
 }
 
 }  // namespace

@@ -202,8 +202,11 @@ TEST(SimpleTrainer, ProbesTryTheLoggedDeltaAtAnotherSeenLocationWithoutNoise) {
   EXPECT_GT(explored, 200);
 }
 
-TEST(SimpleTrainer, SweptGraspsAreTriedEverywhereAndWeighedByWhereTheyRecurred) {
+/// Trains with grasps swept (ProbeParams::sweep), their probe trials logging or not
+/// (`sweepLogs`), and checks each sweep's trials and every swept item's coverage and weight.
+void checkSweptGrasps(bool sweepLogs) {
   SimpleConfig c = testConfig();
+  c.probes.sweepLogs = sweepLogs;
   c.replay.trialsPerUpdate = 1;  // a sweep's probes are the trials right after its item
   c.replay.storeCapacity = 100000;  // nothing is dropped, so every item can be checked
   c.probes.chain = 2;
@@ -253,6 +256,9 @@ TEST(SimpleTrainer, SweptGraspsAreTriedEverywhereAndWeighedByWhereTheyRecurred) 
       EXPECT_EQ(std::count(at.begin(), at.end(), p.location), 0);
       at.push_back(p.location);
       if (p.outcome == "grasp") ++k;
+      if (!sweepLogs) {
+        EXPECT_FALSE(p.logged) << "trial " << p.trial;  // a sweep only measures coverage
+      }
       if (p.outcome == "grasp" && p.logged) items.push_back({groupAt(p.location), p.score});
     }
     if (k > 1 && k < static_cast<int>(seen.size())) ++partial;
@@ -285,6 +291,17 @@ TEST(SimpleTrainer, SweptGraspsAreTriedEverywhereAndWeighedByWhereTheyRecurred) 
     if (item.coverage == 0) {
       EXPECT_EQ(item.weight, 1.0);
     }
+  // nothing is dropped: the store holds one item per logged trial
+  EXPECT_EQ(s.store.size(), static_cast<std::size_t>(std::count_if(
+                                curve.begin(), curve.end(), [](const TrialRecord& r) { return r.logged; })));
+}
+
+TEST(SimpleTrainer, SweptGraspsAreTriedEverywhereAndWeighedByWhereTheyRecurred) {
+  checkSweptGrasps(true);
+}
+
+TEST(SimpleTrainer, SweepsThatDoNotLogOnlyWeighTheExploredItemTheyCameFrom) {
+  checkSweptGrasps(false);
 }
 
 TEST(SimpleTrainer, ProbesComeOnTopOfTheExplorationTrialsAndChainZeroHasNone) {

@@ -113,6 +113,16 @@ TEST(LearnerConfigJson, UnknownKeysAndBadValuesAreRejected) {
                       "causative.probes.sweep");
   expectRefusedNaming(base, {{"causative", {{"probes", {{"coverage_weight", 0.5}}}}}},
                       "causative.probes.coverage_weight");
+  // whether sweeps log: true unless set, a boolean, false for the simple stage only
+  EXPECT_TRUE(base.simple.probes.sweepLogs);
+  const auto measuring =
+      applyLearnerConfigJson(base, {{"simple", {{"probes", {{"sweep_logs", false}}}}}});
+  EXPECT_FALSE(measuring.simple.probes.sweepLogs);
+  EXPECT_FALSE(applyLearnerConfigJson(base, learnerConfigJson(measuring)).simple.probes.sweepLogs);
+  expectRefusedNaming(base, {{"simple", {{"probes", {{"sweep_logs", 0}}}}}},
+                      "simple.probes.sweep_logs");
+  expectRefusedNaming(base, {{"causative", {{"probes", {{"sweep_logs", false}}}}}},
+                      "causative.probes.sweep_logs");
 }
 
 TEST(LearnerConfigJson, TrialSettingsArePerStageAndChecked) {
