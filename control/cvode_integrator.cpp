@@ -3,6 +3,7 @@
 // realize(Acceleration). This is the only translation unit that sees CVODE.
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -38,7 +39,6 @@ class CvodeLoopIntegrator : public LoopIntegrator {
     state_ = state;
     system_.realize(state_, Stage::Acceleration);
     current_ = state_;
-    scratch_ = state_;
     n_ = state_.getNY();
     y_ = N_VNew_Serial(n_, ctx_);
     yInterp_ = N_VNew_Serial(n_, ctx_);
@@ -98,7 +98,7 @@ class CvodeLoopIntegrator : public LoopIntegrator {
       // Keep the integrator's state at the accepted step and let Simbody's
       // auto-update discrete variables (the contact tracker's memory) advance.
       toState(y_, t_, state_);
-      system_.realize(state_, Stage::Acceleration);
+      system_.realize(state_, Stage::Dynamics);
       state_.autoUpdateDiscreteVariables();
       if (flag == CV_ROOT_RETURN) {
         rootState_ = state_;
@@ -179,7 +179,10 @@ class CvodeLoopIntegrator : public LoopIntegrator {
   static int root(realtype t, N_Vector y, realtype* g, void* user) {
     auto* self = static_cast<CvodeLoopIntegrator*>(user);
     try {
-      State& s = self->scratch_;
+      // state_ too: CVODE asks for g at the step it has just taken, where the state_ of the
+      // step's end (advanceTo) then finds its positions realized. The witness reads the
+      // positions only, not the discrete variables.
+      State& s = self->state_;
       toState(y, t, s);
       self->system_.realize(s, Stage::Position);
       g[0] = self->slot_ ? self->slot_->value(s) : 1.0;
@@ -199,11 +202,26 @@ class CvodeLoopIntegrator : public LoopIntegrator {
     system_.realize(current_, Stage::Acceleration);
   }
 
+  /// s ← (t, y), invalidating only the stages whose inputs changed. A difference-quotient
+  /// Jacobian column that perturbs one u or z keeps the positions' realized cache (and the
+  /// articulated-body inertias), which is most of a realization; what is computed again is
+  /// computed from the same bits, so the results are the same as after a full invalidation.
   static void toState(N_Vector y, double t, State& s) {
     const realtype* a = N_VGetArrayPointer(y);
-    Vector& Y = s.updY();
-    for (int i = 0; i < Y.size(); ++i) Y[i] = a[i];
-    s.setTime(t);
+    if (!sameBits(s.getTime(), t)) s.setTime(t);
+    const int nq = s.getNQ(), nu = s.getNU();
+    if (!sameBits(s.getQ(), a)) copyInto(s.updQ(), a);
+    if (!sameBits(s.getU(), a + nq)) copyInto(s.updU(), a + nq);
+    if (!sameBits(s.getZ(), a + nq + nu)) copyInto(s.updZ(), a + nq + nu);
+  }
+  static bool sameBits(double x, double y) { return std::memcmp(&x, &y, sizeof x) == 0; }
+  static bool sameBits(const Vector& v, const realtype* a) {
+    for (int i = 0; i < v.size(); ++i)
+      if (!sameBits(v[i], a[i])) return false;
+    return true;
+  }
+  static void copyInto(Vector& v, const realtype* a) {
+    for (int i = 0; i < v.size(); ++i) v[i] = a[i];
   }
   static void fromState(const State& s, N_Vector y) {
     realtype* a = N_VGetArrayPointer(y);
@@ -240,9 +258,8 @@ class CvodeLoopIntegrator : public LoopIntegrator {
   std::int64_t steps_ = 0;
   std::int64_t rhsCalls_ = 0;
   std::string lastError_;  ///< CVODE's last error message
-  State state_;    ///< at the last accepted step; also the RHS workspace
+  State state_;    ///< at the last accepted step; also the RHS and root-function workspace
   State current_;  ///< what state() reports
-  State scratch_;  ///< root-function workspace
   State rootState_;  ///< state at the last witness crossing
   bool pendingRoot_ = false;
 };
