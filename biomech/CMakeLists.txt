@@ -10,6 +10,7 @@ target_link_libraries(causact_tactile PRIVATE causact_warnings)
 add_library(causact_biomech
   arm_hand.cpp
   arm_kinematics.cpp
+  joint_passive_forces.cpp
   simbody_body_contacts.cpp
   taxel_sensor.cpp
 )

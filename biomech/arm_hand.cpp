@@ -1,5 +1,7 @@
 #include "biomech/arm_hand.h"
 
+#include "biomech/joint_passive_forces.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -102,28 +104,29 @@ void ArmHand::addTo(SimbodyMatterSubsystem& matter, GeneralForceSubsystem& force
                          Transform());
   }
 
-  // --- passive and limiting forces -------------------------------------------
+  // --- passive and limiting forces (two elements; terms in this order) --------
+  auto* springs = new JointPassiveForces(true);
+  auto* passive = new JointPassiveForces(false);  // dampers and stops
   const double stopDiss = options.damping ? arm_.stopDissipation : 0.0;
   if (options.stops) {
     const MobilizedBody* armJoint[3] = {&upperArm_, &upperArm_, &forearm_};
     const int armQ[3] = {0, 1, 0};
     for (int j = 0; j < 3; ++j)
-      Force::MobilityLinearStop(forces, *armJoint[j], MobilizerQIndex(armQ[j]), arm_.stopStiffness,
-                                stopDiss, arm_.range[j].low, arm_.range[j].high);
+      passive->addStop(*armJoint[j], MobilizerQIndex(armQ[j]), arm_.stopStiffness, stopDiss,
+                       arm_.range[j].low, arm_.range[j].high);
   }
   if (options.damping) {
-    Force::MobilityLinearDamper(forces, upperArm_, MobilizerUIndex(0), arm_.jointDamping);
-    Force::MobilityLinearDamper(forces, upperArm_, MobilizerUIndex(1), arm_.jointDamping);
-    Force::MobilityLinearDamper(forces, forearm_, MobilizerUIndex(0), arm_.jointDamping);
+    passive->addDamper(upperArm_, MobilizerUIndex(0), arm_.jointDamping);
+    passive->addDamper(upperArm_, MobilizerUIndex(1), arm_.jointDamping);
+    passive->addDamper(forearm_, MobilizerUIndex(0), arm_.jointDamping);
   }
   const double wristRange[2] = {hand_.wristFlexRange, hand_.wristDeviationRange};
   for (int k = 0; k < 2; ++k) {
-    Force::MobilityLinearSpring(forces, palm_, MobilizerQIndex(k), hand_.wristStiffness, 0.0);
-    if (options.damping)
-      Force::MobilityLinearDamper(forces, palm_, MobilizerUIndex(k), hand_.wristDamping);
+    springs->addSpring(palm_, MobilizerQIndex(k), hand_.wristStiffness, 0.0);
+    if (options.damping) passive->addDamper(palm_, MobilizerUIndex(k), hand_.wristDamping);
     if (options.stops)
-      Force::MobilityLinearStop(forces, palm_, MobilizerQIndex(k), arm_.stopStiffness * 0.1,
-                                stopDiss, -wristRange[k], wristRange[k]);
+      passive->addStop(palm_, MobilizerQIndex(k), arm_.stopStiffness * 0.1, stopDiss,
+                       -wristRange[k], wristRange[k]);
   }
   for (std::size_t d = 0; d < hand_.digits.size(); ++d) {
     const DigitParameters& g = hand_.digits[d];
@@ -131,14 +134,15 @@ void ArmHand::addTo(SimbodyMatterSubsystem& matter, GeneralForceSubsystem& force
     const double k[2] = {g.baseStiffness, g.distalStiffness};
     const double rest[2] = {g.restBase, g.restDistal};
     for (int j = 0; j < 2; ++j) {
-      Force::MobilityLinearSpring(forces, *joint[j], MobilizerQIndex(0), k[j], rest[j]);
-      if (options.damping)
-        Force::MobilityLinearDamper(forces, *joint[j], MobilizerUIndex(0), hand_.digitDamping);
+      springs->addSpring(*joint[j], MobilizerQIndex(0), k[j], rest[j]);
+      if (options.damping) passive->addDamper(*joint[j], MobilizerUIndex(0), hand_.digitDamping);
       if (options.stops)
-        Force::MobilityLinearStop(forces, *joint[j], MobilizerQIndex(0), hand_.digitStopStiffness,
-                                  stopDiss, hand_.digitStopLow, hand_.digitStopHigh);
+        passive->addStop(*joint[j], MobilizerQIndex(0), hand_.digitStopStiffness, stopDiss,
+                         hand_.digitStopLow, hand_.digitStopHigh);
     }
   }
+  Force::Custom(forces, springs);  // the force subsystem owns them
+  Force::Custom(forces, passive);
 
   // --- taxels and sleeve contact surfaces ------------------------------------
   surfaces_.clear();
