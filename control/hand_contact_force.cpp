@@ -71,6 +71,40 @@ HandContactForce::HandContactForce(const SimbodyMatterSubsystem& matter, const A
       surfaces_.push_back(w);
     }
   }
+  // each body's spheres: bounded about their centres' mean
+  for (const BodySurface& sphere : spheres_) {
+    auto it = std::find_if(bounds_.begin(), bounds_.end(),
+                           [&](const BodyBound& b) { return b.body == sphere.body; });
+    if (it == bounds_.end()) it = bounds_.insert(bounds_.end(), BodyBound{sphere.body, Vec3(0), 0});
+    boundOf_.push_back(static_cast<int>(it - bounds_.begin()));
+  }
+  std::vector<int> count(bounds_.size(), 0);
+  for (std::size_t i = 0; i < spheres_.size(); ++i) {
+    bounds_[boundOf_[i]].centre_B += spheres_[i].centre_B;
+    ++count[boundOf_[i]];
+  }
+  for (std::size_t b = 0; b < bounds_.size(); ++b) bounds_[b].centre_B /= count[b];
+  for (std::size_t i = 0; i < spheres_.size(); ++i) {
+    BodyBound& b = bounds_[boundOf_[i]];
+    b.radius = std::max(b.radius, (spheres_[i].centre_B - b.centre_B).norm() + spheres_[i].radius);
+  }
+}
+
+bool HandContactForce::mayReach(const WorldSurface& surface, const Vec3& c_S, double r,
+                                double margin) {
+  const double reach = r + margin;
+  switch (surface.shape) {
+    case Shape::HalfSpace:  // occupies x > 0 of S
+      return -c_S[0] < reach;
+    case Shape::Brick: {
+      const Vec3& h = surface.halfLengths;
+      return std::abs(c_S[0]) < h[0] + reach && std::abs(c_S[1]) < h[1] + reach &&
+             std::abs(c_S[2]) < h[2] + reach;
+    }
+    case Shape::CappedCylinder:
+      return c_S[2] < reach && std::hypot(c_S[0], c_S[1]) < surface.radius + reach;
+  }
+  return true;
 }
 
 void HandContactForce::findTouches(const State& state, std::vector<Touch>& touches) const {
@@ -88,12 +122,24 @@ void HandContactForce::findTouches(const State& state, std::vector<Touch>& touch
   std::vector<Transform> X_GS(surfaces_.size());
   for (std::size_t j = 0; j < surfaces_.size(); ++j)
     X_GS[j] = pose(surfaces_[j].body) * surfaces_[j].X_BS;
+  // which bodies' spheres may reach which surface; 1 µm of margin covers the rounding by
+  // far, so every pair skipped here is one its own test below rejects
+  const std::size_t J = surfaces_.size();
+  std::vector<char> near(bounds_.size() * J);
+  for (std::size_t b = 0; b < bounds_.size(); ++b) {
+    const Vec3 c_G = pose(bounds_[b].body) * bounds_[b].centre_B;
+    for (std::size_t j = 0; j < J; ++j)
+      near[b * J + j] = mayReach(surfaces_[j], ~X_GS[j] * c_G, bounds_[b].radius, 1e-6);
+  }
 
   for (std::size_t i = 0; i < spheres_.size(); ++i) {
     const BodySurface& sphere = spheres_[i];
     const double r = sphere.radius;
+    const char* nearSurface = &near[boundOf_[i] * J];
+    if (std::none_of(nearSurface, nearSurface + J, [](char n) { return n != 0; })) continue;
     const Vec3 c_G = pose(sphere.body) * sphere.centre_B;
-    for (std::size_t j = 0; j < surfaces_.size(); ++j) {
+    for (std::size_t j = 0; j < J; ++j) {
+      if (!nearSurface[j]) continue;
       const WorldSurface& surface = surfaces_[j];
       const Vec3 c_S = ~X_GS[j] * c_G;
       // Exact rejection first, then the contact geometry in S

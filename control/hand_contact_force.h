@@ -6,7 +6,9 @@
 // infinite ones: every one of the body's ~70 spheres went through the narrow
 // phase against both at every evaluation of the equations of motion, about
 // half of a trial's time. This force tests each sphere against each surface
-// with an exact, cheap rejection in the surface's frame first.
+// with an exact, cheap rejection in the surface's frame first, and skips a body's
+// spheres together when a sphere bounding them all is rejected with a margin
+// (so a pair is skipped only where its own test rejects it: the same touches).
 //
 // The force law is Simbody's Hertz circular contact (CompliantContactSubsystem
 // with ContactForceGenerator::HertzCircular): Hertz elasticity, Hunt–Crossley
@@ -65,10 +67,23 @@ class HandContactForce : public SimTK::Force::Custom::Implementation, public Bod
   /// Every contact that carries force at `state`, in sphere order.
   void findTouches(const SimTK::State& state, std::vector<Touch>& touches) const;
 
+  /// A sphere bounding every one of a body's spheres, each with its own radius.
+  struct BodyBound {
+    SimTK::MobilizedBodyIndex body;
+    SimTK::Vec3 centre_B;  ///< [m]
+    double radius = 0;     ///< [m]
+  };
+  /// Whether a sphere of radius r at c_S (in S) may reach `surface`: false only when
+  /// it cannot, widened by `margin` [m].
+  static bool mayReach(const WorldSurface& surface, const SimTK::Vec3& c_S, double r,
+                       double margin);
+
   const SimTK::SimbodyMatterSubsystem& matter_;
   double transitionVelocity_;
   std::vector<BodySurface> spheres_;  ///< ArmHand::surfaces()
   std::vector<WorldSurface> surfaces_;
+  std::vector<BodyBound> bounds_;     ///< one per body that carries spheres
+  std::vector<int> boundOf_;          ///< bounds_ index of each sphere
 };
 
 }  // namespace causact
