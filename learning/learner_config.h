@@ -210,11 +210,14 @@ struct ProbeParams {
   /// where no Δ grasps at several seen locations, that starved the grasps that work at one.
   std::vector<std::string> sweep;
   double coverageWeight = 0.0;  ///< in [0, 1]; 0: every item weighs 1
-  /// Simple stage: whether a sweep's probe trials log what they produce (the swept class
-  /// where it recurs, and any other rich class that occurs), as any trial does. false: a
+  /// Simple stage: what a sweep's probe trials log. All: what they produce, as any trial
+  /// does (the swept class where it recurs, and any other rich class that occurs).
+  /// SweptClass: the swept class where it recurs, nothing else (a Δ chosen for a grasp
+  /// elsewhere that punches here is not logged as this location's punch). Nothing: a
   /// sweep only measures its Δ's coverage, which weighs the explored item it came from, so
   /// that every item in the store is one that exploration found at its own location.
-  bool sweepLogs = true;
+  enum class SweepLogging { All, SweptClass, Nothing };
+  SweepLogging sweepLogs = SweepLogging::All;
 
   bool covers(const std::string& name) const {
     return only.empty() || std::find(only.begin(), only.end(), name) != only.end();

@@ -163,7 +163,12 @@ TrialRecord learnFromSimpleTrial(const SimpleConfig& c, SimpleTrainerState& s,
                                  const SimpleTrialPlan& plan, const SimpleResult& res) {
   TrialRecord r = plan.record;
   fillSimpleOutcome(r, res, plan.program);
-  const bool mayLog = !(plan.probe && plan.probe->sweep && !c.probes.sweepLogs);
+  using SweepLogging = ProbeParams::SweepLogging;
+  const bool sweeping = plan.probe && plan.probe->sweep;
+  const bool mayLog =
+      !sweeping || c.probes.sweepLogs == SweepLogging::All ||
+      (c.probes.sweepLogs == SweepLogging::SweptClass && res.richClass &&
+       static_cast<int>(*res.richClass) == plan.probe->request);
   if (mayLog && !res.failed && res.richClass && res.score >= r.threshold) {
     // the item maps the goal plus the class that *occurred* onto the perturbation applied
     Eigen::VectorXd target(3);

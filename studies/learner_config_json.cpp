@@ -127,20 +127,30 @@ void readRanges(const json& j, std::array<double, 3>& lo, std::array<double, 3>&
                      std::to_string(k) + "]");
 }
 
+const char* sweepLoggingName(ProbeParams::SweepLogging l) {
+  switch (l) {
+    case ProbeParams::SweepLogging::All: return "all";
+    case ProbeParams::SweepLogging::SweptClass: return "swept_class";
+    case ProbeParams::SweepLogging::Nothing: return "nothing";
+  }
+  return "all";
+}
+
 json probesJson(const ProbeParams& p) {
   return {{"chain", p.chain},
           {"in_place", p.inPlace},
           {"only", p.only},
           {"sweep", p.sweep},
           {"coverage_weight", p.coverageWeight},
-          {"sweep_logs", p.sweepLogs}};
+          {"sweep_logs", sweepLoggingName(p.sweepLogs)}};
 }
 
 /// Reads {"chain": int in [0, 16], "in_place": bool, "only": [names], "sweep": [names],
-/// "coverage_weight": number in [0, 1], "sweep_logs": bool}; `names`: what `only` and `sweep` may list, the
+/// "coverage_weight": number in [0, 1], "sweep_logs": "all" | "swept_class" | "nothing"};
+/// `names`: what `only` and `sweep` may list, the
 /// stage's `noun` (classes or objects, listed in the message); `sweeps`: whether the stage
 /// has sweeps (simple only; else `sweep` must be empty, `coverage_weight` 0 and
-/// `sweep_logs` true).
+/// `sweep_logs` "all").
 void readProbes(const json& j, ProbeParams& p, const std::string& path,
                 const std::vector<std::string>& names, const std::string& noun, bool sweeps) {
   p.chain = j.at("chain").get<int>();
@@ -173,11 +183,17 @@ void readProbes(const json& j, ProbeParams& p, const std::string& path,
   if (!sweeps && p.coverageWeight != 0.0)
     throw BadInput("--config: '" + path + ".coverage_weight' must be 0 (only the simple stage sweeps)");
   const json& logs = j.at("sweep_logs");
-  if (!logs.is_boolean())
-    throw BadInput("--config: '" + path + ".sweep_logs' must be true or false");
-  p.sweepLogs = logs.get<bool>();
-  if (!sweeps && !p.sweepLogs)
-    throw BadInput("--config: '" + path + ".sweep_logs' must be true (only the simple stage sweeps)");
+  using SweepLogging = ProbeParams::SweepLogging;
+  bool named = false;
+  for (SweepLogging l : {SweepLogging::All, SweepLogging::SweptClass, SweepLogging::Nothing})
+    if (logs.is_string() && logs.get<std::string>() == sweepLoggingName(l)) {
+      p.sweepLogs = l;
+      named = true;
+    }
+  if (!named)
+    throw BadInput("--config: '" + path + ".sweep_logs' must be \"all\", \"swept_class\" or \"nothing\"");
+  if (!sweeps && p.sweepLogs != SweepLogging::All)
+    throw BadInput("--config: '" + path + ".sweep_logs' must be \"all\" (only the simple stage sweeps)");
 }
 
 }  // namespace

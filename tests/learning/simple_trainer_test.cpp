@@ -202,11 +202,13 @@ TEST(SimpleTrainer, ProbesTryTheLoggedDeltaAtAnotherSeenLocationWithoutNoise) {
   EXPECT_GT(explored, 200);
 }
 
-/// Trains with grasps swept (ProbeParams::sweep), their probe trials logging or not
-/// (`sweepLogs`), and checks each sweep's trials and every swept item's coverage and weight.
-void checkSweptGrasps(bool sweepLogs) {
+using SweepLogging = ProbeParams::SweepLogging;
+
+/// Trains with grasps swept (ProbeParams::sweep), their probe trials logging as `logs`
+/// says, and checks each sweep's trials and every swept item's coverage and weight.
+void checkSweptGrasps(SweepLogging logs) {
   SimpleConfig c = testConfig();
-  c.probes.sweepLogs = sweepLogs;
+  c.probes.sweepLogs = logs;
   c.replay.trialsPerUpdate = 1;  // a sweep's probes are the trials right after its item
   c.replay.storeCapacity = 100000;  // nothing is dropped, so every item can be checked
   c.probes.chain = 2;
@@ -232,7 +234,7 @@ void checkSweptGrasps(bool sweepLogs) {
     int k;
   };
   std::vector<Expected> expected;
-  int sweeps = 0, partial = 0, slapProbesThatGrasped = 0;
+  int sweeps = 0, partial = 0, slapProbesThatGrasped = 0, byProducts = 0;
   for (std::size_t i = 0; i < curve.size(); ++i) {
     const TrialRecord& r = curve[i];
     if (r.probe && r.request == "slap" && r.outcome == "grasp" && r.logged) ++slapProbesThatGrasped;
@@ -256,8 +258,17 @@ void checkSweptGrasps(bool sweepLogs) {
       EXPECT_EQ(std::count(at.begin(), at.end(), p.location), 0);
       at.push_back(p.location);
       if (p.outcome == "grasp") ++k;
-      if (!sweepLogs) {
+      if (logs == SweepLogging::Nothing) {
         EXPECT_FALSE(p.logged) << "trial " << p.trial;  // a sweep only measures coverage
+      }
+      if (logs == SweepLogging::SweptClass && p.outcome != "grasp") {
+        EXPECT_FALSE(p.logged) << "trial " << p.trial;  // no by-product of another class
+      }
+      if (logs == SweepLogging::All && (p.outcome == "slap" || p.outcome == "punch") &&
+          p.score >= p.threshold)
+        ++byProducts;
+      if (logs != SweepLogging::Nothing && p.outcome == "grasp") {
+        EXPECT_EQ(p.logged, p.score >= p.threshold) << "trial " << p.trial;
       }
       if (p.outcome == "grasp" && p.logged) items.push_back({groupAt(p.location), p.score});
     }
@@ -266,6 +277,9 @@ void checkSweptGrasps(bool sweepLogs) {
     i += seen.size() - 1;
   }
   EXPECT_GT(sweeps, 10);
+  if (logs == SweepLogging::All) {
+    EXPECT_GT(byProducts, 0);  // the world does give other classes in sweeps
+  }
   EXPECT_GT(slapProbesThatGrasped, 0);  // and no chained grasp probe followed them
   EXPECT_GT(partial, 2);  // Δs grasp at two or three seen locations of the four
   ASSERT_FALSE(expected.empty());
@@ -297,11 +311,15 @@ void checkSweptGrasps(bool sweepLogs) {
 }
 
 TEST(SimpleTrainer, SweptGraspsAreTriedEverywhereAndWeighedByWhereTheyRecurred) {
-  checkSweptGrasps(true);
+  checkSweptGrasps(SweepLogging::All);
+}
+
+TEST(SimpleTrainer, SweepsThatLogTheSweptClassLogNoOtherClass) {
+  checkSweptGrasps(SweepLogging::SweptClass);
 }
 
 TEST(SimpleTrainer, SweepsThatDoNotLogOnlyWeighTheExploredItemTheyCameFrom) {
-  checkSweptGrasps(false);
+  checkSweptGrasps(SweepLogging::Nothing);
 }
 
 TEST(SimpleTrainer, ProbesComeOnTopOfTheExplorationTrialsAndChainZeroHasNone) {

@@ -113,15 +113,20 @@ TEST(LearnerConfigJson, UnknownKeysAndBadValuesAreRejected) {
                       "causative.probes.sweep");
   expectRefusedNaming(base, {{"causative", {{"probes", {{"coverage_weight", 0.5}}}}}},
                       "causative.probes.coverage_weight");
-  // whether sweeps log: true unless set, a boolean, false for the simple stage only
-  EXPECT_TRUE(base.simple.probes.sweepLogs);
-  const auto measuring =
-      applyLearnerConfigJson(base, {{"simple", {{"probes", {{"sweep_logs", false}}}}}});
-  EXPECT_FALSE(measuring.simple.probes.sweepLogs);
-  EXPECT_FALSE(applyLearnerConfigJson(base, learnerConfigJson(measuring)).simple.probes.sweepLogs);
-  expectRefusedNaming(base, {{"simple", {{"probes", {{"sweep_logs", 0}}}}}},
-                      "simple.probes.sweep_logs");
-  expectRefusedNaming(base, {{"causative", {{"probes", {{"sweep_logs", false}}}}}},
+  // what sweeps log: "all" unless set, one of three names, something else for the simple
+  // stage only
+  using SweepLogging = learning::ProbeParams::SweepLogging;
+  EXPECT_EQ(base.simple.probes.sweepLogs, SweepLogging::All);
+  for (const auto& [name, value] : {std::pair{"swept_class", SweepLogging::SweptClass},
+                                    std::pair{"nothing", SweepLogging::Nothing}}) {
+    const auto set = applyLearnerConfigJson(base, {{"simple", {{"probes", {{"sweep_logs", name}}}}}});
+    EXPECT_EQ(set.simple.probes.sweepLogs, value) << name;
+    EXPECT_EQ(applyLearnerConfigJson(base, learnerConfigJson(set)).simple.probes.sweepLogs, value);
+  }
+  for (const nlohmann::json& bad : {nlohmann::json(false), nlohmann::json("some")})
+    expectRefusedNaming(base, {{"simple", {{"probes", {{"sweep_logs", bad}}}}}},
+                        "simple.probes.sweep_logs");
+  expectRefusedNaming(base, {{"causative", {{"probes", {{"sweep_logs", "nothing"}}}}}},
                       "causative.probes.sweep_logs");
 }
 
