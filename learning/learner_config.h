@@ -216,6 +216,13 @@ struct ProbeParams {
   /// elsewhere that punches here is not logged as this location's punch). Nothing: a
   /// sweep only measures its Δ's coverage, which weighs the explored item it came from, so
   /// that every item in the store is one that exploration found at its own location.
+  /// Nothing, with grasps swept at weight 0.75 (slaps chained), from the same reach models
+  /// and evaluation as coverageWeight above, seeds 1–6, seen / far [%]: 87.8/66.7,
+  /// 92.2/80.3, 93.3/73.9, 77.8/91.9, 70.0/66.7, 90.0/74.2 (means 85.2/75.6) against
+  /// 90.7/76.1 for the default: far −0.5 points (paired t −0.1; grasp −2.6), seen −5.6
+  /// (t −1.4); 692–1007 probe trials. Not taken: weighing a location's own grasps by where
+  /// else they grasp does not carry them further; the far gain of All came from the items
+  /// sweeps log at the other locations.
   enum class SweepLogging { All, SweptClass, Nothing };
   SweepLogging sweepLogs = SweepLogging::All;
 

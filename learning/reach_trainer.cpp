@@ -113,16 +113,19 @@ std::vector<TrialRecord> trainReach(const ReachConfig& c, ReachTrainerState& s,
                                     const std::vector<StageWorld*>& worlds, int trials,
                                     const BatchDone& batchDone) {
   if (worlds.empty()) throw std::invalid_argument("trainReach: no world");
-  return runTrialBatches<ReachTrialPlan, ReachResult>(
-      trials, c.replay.trialsPerUpdate, worlds,
-      [&](StageWorld& w) { return planReachTrial(c, s, w); },
-      [&](const ReachTrialPlan& p, StageWorld& w) {
-        return w.reach(p.at, c.object, p.record.goal);
-      },
-      [&](const ReachTrialPlan& p, const ReachResult& r) {
-        return learnFromReachTrial(c, s, p, r);
-      },
-      batchDone);
+  auto plan = [&](StageWorld& w) { return planReachTrial(c, s, w); };
+  auto act = [&](const ReachTrialPlan& p, StageWorld& w) {
+    return w.reach(p.at, c.object, p.record.goal);
+  };
+  auto learn = [&](const ReachTrialPlan& p, const ReachResult& r) {
+    return learnFromReachTrial(c, s, p, r);
+  };
+  // one trial per update: the next trial runs alongside, kept when nothing was logged
+  if (c.replay.trialsPerUpdate == 1)
+    return runTrialsSpeculating<ReachTrialPlan, ReachResult>(trials, s, worlds, plan, act, learn,
+                                                             batchDone);
+  return runTrialBatches<ReachTrialPlan, ReachResult>(trials, c.replay.trialsPerUpdate, worlds,
+                                                      plan, act, learn, batchDone);
 }
 
 std::vector<TrialRecord> trainReach(const ReachConfig& c, ReachTrainerState& s, StageWorld& world,

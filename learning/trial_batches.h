@@ -12,6 +12,7 @@
 #include <exception>
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -90,6 +91,53 @@ std::vector<TrialRecord> runTrialBatches(int trials, int batch,
         return plan(w);
       },
       act, learn, done);
+}
+
+/// The loop of runTrialBatches with one trial per batch (the paper's loop), with the next
+/// trial run alongside on a second world: it is planned as if the current trial logged
+/// nothing. If learning from the current trial leaves `state` as it was (compared with ==:
+/// nothing was logged), that plan is the one the loop would have made next, and its result
+/// is kept; otherwise it is dropped and the trial planned again from the state that learnt.
+/// `plan` and `learn` must act on `state` only. The records and the final state are those
+/// of runTrialBatches(trials, 1, …) exactly; worlds beyond the second are not used.
+template <class Plan, class Result, class State, class PlanFn, class ActFn, class LearnFn>
+std::vector<TrialRecord> runTrialsSpeculating(int trials, State& state,
+                                              const std::vector<StageWorld*>& worlds,
+                                              PlanFn plan, ActFn act, LearnFn learn,
+                                              const BatchDone& done = {}) {
+  if (worlds.size() < 2) return runTrialBatches<Plan, Result>(trials, 1, worlds, plan, act, learn, done);
+  std::vector<TrialRecord> out;
+  int planned = 0;
+  while (planned < trials) {
+    const Plan current = plan(*worlds.front());
+    ++planned;
+    std::optional<State> afterCurrentPlan;
+    std::optional<Plan> next;
+    if (planned < trials) {
+      afterCurrentPlan = state;
+      next = plan(*worlds.front());
+    }
+    Result results[2];
+    runOnWorlds(next ? 2 : 1, worlds, [&](std::size_t i, StageWorld& w) {
+      results[i] = act(i == 0 ? current : *next, w);
+    });
+    if (!next) {
+      out.push_back(learn(current, results[0]));
+      if (done) done(out);
+      continue;
+    }
+    State afterNextPlan = std::move(state);
+    state = *afterCurrentPlan;
+    out.push_back(learn(current, results[0]));
+    if (done) done(out);
+    if (state == *afterCurrentPlan) {  // nothing learnt: `next` is the loop's next plan
+      state = std::move(afterNextPlan);
+      ++planned;
+      out.push_back(learn(*next, results[1]));
+      if (done) done(out);
+    }
+  }
+  return out;
 }
 
 }  // namespace causact::learning

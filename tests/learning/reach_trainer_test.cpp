@@ -132,3 +132,21 @@ TEST(ReachTrainer, OneTrialPerUpdateIsThePapersLoop) {
   ASSERT_GT(single.back().storeSize, 0u);
   EXPECT_FALSE(single == paired);
 }
+
+TEST(ReachTrainer, TheNextTrialRunAlongsideGivesThePapersLoopExactly) {
+  // one trial per update on two worlds: the next trial runs on the second world, planned as
+  // if the current one logged nothing, and is kept only when it did not
+  ReachConfig c = testConfig();
+  c.trials = 400;
+  FakeWorld w1, w2, w3;
+  ReachTrainerState a = makeReachTrainerState(c, 9), b = makeReachTrainerState(c, 9);
+  const auto serial = trainReach(c, a, std::vector<StageWorld*>{&w1}, c.trials);
+  const auto alongside = trainReach(c, b, std::vector<StageWorld*>{&w2, &w3}, c.trials);
+  EXPECT_EQ(serial, alongside);
+  EXPECT_EQ(a, b);
+  ASSERT_GT(serial.back().storeSize, 20u);  // many trials learnt, so many were run again
+  const int ran = w2.reachCalls + w3.reachCalls;
+  EXPECT_EQ(w1.reachCalls, c.trials);
+  EXPECT_GT(ran, c.trials);                  // trials run alongside and dropped
+  EXPECT_GT(w3.reachCalls - (ran - c.trials), 100);  // and many kept
+}
