@@ -97,18 +97,28 @@ TEST(ReachTrainer, LoggedItemClockAnnealsOnlyWhenItemsAreLogged) {
   EXPECT_LT(busy.back().noise, c.replay.noise.initial);
 }
 
+/// The same stage trained from `seed` on one world and on two: each run's records, final
+/// state and worlds.
+struct OneWorldAndTwo {
+  FakeWorld one, first, second;
+  std::vector<TrialRecord> serial, parallel;
+  ReachTrainerState serialState, parallelState;
+  OneWorldAndTwo(const ReachConfig& c, std::uint64_t seed)
+      : serialState(makeReachTrainerState(c, seed)), parallelState(makeReachTrainerState(c, seed)) {
+    serial = trainReach(c, serialState, std::vector<StageWorld*>{&one}, c.trials);
+    parallel = trainReach(c, parallelState, std::vector<StageWorld*>{&first, &second}, c.trials);
+  }
+};
+
 TEST(ReachTrainer, BatchesGiveTheSameRecordsOnOneWorldOrTwo) {
   ReachConfig c = testConfig();
   c.trials = 120;
   c.replay.trialsPerUpdate = 2;
-  FakeWorld a1, b1, b2;
-  ReachTrainerState one = makeReachTrainerState(c, 5), two = makeReachTrainerState(c, 5);
-  const auto serial = trainReach(c, one, std::vector<StageWorld*>{&a1}, c.trials);
-  const auto parallel = trainReach(c, two, std::vector<StageWorld*>{&b1, &b2}, c.trials);
-  EXPECT_EQ(serial, parallel);
-  EXPECT_EQ(one, two);
-  EXPECT_GT(b1.reachCalls, 0);
-  EXPECT_GT(b2.reachCalls, 0);  // both worlds ran trials
+  const OneWorldAndTwo r(c, 5);
+  EXPECT_EQ(r.serial, r.parallel);
+  EXPECT_EQ(r.serialState, r.parallelState);
+  EXPECT_GT(r.first.reachCalls, 0);
+  EXPECT_GT(r.second.reachCalls, 0);  // both worlds ran trials
 }
 
 TEST(ReachTrainer, OneTrialPerUpdateIsThePapersLoop) {
@@ -138,15 +148,12 @@ TEST(ReachTrainer, TheNextTrialRunAlongsideGivesThePapersLoopExactly) {
   // if the current one logged nothing, and is kept only when it did not
   ReachConfig c = testConfig();
   c.trials = 400;
-  FakeWorld w1, w2, w3;
-  ReachTrainerState a = makeReachTrainerState(c, 9), b = makeReachTrainerState(c, 9);
-  const auto serial = trainReach(c, a, std::vector<StageWorld*>{&w1}, c.trials);
-  const auto alongside = trainReach(c, b, std::vector<StageWorld*>{&w2, &w3}, c.trials);
-  EXPECT_EQ(serial, alongside);
-  EXPECT_EQ(a, b);
-  ASSERT_GT(serial.back().storeSize, 20u);  // many trials learnt, so many were run again
-  const int ran = w2.reachCalls + w3.reachCalls;
-  EXPECT_EQ(w1.reachCalls, c.trials);
+  const OneWorldAndTwo r(c, 9);
+  EXPECT_EQ(r.serial, r.parallel);
+  EXPECT_EQ(r.serialState, r.parallelState);
+  ASSERT_GT(r.serial.back().storeSize, 20u);  // many trials learnt, so many were run again
+  const int ran = r.first.reachCalls + r.second.reachCalls;
+  EXPECT_EQ(r.one.reachCalls, c.trials);
   EXPECT_GT(ran, c.trials);                  // trials run alongside and dropped
-  EXPECT_GT(w3.reachCalls - (ran - c.trials), 100);  // and many kept
+  EXPECT_GT(r.second.reachCalls - (ran - c.trials), 100);  // and many kept
 }
