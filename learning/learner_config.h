@@ -222,7 +222,9 @@ struct ProbeParams {
   /// 90.7/76.1 for the default: far −0.5 points (paired t −0.1; grasp −2.6), seen −5.6
   /// (t −1.4); 692–1007 probe trials. Not taken: weighing a location's own grasps by where
   /// else they grasp does not carry them further; the far gain of All came from the items
-  /// sweeps log at the other locations.
+  /// sweeps log at the other locations. SweptClass, likewise, seeds 1–4 (stopped there):
+  /// 85.6/71.1, 87.8/80.8, 81.1/76.7, 93.3/55.8 (means 86.9/71.1 against 91.1/74.6): seen
+  /// −4.2 (t −3.0; grasp −15.8), far −3.5 (t −0.8; grasp +1.0, punch −11.7). Not taken.
   enum class SweepLogging { All, SweptClass, Nothing };
   SweepLogging sweepLogs = SweepLogging::All;
 
