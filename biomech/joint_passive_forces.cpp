@@ -48,6 +48,7 @@ void JointPassiveForces::calcForce(const State& state, Vector_<SpatialVec>&, Vec
                                    Vector& mobilityForces) const {
   const Vector& q = state.getQ();
   const Vector& u = state.getU();
+  const Vector* qdot = nullptr;  // looked up once, and only if an engaged stop dissipates
   for (const Term& t : terms_) {
     switch (t.kind) {
       case Kind::Spring:
@@ -59,14 +60,16 @@ void JointPassiveForces::calcForce(const State& state, Vector_<SpatialVec>&, Vec
       case Kind::Stop: {
         if (t.k == 0) break;
         const Real qt = q[t.q];
-        const Real qdot = t.d != 0 ? state.getQDot()[t.q] : Real(0);
+        if (!(qt > t.high || qt < t.low)) break;
+        if (t.d != 0 && !qdot) qdot = &state.getQDot();
+        const Real rate = t.d != 0 ? (*qdot)[t.q] : Real(0);
         if (qt > t.high) {
           const Real x = qt - t.high;
-          const Real fraw = t.k * x * (1 + t.d * qdot);
+          const Real fraw = t.k * x * (1 + t.d * rate);
           mobilityForces[t.u] += std::min(Real(0), -fraw);
-        } else if (qt < t.low) {
+        } else {
           const Real x = qt - t.low;
-          const Real fraw = t.k * x * (1 - t.d * qdot);
+          const Real fraw = t.k * x * (1 - t.d * rate);
           mobilityForces[t.u] += std::max(Real(0), -fraw);
         }
         break;
