@@ -69,6 +69,10 @@ struct ReplayParams {
   /// 80.0/77.8, 73.3/66.7, 77.8/71.4 (means 78.0/72.4 against 84.3/69.2); far slap 84.2
   /// against 62.9, far grasp 36.9 against 50.7, seen grasp 51.7 against 60.0: alone not
   /// taken (with probes of grasps and slaps, the simple default: SimpleConfig::probes).
+  /// With the balanced store it helps the grasps too: the default with the grasp items
+  /// trained unjittered (slaps and punches at 0.5; a patch, not kept), seeds 1–6 as for
+  /// balancedStore: 78.9/74.2, 86.7/63.9, 88.9/68.1, 80.0/64.2, 95.6/84.7, 87.8/81.1
+  /// (means 86.3/72.7 against 90.7/76.1; grasp −13.3 seen, −17.5 far).
   double fedJitter = 0.0;
   /// The replay store is balanced (ReplayStore): when full it drops the oldest item of its
   /// largest group, (seen location, class or event) for the simple and causative stages,
@@ -227,12 +231,28 @@ struct ProbeParams {
   /// −4.2 (t −3.0; grasp −15.8), far −3.5 (t −0.8; grasp +1.0, punch −11.7). Not taken.
   enum class SweepLogging { All, SweptClass, Nothing };
   SweepLogging sweepLogs = SweepLogging::All;
+  /// Simple stage: the classes whose explored items wait for confirmation: the item's Δ is
+  /// tried once more, without noise, at the same seen location and a fresh placement draw,
+  /// and only if it produces the class again are both trials' items logged (the chain, if
+  /// the class has one, starts from the confirming trial). A Δ at the edge of its class's
+  /// region, which a centimetre of placement loses, is not logged at all. Off by default.
+  /// Grasps confirmed, from the world-revision-8 reach models, seeds 1–6, seen (5 trials
+  /// per cell) / the 40 far validation locations (3 per cell) [%]: 78.9/77.8, 91.1/76.4,
+  /// 76.7/67.8, 88.9/71.4, 75.6/62.8, 90.0/92.2 (means 83.5/74.7) against 90.7/76.1 for the
+  /// default: seen −7.2 points (paired t −3.3; grasp −20.6), far −1.4 (grasp −14.6); 73–88 %
+  /// of the explored grasps were confirmed. Not taken. A likely cause, not measured: each
+  /// confirmed Δ fills two places of its (location, grasp) group of the balanced store, so
+  /// the group holds fewer distinct Δs.
+  std::vector<std::string> confirm = {};
 
   bool covers(const std::string& name) const {
     return only.empty() || std::find(only.begin(), only.end(), name) != only.end();
   }
   bool sweeps(const std::string& name) const {
     return std::find(sweep.begin(), sweep.end(), name) != sweep.end();
+  }
+  bool confirms(const std::string& name) const {
+    return std::find(confirm.begin(), confirm.end(), name) != confirm.end();
   }
 };
 

@@ -80,4 +80,21 @@ std::optional<LocationProbe> makeSweepProbe(const std::optional<LocationProbe>& 
                         std::move(perturbation), rng, "makeSweepProbe");
 }
 
+LocationProbe makeConfirmProbe(std::size_t seenIndex, std::size_t seenCount, int chain,
+                               int request, std::vector<double> perturbation,
+                               std::vector<double> goal, double score) {
+  if (seenIndex >= seenCount)
+    throw std::invalid_argument("makeConfirmProbe: location index out of range");
+  LocationProbe p;
+  p.location = seenIndex;
+  p.request = request;
+  p.perturbation = std::move(perturbation);
+  p.tried.assign(seenCount, false);
+  p.tried[seenIndex] = true;
+  p.chainLeft = chain;
+  p.pendingGoal = std::move(goal);
+  p.pendingScore = score;
+  return p;
+}
+
 }  // namespace causact::learning

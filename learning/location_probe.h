@@ -27,11 +27,16 @@ struct LocationProbe {
   bool sweep = false;
   /// Sweep: the seen locations where the class recurred so far, the logged one included.
   int recurred = 0;
+  /// Confirmation (makeConfirmProbe): the goal [rad] and score of the explored trial whose
+  /// item waits to be logged; empty for any other probe.
+  std::vector<double> pendingGoal;
+  double pendingScore = 0.0;
 
   bool operator==(const LocationProbe& o) const {
     return location == o.location && request == o.request && perturbation == o.perturbation &&
            tried == o.tried && chainLeft == o.chainLeft && sweep == o.sweep &&
-           recurred == o.recurred;
+           recurred == o.recurred && pendingGoal == o.pendingGoal &&
+           pendingScore == o.pendingScore;
   }
 };
 
@@ -66,5 +71,13 @@ std::optional<LocationProbe> makeSweepProbe(const std::optional<LocationProbe>& 
                                             std::size_t seenIndex, std::size_t seenCount,
                                             int request, std::vector<double> perturbation,
                                             int recurred, std::mt19937_64& rng);
+
+/// The confirmation of an explored item (ProbeParams::confirm): its Δ tried again at the
+/// same seen location `seenIndex` of `seenCount`, holding the explored trial's goal and score
+/// until it is confirmed. Its tried flags are the location's alone, and its chain is
+/// `chain`, so that a confirmed item's follow-ups are an explored item's.
+LocationProbe makeConfirmProbe(std::size_t seenIndex, std::size_t seenCount, int chain,
+                               int request, std::vector<double> perturbation,
+                               std::vector<double> goal, double score);
 
 }  // namespace causact::learning

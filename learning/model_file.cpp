@@ -71,7 +71,10 @@ void writeProbes(std::ostream& out, int probeTrials, const std::deque<LocationPr
     for (double v : p.perturbation) out << ' ' << num(v);
     out << ' ' << p.chainLeft << ' ' << p.tried.size();
     for (bool t : p.tried) out << ' ' << (t ? 1 : 0);
-    out << ' ' << (p.sweep ? 1 : 0) << ' ' << p.recurred << '\n';
+    out << ' ' << (p.sweep ? 1 : 0) << ' ' << p.recurred << ' ' << p.pendingGoal.size();
+    for (double v : p.pendingGoal) out << ' ' << num(v);
+    if (!p.pendingGoal.empty()) out << ' ' << num(p.pendingScore);
+    out << '\n';
   }
 }
 
@@ -324,6 +327,14 @@ void readProbes(Reader& r, const std::string& where, int requests, int perturbat
                    "left and at least the location it was logged at)");
       if (!p.sweep && p.recurred != 0) r.fail("recurred count of " + w + " is set, but it is no sweep");
     }
+    if (version >= 6) {
+      const long long g = r.integer("pending-goal size of " + w, 0, 3);
+      if (g != 0 && (g != 3 || !sweeps || p.sweep))
+        r.fail("pending-goal size of " + w + ": must be 0, or 3 for a confirmation (simple "
+               "stage only, no sweep)");
+      for (long long k = 0; k < g; ++k) p.pendingGoal.push_back(r.real("pending goal of " + w));
+      if (g) p.pendingScore = r.real("pending score of " + w);
+    }
     if (p.location >= p.tried.size() || !p.tried[p.location])
       r.fail("location of " + w + " is not among its tried flags, or not flagged as tried");
     probes.push_back(std::move(p));
@@ -482,7 +493,7 @@ ModelFile readModelFile(std::istream& in) {
                                first.substr(0, 60) + "', expected 'causact-model " +
                                std::to_string(kModelFileVersion) + "')");
     if (versionText == "1" || versionText == "2" || versionText == "3" || versionText == "4" ||
-        versionText == std::to_string(kModelFileVersion))
+        versionText == "5" || versionText == std::to_string(kModelFileVersion))
       version = std::stoi(versionText);
     else
       throw std::runtime_error("causact-model: unsupported format version '" + versionText +

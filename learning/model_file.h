@@ -12,13 +12,14 @@
 
 namespace causact::learning {
 
-/// Format version written by this build. It reads this one, version 4, whose replay items
+/// Format version written by this build. It reads this one, version 5, whose probes have no
+/// pending goal (read as none: no confirmation waits), version 4, whose replay items
 /// have no coverage and weight (read as 0 and 1: not swept), version 3, whose probes have no
 /// sweep flag and count (read as chained probes, not sweeps), version 2, whose replay stores
 /// have no balance flag and no item groups either (read as a plain FIFO, every item in group
 /// 0), and version 1, which has no `probes` line either (a simple trainer read from it has no
 /// probes).
-inline constexpr int kModelFileVersion = 5;
+inline constexpr int kModelFileVersion = 6;
 
 /// The stages trained so far, each as its full trainer state (networks, replay store,
 /// schedule clocks, RNG), so training resumes with identical results.
@@ -32,11 +33,11 @@ struct ModelFile {
   }
 };
 
-/// Writes `model` in the causact-model format, version 5 (plain text, whitespace-separated
+/// Writes `model` in the causact-model format, version 6 (plain text, whitespace-separated
 /// tokens; '#' starts a comment to the end of the line; doubles as %.17g, so a round trip is
 /// exact):
 ///
-///     causact-model 5
+///     causact-model 6
 ///     reach-trainer                       (each section optional, at most once, any order)
 ///       trial <int> noise-step <int>
 ///       rng <n> <n unsigned integers>     (std::mt19937_64 stream state)
@@ -52,6 +53,8 @@ struct ModelFile {
 ///         then per waiting probe, first to run first: probe <seen-location index>
 ///         <class 0 grasp, 1 slap, 2 punch> 3 <Δ [rad] ×3> <chain left> <n> <tried 0|1 ×n>
 ///         <sweep 0|1> <locations where the class recurred>  (LocationProbe; not in 1–3)
+///         <n 0|3> <the goal [rad] ×n and score of the explored trial awaiting confirmation,
+///         if n is 3>  (LocationProbe::pendingGoal, pendingScore; not in 1–5)
 ///       simple-network  goal-ranges <lo hi> ×3  <cascade>
 ///       <replay-store>
 ///     end-simple-trainer
@@ -59,7 +62,7 @@ struct ModelFile {
 ///       trial … rng …
 ///       probes … as above, each probe: probe <seen-location index> <object index, the
 ///         plan network's category order> 6 <Δ1, Δ2 [rad] ×6> <chain left> <n> <tried…>
-///         <sweep 0|1> <recurred>
+///         <sweep 0|1> <recurred> <0: no pending goal>
 ///       causative-network  goal-ranges <lo hi> ×3  <cascade>
 ///       plan-network <n> <category names>  <mlp>
 ///       <replay-store>

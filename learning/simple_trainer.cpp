@@ -169,12 +169,32 @@ TrialRecord learnFromSimpleTrial(const SimpleConfig& c, SimpleTrainerState& s,
       !sweeping || c.probes.sweepLogs == SweepLogging::All ||
       (c.probes.sweepLogs == SweepLogging::SweptClass && res.richClass &&
        static_cast<int>(*res.richClass) == plan.probe->request);
+  const bool confirming = plan.probe && !plan.probe->pendingGoal.empty();
   if (mayLog && !res.failed && res.richClass && res.score >= r.threshold) {
+    const std::string name = getName(*res.richClass);
+    const int cls = static_cast<int>(*res.richClass);
+    if (!plan.probe && c.probes.confirms(name)) {
+      // nothing is logged until the same Δ produces the class again here
+      s.probes.push_back(makeConfirmProbe(plan.seenIndex, plan.seenCount, c.probes.chain, cls,
+                                          r.perturbation,
+                                          std::vector<double>(r.goal.begin(), r.goal.end()),
+                                          res.score));
+      r.storeSize = s.store.size();
+      return r;
+    }
     // the item maps the goal plus the class that *occurred* onto the perturbation applied
     Eigen::VectorXd target(3);
     target << plan.delta[0], plan.delta[1], plan.delta[2];
+    const bool confirmed = confirming && cls == plan.probe->request;
+    if (confirmed) {  // the explored item that waited, logged as it would have been
+      const std::vector<double>& g = plan.probe->pendingGoal;
+      ReplayItem pending{s.network.makeContext({g[0], g[1], g[2]}, *res.richClass), target,
+                         plan.probe->pendingScore, makeStoreGroup(plan.seenIndex, cls)};
+      logAndRetrain(s.network.updCascade(), s.store, std::move(pending), c.replay, s.rng,
+                    s.noiseStep);
+    }
     ReplayItem item{s.network.makeContext(r.goal, *res.richClass), target, res.score,
-                    makeStoreGroup(plan.seenIndex, static_cast<int>(*res.richClass))};
+                    makeStoreGroup(plan.seenIndex, cls)};
     if (plan.probe)  // the last 3 context units are the class
       logProbeAndRetrain(s.network.updCascade(), s.store, std::move(item), c.replay,
                          c.probes.inPlace, 3, s.rng);
@@ -182,16 +202,17 @@ TrialRecord learnFromSimpleTrial(const SimpleConfig& c, SimpleTrainerState& s,
       logAndRetrain(s.network.updCascade(), s.store, std::move(item), c.replay, s.rng,
                     s.noiseStep);
     r.logged = true;
-    const std::string name = getName(*res.richClass);
-    if (!plan.probe && c.probes.sweeps(name)) {
-      if (auto next = makeSweepProbe(std::nullopt, plan.seenIndex, plan.seenCount,
-                                     static_cast<int>(*res.richClass), r.perturbation, 1, s.rng))
+    // a confirmed item goes on as an explored one; another class from a confirmation stops
+    const bool asExplored = !plan.probe || confirmed;
+    if (asExplored && c.probes.sweeps(name)) {
+      if (auto next = makeSweepProbe(std::nullopt, plan.seenIndex, plan.seenCount, cls,
+                                     r.perturbation, 1, s.rng))
         s.probes.push_back(std::move(*next));
-    } else if (c.probes.covers(name) && !c.probes.sweeps(name) &&
+    } else if (!(confirming && !confirmed) && c.probes.covers(name) && !c.probes.sweeps(name) &&
                !(plan.probe && plan.probe->sweep)) {
-      if (auto next = makeFollowUpProbe(plan.probe, plan.seenIndex, plan.seenCount,
-                                        c.probes.chain, static_cast<int>(*res.richClass),
-                                        r.perturbation, s.rng))
+      if (auto next = makeFollowUpProbe(asExplored ? std::nullopt : plan.probe, plan.seenIndex,
+                                        plan.seenCount, c.probes.chain, cls, r.perturbation,
+                                        s.rng))
         s.probes.push_back(std::move(*next));
     }
   }

@@ -142,15 +142,17 @@ json probesJson(const ProbeParams& p) {
           {"only", p.only},
           {"sweep", p.sweep},
           {"coverage_weight", p.coverageWeight},
-          {"sweep_logs", sweepLoggingName(p.sweepLogs)}};
+          {"sweep_logs", sweepLoggingName(p.sweepLogs)},
+          {"confirm", p.confirm}};
 }
 
 /// Reads {"chain": int in [0, 16], "in_place": bool, "only": [names], "sweep": [names],
-/// "coverage_weight": number in [0, 1], "sweep_logs": "all" | "swept_class" | "nothing"};
+/// "coverage_weight": number in [0, 1], "sweep_logs": "all" | "swept_class" | "nothing",
+/// "confirm": [names]};
 /// `names`: what `only` and `sweep` may list, the
 /// stage's `noun` (classes or objects, listed in the message); `sweeps`: whether the stage
-/// has sweeps (simple only; else `sweep` must be empty, `coverage_weight` 0 and
-/// `sweep_logs` "all").
+/// has sweeps and confirmations (simple only; else `sweep` and `confirm` must be empty,
+/// `coverage_weight` 0 and `sweep_logs` "all"; a class is swept or confirmed, not both).
 void readProbes(const json& j, ProbeParams& p, const std::string& path,
                 const std::vector<std::string>& names, const std::string& noun, bool sweeps) {
   p.chain = j.at("chain").get<int>();
@@ -194,6 +196,12 @@ void readProbes(const json& j, ProbeParams& p, const std::string& path,
     throw BadInput("--config: '" + path + ".sweep_logs' must be \"all\", \"swept_class\" or \"nothing\"");
   if (!sweeps && p.sweepLogs != SweepLogging::All)
     throw BadInput("--config: '" + path + ".sweep_logs' must be \"all\" (only the simple stage sweeps)");
+  p.confirm = readNames("confirm");
+  if (!sweeps && !p.confirm.empty())
+    throw BadInput("--config: '" + path + ".confirm' must be empty (only the simple stage confirms)");
+  for (const std::string& n : p.confirm)
+    if (p.sweeps(n))
+      throw BadInput("--config: '" + path + "' both sweeps and confirms '" + n + "'; choose one");
 }
 
 }  // namespace

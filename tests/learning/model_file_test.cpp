@@ -72,20 +72,26 @@ std::string dropLineEnds(const std::string& text, const std::string& linePrefix,
   return older.replace(0, header.size(), "causact-model " + std::to_string(from - 1));
 }
 
-/// A version-5 text as version 4 wrote it: without each replay item's coverage and weight
-/// (its last two tokens, which must be 0 1: no sweep weighed it).
-std::string toVersionFour(const std::string& v5) { return dropLineEnds(v5, "  item ", " 0 1", 5); }
+/// A version-6 text as version 5 wrote it: without each probe's pending-goal size (its last
+/// token, which must be 0: no confirmation waits).
+std::string toVersionFive(const std::string& v6) { return dropLineEnds(v6, "  probe ", " 0", 6); }
 
-/// A version-5 text as version 3 wrote it: as version 4, and without each probe's sweep flag
-/// and count (its last two tokens, which must be 0 0: a chained probe).
-std::string toVersionThree(const std::string& v5) {
-  return dropLineEnds(toVersionFour(v5), "  probe ", " 0 0", 4);
+/// A version-6 text as version 4 wrote it: as version 5, and without each replay item's
+/// coverage and weight (its last two tokens, which must be 0 1: no sweep weighed it).
+std::string toVersionFour(const std::string& v6) {
+  return dropLineEnds(toVersionFive(v6), "  item ", " 0 1", 5);
 }
 
-/// A version-5 text as version 2 wrote it: as version 3, and without each store's balance
+/// A version-6 text as version 3 wrote it: as version 4, and without each probe's sweep flag
+/// and count (its last two tokens, which must be 0 0: a chained probe).
+std::string toVersionThree(const std::string& v6) {
+  return dropLineEnds(toVersionFour(v6), "  probe ", " 0 0", 4);
+}
+
+/// A version-6 text as version 2 wrote it: as version 3, and without each store's balance
 /// flag and each item's group (their last tokens, which must be 0: a plain store, group 0).
-std::string toVersionTwo(const std::string& v5) {
-  std::istringstream lines(toVersionThree(v5));
+std::string toVersionTwo(const std::string& v6) {
+  std::istringstream lines(toVersionThree(v6));
   std::string v2;
   int dropped = 0;
   for (std::string line; std::getline(lines, line);) {
@@ -127,7 +133,7 @@ TEST(ModelFile, RoundTripIsExact) {
   ASSERT_GT(m.simple->store.size(), 0u);
   ASSERT_GT(m.causative->store.size(), 0u);
   const std::string text = toText(m);
-  EXPECT_EQ(text.rfind("causact-model 5\n", 0), 0u);
+  EXPECT_EQ(text.rfind("causact-model 6\n", 0), 0u);
   ASSERT_TRUE(m.simple->store.isBalanced());
   ASSERT_EQ(m.simple->store.size(), 12u);
   ASSERT_FALSE(m.causative->store.isBalanced());
@@ -141,7 +147,8 @@ TEST(ModelFile, RoundTripIsExact) {
   ModelFile partial;
   partial.reach = m.reach;
   EXPECT_TRUE(fromText(toText(partial)) == partial);
-  // version 4 held no coverage weights: its items read as unswept
+  // version 5 held no pending goals, version 4 no coverage weights either
+  EXPECT_TRUE(fromText(toVersionFive(text)) == m);
   EXPECT_TRUE(fromText(toVersionFour(text)) == m);
 }
 
@@ -225,20 +232,36 @@ TEST(ModelFile, SimpleProbesRoundTripAndResumeWithIdenticalResults) {
   first.chainLeft = 0;
   first.recurred = 2;
   const std::string sweptText = toText(swept);
-  EXPECT_NE(sweptText.find(" 1 2\n"), std::string::npos);
+  EXPECT_NE(sweptText.find(" 1 2 0\n"), std::string::npos);
   EXPECT_TRUE(fromText(sweptText) == swept);
   EXPECT_FALSE(fromText(sweptText) == m);
   // … and a sweep flag or count that cannot be is refused
   auto withFirstProbeEnd = [](std::string t, const std::string& end) {
     const std::size_t line = t.find("  probe ");
     const std::size_t eol = t.find('\n', line);
-    return t.replace(eol - 4, 4, end);
+    return t.replace(eol - 6, 6, end);
   };
-  for (const char* end : {" 1 0", " 0 1"}) {
+  for (const char* end : {" 1 0 0", " 0 1 0"}) {
     const std::string e = errorOf(withFirstProbeEnd(sweptText, end));
     EXPECT_NE(e.find("probe 0 of simple-trainer"), std::string::npos) << end << ": " << e;
   }
-  EXPECT_EQ(errorOf(withFirstProbeEnd(sweptText, " 1 2")), "");
+  EXPECT_EQ(errorOf(withFirstProbeEnd(sweptText, " 1 2 0")), "");
+  // a waiting confirmation (ProbeParams::confirm) keeps the goal and score it holds
+  ModelFile confirming = m;
+  LocationProbe& waiting = confirming.simple->probes.front();
+  waiting.pendingGoal = {0.125, 1.25, -0.5};
+  waiting.pendingScore = 0.625;
+  const std::string confirmingText = toText(confirming);
+  EXPECT_NE(confirmingText.find(" 0 0 3 0.125 1.25 -0.5 0.625\n"), std::string::npos);
+  EXPECT_TRUE(fromText(confirmingText) == confirming);
+  EXPECT_FALSE(fromText(confirmingText) == m);
+  // … but not on a sweep, nor with a goal of another size
+  for (const std::string& t :
+       {withFirstProbeEnd(sweptText, " 1 2 3 0.125 1.25 -0.5 0.625"),
+        withFirstProbeEnd(sweptText, " 0 0 2 0.125 1.25 0.625")}) {
+    const std::string e = errorOf(t);
+    EXPECT_NE(e.find("pending-goal size of probe 0 of simple-trainer"), std::string::npos) << e;
+  }
   // a probe whose location is not among its tried flags is refused
   std::string bad = text;
   const std::size_t p = bad.find("  probe ") + 8;
@@ -298,7 +321,7 @@ TEST(ModelFile, CorruptFileThrowsNamingTheProblem) {
     const std::string e = errorOf(flag);
     EXPECT_NE(e.find("balance flag"), std::string::npos) << e;
   }
-  EXPECT_NE(errorOf("causact-model 6\nend-model\n").find("unsupported format version"),
+  EXPECT_NE(errorOf("causact-model 7\nend-model\n").find("unsupported format version"),
             std::string::npos);
   // a number replaced by garbage
   std::string bad = text;

@@ -366,3 +366,111 @@ TEST(SimpleTrainer, ProbesFollowOnlyTheClassesListed) {
   EXPECT_GT(probes, 10);
   EXPECT_GT(loggedPunches, 5);
 }
+
+namespace {
+
+/// The fake world, but a grasp holds only at about half of the placements: where the
+/// placement's millimetres fall one way (a Δ at the edge of its region, lost to a small move).
+struct PlacementSensitiveGraspWorld : FakeWorld {
+  SimpleResult simpleAction(const Location& at, const std::string& object,
+                            const std::array<double, 3>& goal,
+                            const std::array<double, 3>& delta) override {
+    SimpleResult r = FakeWorld::simpleAction(at, object, goal, delta);
+    if (r.richClass == SimpleProgram::Grasp && std::sin(1e4 * (at.x + at.y)) < 0) {
+      r.richClass.reset();
+      r.score = 0;
+    }
+    return r;
+  }
+};
+
+}  // namespace
+
+TEST(SimpleTrainer, ConfirmedGraspsAreLoggedOnlyWhenTheSameDeltaGraspsAgainThere) {
+  SimpleConfig c = testConfig();
+  c.placementJitter = 0.01;
+  c.replay.storeCapacity = 5000;  // nothing is dropped, so every logged item can be counted
+  c.probes.chain = 1;
+  c.probes.only = {"grasp"};
+  c.probes.confirm = {"grasp"};
+  PlacementSensitiveGraspWorld world;
+  const ReachNetwork reach = someReach();
+  SimpleTrainerState s = makeSimpleTrainerState(c, 6);
+  const auto seen = seenLocations();
+  std::optional<TrialRecord> waiting;  // an explored grasp awaiting its confirmation
+  std::string confirmedAt;             // where the last confirmed grasp was
+  auto seenIndexOf = [&](const std::string& name) {
+    for (std::size_t k = 0; k < seen.size(); ++k)
+      if (seen[k].name == name) return k;
+    return seen.size();
+  };
+  bool followUpDue = false;
+  int confirmed = 0, refused = 0, followUps = 0, otherLogged = 0;
+  for (int i = 0; i < 600; ++i) {
+    const std::size_t before = s.store.size();
+    const int trialBefore = s.trial;
+    const TrialRecord r = runSimpleTrial(c, s, reach, world, seen);
+    const bool grasped = r.outcome == "grasp" && r.score >= r.threshold;
+    if (waiting) {
+      // the next trial is the confirmation: same place, Δ and request, no noise, no clock
+      ASSERT_TRUE(r.probe) << "trial " << i;
+      EXPECT_EQ(r.location, waiting->location);
+      EXPECT_NE(r.x, waiting->x);  // a fresh placement draw
+      EXPECT_EQ(r.perturbation, waiting->perturbation);
+      EXPECT_EQ(r.request, "grasp");
+      EXPECT_EQ(r.noise, 0.0);
+      EXPECT_EQ(s.trial, trialBefore);
+      if (grasped) {
+        ++confirmed;
+        ASSERT_EQ(s.store.size(), before + 2);  // the explored item, then the confirming one
+        const ReplayItem& first = s.store.at(before);
+        const ReplayItem& second = s.store.at(before + 1);
+        EXPECT_EQ(first.input, s.network.makeContext(waiting->goal, SimpleProgram::Grasp));
+        EXPECT_EQ(first.score, waiting->score);
+        EXPECT_EQ(second.input, s.network.makeContext(r.goal, SimpleProgram::Grasp));
+        EXPECT_EQ(second.score, r.score);
+        for (const ReplayItem* it : {&first, &second})
+          for (int j = 0; j < 3; ++j) EXPECT_EQ(it->target[j], r.perturbation[j]);
+        EXPECT_TRUE(r.logged);
+        // its chain starts here, as an explored item's would: one probe elsewhere
+        ASSERT_EQ(s.probes.size(), 1u);
+        EXPECT_NE(s.probes.front().location, seenIndexOf(r.location));
+        EXPECT_TRUE(s.probes.front().pendingGoal.empty());
+        confirmedAt = r.location;
+        followUpDue = true;
+      } else {
+        ++refused;
+        // the explored grasp is never logged; another rich class is logged as any probe's
+        EXPECT_EQ(s.store.size(), before + (r.logged ? 1u : 0u));
+        EXPECT_TRUE(s.probes.empty());
+      }
+      waiting.reset();
+      continue;
+    }
+    if (followUpDue) {
+      ASSERT_TRUE(r.probe);
+      EXPECT_NE(r.location, confirmedAt);
+      ++followUps;
+      followUpDue = false;
+      EXPECT_EQ(s.store.size(), before + (r.logged ? 1u : 0u));  // logged at once
+      EXPECT_TRUE(s.probes.empty());  // chain 1: nothing follows a follow-up
+      continue;
+    }
+    ASSERT_FALSE(r.probe) << "trial " << i;
+    if (grasped) {
+      EXPECT_FALSE(r.logged);
+      EXPECT_EQ(s.store.size(), before);
+      ASSERT_EQ(s.probes.size(), 1u);
+      EXPECT_EQ(s.probes.front().location, seenIndexOf(r.location));
+      waiting = r;
+    } else if (r.logged) {
+      ++otherLogged;  // slaps and punches are logged at once
+      EXPECT_NE(r.outcome, "grasp");
+      EXPECT_EQ(s.store.size(), before + 1);
+    }
+  }
+  EXPECT_GT(confirmed, 5);
+  EXPECT_GT(refused, 5);
+  EXPECT_EQ(followUps, confirmed);
+  EXPECT_GT(otherLogged, 20);
+}

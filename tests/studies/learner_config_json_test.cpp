@@ -128,6 +128,23 @@ TEST(LearnerConfigJson, UnknownKeysAndBadValuesAreRejected) {
                         "simple.probes.sweep_logs");
   expectRefusedNaming(base, {{"causative", {{"probes", {{"sweep_logs", "nothing"}}}}}},
                       "causative.probes.sweep_logs");
+  // confirmations: the simple stage's classes, none swept as well
+  ASSERT_TRUE(base.simple.probes.confirm.empty());
+  const auto confirmed =
+      applyLearnerConfigJson(base, {{"simple", {{"probes", {{"confirm", {"grasp"}}}}}}});
+  EXPECT_TRUE(confirmed.simple.probes.confirms("grasp"));
+  EXPECT_FALSE(confirmed.simple.probes.confirms("slap"));
+  EXPECT_EQ(applyLearnerConfigJson(base, learnerConfigJson(confirmed)).simple.probes.confirm,
+            std::vector<std::string>{"grasp"});
+  expectRefusedNaming(base, {{"simple", {{"probes", {{"confirm", {"lever"}}}}}}},
+                      "simple.probes.confirm' names 'lever");
+  expectRefusedNaming(base, {{"simple", {{"probes", {{"confirm", "grasp"}}}}}},
+                      "simple.probes.confirm' has the wrong type");
+  expectRefusedNaming(
+      base, {{"simple", {{"probes", {{"confirm", {"grasp"}}, {"sweep", {"grasp"}}}}}}},
+      "both sweeps and confirms 'grasp'");
+  expectRefusedNaming(base, {{"causative", {{"probes", {{"confirm", {"door"}}}}}}},
+                      "causative.probes.confirm");
 }
 
 TEST(LearnerConfigJson, TrialSettingsArePerStageAndChecked) {
