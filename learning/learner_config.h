@@ -72,7 +72,10 @@ struct ReplayParams {
   /// With the balanced store it helps the grasps too: the default with the grasp items
   /// trained unjittered (slaps and punches at 0.5; a patch, not kept), seeds 1–6 as for
   /// balancedStore: 78.9/74.2, 86.7/63.9, 88.9/68.1, 80.0/64.2, 95.6/84.7, 87.8/81.1
-  /// (means 86.3/72.7 against 90.7/76.1; grasp −13.3 seen, −17.5 far).
+  /// (means 86.3/72.7 against 90.7/76.1; grasp −13.3 seen, −17.5 far). More jitter does
+  /// worse too: the default with 0.8, seeds 1–6: 85.6/64.7, 87.8/71.9, 70.0/62.5, 83.3/63.9,
+  /// 78.9/64.4, 84.4/67.5 (means 81.7/65.8; seen −9.1, paired t −5.5; far −10.3, t −6.7;
+  /// grasp −24.4 seen, −25.6 far).
   double fedJitter = 0.0;
   /// The replay store is balanced (ReplayStore): when full it drops the oldest item of its
   /// largest group, (seen location, class or event) for the simple and causative stages,
