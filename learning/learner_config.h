@@ -75,7 +75,9 @@ struct ReplayParams {
   /// (means 86.3/72.7 against 90.7/76.1; grasp −13.3 seen, −17.5 far). More jitter does
   /// worse too: the default with 0.8, seeds 1–6: 85.6/64.7, 87.8/71.9, 70.0/62.5, 83.3/63.9,
   /// 78.9/64.4, 84.4/67.5 (means 81.7/65.8; seen −9.1, paired t −5.5; far −10.3, t −6.7;
-  /// grasp −24.4 seen, −25.6 far).
+  /// grasp −24.4 seen, −25.6 far), and so does less: 0.3, seeds 1–6: 71.1/62.5, 93.3/71.9,
+  /// 78.9/76.9, 91.1/77.2, 83.3/80.3, 83.3/85.3 (means 83.5/75.7; seen −7.2, t −2.1; far
+  /// −0.4; grasp −18.9 seen, −11.0 far).
   double fedJitter = 0.0;
   /// The replay store is balanced (ReplayStore): when full it drops the oldest item of its
   /// largest group, (seen location, class or event) for the simple and causative stages,
