@@ -202,14 +202,15 @@ TrialRecord learnFromSimpleTrial(const SimpleConfig& c, SimpleTrainerState& s,
       logAndRetrain(s.network.updCascade(), s.store, std::move(item), c.replay, s.rng,
                     s.noiseStep);
     r.logged = true;
-    // a confirmed item goes on as an explored one; another class from a confirmation stops
+    // a confirmed item goes on as an explored one; another class from a confirmation stops,
+    // as does anything a sweep's trial logs
     const bool asExplored = !plan.probe || confirmed;
+    const bool mayFollow = confirming ? confirmed : !(plan.probe && plan.probe->sweep);
     if (asExplored && c.probes.sweeps(name)) {
       if (auto next = makeSweepProbe(std::nullopt, plan.seenIndex, plan.seenCount, cls,
                                      r.perturbation, 1, s.rng))
         s.probes.push_back(std::move(*next));
-    } else if (!(confirming && !confirmed) && c.probes.covers(name) && !c.probes.sweeps(name) &&
-               !(plan.probe && plan.probe->sweep)) {
+    } else if (mayFollow && c.probes.covers(name) && !c.probes.sweeps(name)) {
       if (auto next = makeFollowUpProbe(asExplored ? std::nullopt : plan.probe, plan.seenIndex,
                                         plan.seenCount, c.probes.chain, cls, r.perturbation,
                                         s.rng))

@@ -52,6 +52,13 @@ struct PatchyGraspWorld : FakeWorld {
   }
 };
 
+/// Index of the seen location named `name`, −1 if none is.
+int indexOfSeen(const std::vector<Location>& seen, const std::string& name) {
+  for (std::size_t i = 0; i < seen.size(); ++i)
+    if (seen[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
 ReachNetwork someReach() {
   std::mt19937_64 rng(5);
   return makeReachNetwork(ReachConfig{}, rng);
@@ -158,11 +165,7 @@ TEST(SimpleTrainer, ProbesTryTheLoggedDeltaAtAnotherSeenLocationWithoutNoise) {
   const ReachNetwork reach = someReach();
   SimpleTrainerState s = makeSimpleTrainerState(c, 3);
   const auto seen = seenLocations();
-  auto seenIndexOf = [&](const std::string& name) {
-    for (std::size_t i = 0; i < seen.size(); ++i)
-      if (seen[i].name == name) return static_cast<int>(i);
-    return -1;
-  };
+  auto seenIndexOf = [&](const std::string& name) { return indexOfSeen(seen, name); };
   std::optional<TrialRecord> logged;   // the last logged trial, while its probes may follow
   std::vector<int> triedSinceExplored; // seen locations the current Δ was run at
   int probes = 0, chained = 0, explored = 0;
@@ -400,9 +403,7 @@ TEST(SimpleTrainer, ConfirmedGraspsAreLoggedOnlyWhenTheSameDeltaGraspsAgainThere
   std::optional<TrialRecord> waiting;  // an explored grasp awaiting its confirmation
   std::string confirmedAt;             // where the last confirmed grasp was
   auto seenIndexOf = [&](const std::string& name) {
-    for (std::size_t k = 0; k < seen.size(); ++k)
-      if (seen[k].name == name) return k;
-    return seen.size();
+    return static_cast<std::size_t>(indexOfSeen(seen, name));
   };
   bool followUpDue = false;
   int confirmed = 0, refused = 0, followUps = 0, otherLogged = 0;
