@@ -64,6 +64,9 @@ struct HandParameters {
       // other across a gap (4.4 cm between pad surfaces) a little narrower than
       // the cylinder (6 cm), so a grasp has to push the digits apart and their
       // springs then squeeze.
+      // Rest angles that open the C by up to 1.6 cm or close it by up to 1.8 cm,
+      // and a 5-cm cylinder, grasp no more often (README, "Why slaps and grasps
+      // carry over ...": `causact map` around the seed-1 reach goals).
       {"thumb", 0.055, 0.012, 0.030, 1.908, -1.0, 0.040, 0.035, 0.0095, 0.018, 0.012, 0.25, 0.17,
        0.30, 0.15},
       {"index", 0.095, 0.0, 0.026, 0.0, 1.0, 0.045, 0.045, 0.0085, 0.018, 0.012, 1.00, 0.75, 0.30,
