@@ -12,8 +12,16 @@ a set as far from the training locations as the unseen ones are: the default uns
 lie 7.7-10.4 cm from their nearest seen one, the default 40 validation locations 0.6-7.2 cm
 (median 4.3 cm), so the default set flatters the unseen rates.
 
+With --mirrored, 20 locations are drawn and each is followed by its mirror image across the
+shoulder's vertical plane (x, -y), both keeping the gaps: a set balanced between the two
+sides. The hand is not symmetric about that plane (its thumb is on one side), so the sides
+differ: at the 40 far validation locations (--min-seen-gap 0.07, 25 of them at y < 0) the
+six default seeds' simple stages grasp in 73.6 % of trials at y < 0 and 47.8 % at y > 0
+(slap 61.6 and 89.6 %), and the paper's unseen locations lie three on each side.
+
     /usr/bin/python3 scripts/draw-validation-locations.py OUT/locations.csv > validation.csv
     /usr/bin/python3 scripts/draw-validation-locations.py --min-seen-gap 0.07 OUT/locations.csv
+    /usr/bin/python3 scripts/draw-validation-locations.py --min-seen-gap 0.07 --mirrored OUT/locations.csv
 
 Bad input (a missing or malformed file, no unseen locations, a gap outside 0-0.1 m, or an
 unknown argument) prints a message and exits with code 2.
@@ -45,6 +53,8 @@ def main():
     parser.add_argument("locations", help="locations CSV (name,x,y,set)")
     parser.add_argument("--min-seen-gap", type=float, default=0.0,
                         help="least distance from every seen location [m] (default 0)")
+    parser.add_argument("--mirrored", action="store_true",
+                        help="draw half as many and add each one's mirror image (x, -y)")
     args = parser.parse_args()
     if not 0.0 <= args.min_seen_gap <= 0.1:
         fail(f"--min-seen-gap {args.min_seen_gap}: must lie in [0, 0.1] m")
@@ -57,6 +67,10 @@ def main():
     seen = [(x, y) for s, x, y in rows if s == "seen"]
     if not unseen:
         fail(f"{args.locations}: no unseen locations")
+    def keeps_gaps(x, y):
+        return all(math.hypot(x - ux, y - uy) >= MIN_GAP_M for ux, uy in unseen) and all(
+            math.hypot(x - sx, y - sy) >= args.min_seen_gap for sx, sy in seen)
+
     rng = random.Random(SEED)
     chosen = []
     for _ in range(MAX_DRAWS):
@@ -64,9 +78,11 @@ def main():
             break
         r, a = rng.uniform(0.30, 0.47), rng.uniform(-0.5, 0.5)
         x, y = r * math.cos(a), r * math.sin(a)
-        if all(math.hypot(x - ux, y - uy) >= MIN_GAP_M for ux, uy in unseen) and all(
-                math.hypot(x - sx, y - sy) >= args.min_seen_gap for sx, sy in seen):
-            chosen.append((x, y))
+        if not args.mirrored:
+            if keeps_gaps(x, y):
+                chosen.append((x, y))
+        elif keeps_gaps(x, y) and keeps_gaps(x, -y):
+            chosen += [(x, y), (x, -y)]
     if len(chosen) < COUNT:
         fail(f"only {len(chosen)} of {COUNT} locations keep the gaps; lower --min-seen-gap")
     print("name,x,y,set")
