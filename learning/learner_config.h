@@ -158,7 +158,12 @@ struct ReachConfig {
 
 /// Coarse-code settings shared by the cascades (paper §2.3.2).
 struct CodeParams {
-  int buckets = 10;     ///< units per component (paper: 10)
+  /// Units per component (paper: 10). 16 in the simple stage (Δ resolution 0.1 rad instead
+  /// of 0.16), from the world-revision-8 reach models, seeds 1–6, seen (5 trials per cell) /
+  /// 40 far validation locations (3 per cell) [%]: 94.4/63.1, 97.8/79.2, 74.4/75.3, 93.3/63.1,
+  /// 95.6/83.6, 96.7/84.7 (means 92.0/74.8 against 90.7/76.1; grasp 86.7/57.9 against
+  /// 79.4/63.9): finer Δs fit the seen grasps and carry over less.
+  int buckets = 10;
   double peak = 1.0;    ///< winner's activation
   double flank = 0.5;   ///< flanks' activation
 };
