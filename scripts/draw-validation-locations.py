@@ -78,11 +78,9 @@ def main():
             break
         r, a = rng.uniform(0.30, 0.47), rng.uniform(-0.5, 0.5)
         x, y = r * math.cos(a), r * math.sin(a)
-        if not args.mirrored:
-            if keeps_gaps(x, y):
-                chosen.append((x, y))
-        elif keeps_gaps(x, y) and keeps_gaps(x, -y):
-            chosen += [(x, y), (x, -y)]
+        drawn = [(x, y), (x, -y)] if args.mirrored else [(x, y)]
+        if all(keeps_gaps(*p) for p in drawn):
+            chosen += drawn
     if len(chosen) < COUNT:
         fail(f"only {len(chosen)} of {COUNT} locations keep the gaps; lower --min-seen-gap")
     print("name,x,y,set")
