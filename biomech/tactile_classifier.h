@@ -36,7 +36,10 @@ struct TactileParameters {
   // Grasp: the thumb (pad or proximal pad) and a finger (pad or proximal pad)
   // press in opposition, held. Score = ½·min(1, hold / (2·graspHoldTime)) +
   // ½·min(1, mean squeeze over the longest hold / graspForceScale), where the
-  // squeeze of a sample is the weaker side of its best opposed pair.
+  // squeeze of a sample is the weaker side of its best opposed pair. Longer holds carry
+  // over better (README, "Why slaps and grasps carry over ..."), but a hold part saturating
+  // at 1 s instead of 2·graspHoldTime did not help the simple stage (world revision 8, six
+  // seeds, seen / far validation: 86.3 / 74.5 % against 90.7 / 76.1 %).
   double graspMinForce = 0.3;      ///< each side of the opposition [N]
   double graspOppositionCos = -0.5;///< cos of the angle between their pushes must be below [-]
   double graspHoldTime = 0.15;     ///< continuous opposition needed [s]

@@ -283,7 +283,11 @@ struct SimpleConfig {
   /// Hidden units per cascade network (paper: 15). From the world-revision-6 curricula's
   /// reach models, seeds 1–3, seen (5 trials per cell) / 40 validation locations (3 per
   /// cell) [%]: 15 gave 70.0/54.2, 93.3/77.5, 83.3/64.4 (mean 82.2/65.4); 30 gave 76.7/59.2,
-  /// 82.2/73.1, 80.0/56.9 (mean 79.6/63.1), unlike the causative networks (below).
+  /// 82.2/73.1, 80.0/56.9 (mean 79.6/63.1), unlike the causative networks (below). 6, so
+  /// that the networks share Δs between seen locations instead of fitting each one's own, from
+  /// the world-revision-8 reach models, seeds 1–6, seen / 40 far validation locations
+  /// (`--min-seen-gap 0.07`, 3 per cell): 78.9/79.7, 78.9/91.7, 85.6/59.4, 78.9/69.2,
+  /// 77.8/62.2, 87.8/67.5 (means 81.3/71.6 against the default's 90.7/76.1; grasp 67.2/49.0).
   int hidden = 15;
   double initRange = 0.5;
   CodeParams code;
