@@ -305,7 +305,10 @@ struct SimpleConfig {
   JointRanges goalRanges;
   /// Each trial's placement is a seen location moved by up to this much in W x and in y
   /// (uniform) [m]: an object set down by hand never stands twice on the same spot, and the
-  /// evaluation repeats its trials at the same jitter. 0 trains at the exact locations.
+  /// evaluation repeats its trials at the same jitter. 0 trains at the exact locations. 0.02
+  /// and 0.03, from the world-revision-8 reach models, seeds 1–6, seen / 40 far validation
+  /// locations (`--min-seen-gap 0.07`, 3 per cell): means 88.3/76.9 and 88.7/75.2 against
+  /// 90.7/76.1.
   double placementJitter = 0.01;
   /// Cross-location probes (learning/location_probe.h) of grasps and slaps, chain 2, with
   /// replay.fedJitter 0.5: together (each alone did not help, ProbeParams, ReplayParams),
