@@ -14,9 +14,9 @@ lie 7.7-10.4 cm from their nearest seen one, the default 40 validation locations
 
 With --mirrored, 20 locations are drawn and each is followed by its mirror image across the
 shoulder's vertical plane (x, -y), both keeping the gaps: a set balanced between the two
-sides. The hand is not symmetric about that plane (its thumb is on one side), so the sides
-differ: at the 40 far validation locations (--min-seen-gap 0.07, 25 of them at y < 0) the
-six default seeds' simple stages grasp in 73.6 % of trials at y < 0 and 47.8 % at y > 0
+sides. The body is not mirror-symmetric about that plane (the hand has its thumb on one
+side), and the sides differ: at the 40 far validation locations (--min-seen-gap 0.07, 25 of
+them at y < 0) the six default seeds' simple stages grasp in 73.6 % of trials at y < 0 and 47.8 % at y > 0
 (slap 61.6 and 89.6 %), and the paper's unseen locations lie three on each side.
 
     /usr/bin/python3 scripts/draw-validation-locations.py OUT/locations.csv > validation.csv
