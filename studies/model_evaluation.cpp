@@ -64,6 +64,29 @@ SetRates calcRates(const std::vector<Row>& rows, const std::string& stage,
   return out;
 }
 
+/// Mean over locations of each location's mean trial score, per set (reach: the touch score
+/// of the best touch, pads 1 > palm 0.5 > knuckles 0.3 > back 0.25, 0 without touch).
+std::map<std::string, double> calcMeanScores(const std::vector<Row>& rows, const std::string& stage) {
+  std::map<std::string, std::pair<double, int>> perLoc;  // name → (score sum, trials)
+  std::map<std::string, std::string> setOf;
+  for (const Row& r : rows) {
+    if (r.stage != stage) continue;
+    auto& c = perLoc[r.where.at.name];
+    c.first += r.record.score;
+    c.second += 1;
+    setOf[r.where.at.name] = r.where.set;
+  }
+  std::map<std::string, std::pair<double, int>> bySet;  // set → (sum of location means, locations)
+  for (const auto& [name, c] : perLoc) {
+    auto& s = bySet[setOf[name]];
+    s.first += c.first / c.second;
+    s.second += 1;
+  }
+  std::map<std::string, double> out;
+  for (const auto& [set, s] : bySet) out[set] = s.first / s.second;
+  return out;
+}
+
 json ratesJson(const SetRates& r) {
   json j = json::object();
   for (const auto& [set, v] : r.bySet) j[set] = v;
@@ -231,6 +254,7 @@ Evaluation EvaluationRun::finish() const {
   for (const std::string& stage : stages) {
     all[stage] = calcRates(rows, stage, "");
     json s = ratesJson(all[stage]);
+    if (stage == "reach") s["touch_score"] = calcMeanScores(rows, stage);
     if (stage == "simple") {
       json per = json::object();
       for (const char* p : {"grasp", "slap", "punch"}) per[p] = ratesJson(calcRates(rows, stage, p));

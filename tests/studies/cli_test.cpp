@@ -282,6 +282,24 @@ TEST(Cli, SmokeTrainingOfReachThenSimpleWritesSelfContainedModels) {
   for (const char* p : {"grasp", "slap", "punch"}) EXPECT_TRUE(summary["simple"]["per_program"].contains(p));
   EXPECT_TRUE(summary["p_values"].contains("reach_seen_gt_unseen"));
   EXPECT_EQ(summary["trials_per_cell"], 1);
+  // the reach touch score per set is the mean of the reach rows' scores (one per location)
+  {
+    std::ifstream csv(eval / "evaluation.csv");
+    std::string line;
+    std::getline(csv, line);
+    std::map<std::string, std::pair<double, int>> bySet;
+    while (std::getline(csv, line)) {
+      std::vector<std::string> f;
+      std::stringstream ss(line);
+      for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+      if (f.at(0) != "reach") continue;
+      bySet[f.at(3)].first += std::stod(f.at(9));
+      bySet[f.at(3)].second += 1;
+    }
+    ASSERT_EQ(bySet.size(), 2u);
+    for (const auto& [set, s] : bySet)
+      EXPECT_NEAR(summary["reach"]["touch_score"][set].get<double>(), s.first / s.second, 1e-12) << set;
+  }
   const std::size_t nLocations = countLines(simple / "locations.csv") - 1;
   EXPECT_EQ(countLines(eval / "evaluation.csv"), 1 + nLocations * (1 + 3));
   // a row holds the goal and perturbation the networks chose: `causact trial` re-runs it
