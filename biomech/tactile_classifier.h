@@ -31,7 +31,13 @@ struct TactileParameters {
   double palmWeight = 0.5;      ///< [-]
   double knuckleWeight = 0.3;   ///< [-]
   double backWeight = 0.25;     ///< [-]
-  double touchForceScale = 1.0; ///< force at which a region's touch saturates [N]
+  /// Force at which a region's touch saturates [N]. The reach stage logs the posture of a
+  /// trial's best touch, the first sample at the maximum. At 3 N instead of 1 (the firmest pad
+  /// press, firm presses weighing more), the reach networks of seeds 1, 3 and 5 touched with
+  /// the back of the fingers at 0, 10.8 and 14.2 % of the 40 validation locations' trials
+  /// instead of 30.0, 37.5 and 29.2 %; their simple stages gained at the far locations in the
+  /// slaps, not the grasps (README, "Why slaps and grasps carry over ..."). Not taken yet.
+  double touchForceScale = 1.0;
 
   // Grasp: the thumb (pad or proximal pad) and a finger (pad or proximal pad)
   // press in opposition, held. Score = ½·min(1, hold / (2·graspHoldTime)) +
