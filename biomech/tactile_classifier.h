@@ -35,8 +35,10 @@ struct TactileParameters {
   /// trial's best touch, the first sample at the maximum. At 3 N instead of 1 (the firmest pad
   /// press, firm presses weighing more), the reach networks of seeds 1, 3 and 5 touched with
   /// the back of the fingers at 0, 10.8 and 14.2 % of the 40 validation locations' trials
-  /// instead of 30.0, 37.5 and 29.2 %; their simple stages gained at the far locations in the
-  /// slaps, not the grasps (README, "Why slaps and grasps carry over ..."). Not taken yet.
+  /// instead of 30.0, 37.5 and 29.2 % (seeds 2 and 4: 0 either way); the simple stages of
+  /// seeds 1–5 from them, seen / far validation: 93.8 / 78.1 % against 90.2 / 74.3 % (far
+  /// paired differences −20.0 … +22.2 points; README, "Why slaps and grasps carry over ...").
+  /// Not taken yet.
   double touchForceScale = 1.0;
 
   // Grasp: the thumb (pad or proximal pad) and a finger (pad or proximal pad)
