@@ -31,30 +31,33 @@ constexpr double kJitter = 0.01;  ///< largest location offset of repeated trial
 using Task = EvaluationRun::Task;
 using Row = EvaluationRun::Row;
 
-/// Mean over locations of each location's success fraction, per set; also the
-/// per-location fractions (for the t-tests).
+/// Mean over locations of each location's mean trial value (success fraction, or score), per
+/// set; also the per-location means (for the t-tests).
 struct SetRates {
   std::map<std::string, double> bySet;
   std::map<std::string, std::vector<double>> perLocation;
   std::vector<double> allLocations;
 };
 
-SetRates calcRates(const std::vector<Row>& rows, const std::string& stage,
-                   const std::string& request) {
-  std::map<std::string, std::pair<int, int>> perLoc;  // name → (successes, trials)
+/// Mean over locations of each location's mean `value` of its trials (of `request`, or all
+/// if empty), per set.
+template <typename Value>
+SetRates calcLocationMeans(const std::vector<Row>& rows, const std::string& stage,
+                           const std::string& request, Value value) {
+  std::map<std::string, std::pair<double, int>> perLoc;  // name → (sum of values, trials)
   std::map<std::string, std::string> setOf;
   for (const Row& r : rows) {
     if (r.stage != stage || (!request.empty() && r.request != request)) continue;
     auto& c = perLoc[r.where.at.name];
-    c.first += r.record.success;
+    c.first += value(r.record);
     c.second += 1;
     setOf[r.where.at.name] = r.where.set;
   }
   SetRates out;
   for (const auto& [name, c] : perLoc) {
-    const double rate = double(c.first) / c.second;
-    out.perLocation[setOf[name]].push_back(rate);
-    out.allLocations.push_back(rate);
+    const double mean = c.first / c.second;
+    out.perLocation[setOf[name]].push_back(mean);
+    out.allLocations.push_back(mean);
   }
   for (const auto& [set, v] : out.perLocation) {
     double sum = 0;
@@ -64,27 +67,17 @@ SetRates calcRates(const std::vector<Row>& rows, const std::string& stage,
   return out;
 }
 
-/// Mean over locations of each location's mean trial score, per set (reach: the touch score
-/// of the best touch, pads 1 > palm 0.5 > knuckles 0.3 > back 0.25, 0 without touch).
-std::map<std::string, double> calcMeanScores(const std::vector<Row>& rows, const std::string& stage) {
-  std::map<std::string, std::pair<double, int>> perLoc;  // name → (score sum, trials)
-  std::map<std::string, std::string> setOf;
-  for (const Row& r : rows) {
-    if (r.stage != stage) continue;
-    auto& c = perLoc[r.where.at.name];
-    c.first += r.record.score;
-    c.second += 1;
-    setOf[r.where.at.name] = r.where.set;
-  }
-  std::map<std::string, std::pair<double, int>> bySet;  // set → (sum of location means, locations)
-  for (const auto& [name, c] : perLoc) {
-    auto& s = bySet[setOf[name]];
-    s.first += c.first / c.second;
-    s.second += 1;
-  }
-  std::map<std::string, double> out;
-  for (const auto& [set, s] : bySet) out[set] = s.first / s.second;
-  return out;
+SetRates calcRates(const std::vector<Row>& rows, const std::string& stage,
+                   const std::string& request) {
+  return calcLocationMeans(rows, stage, request,
+                           [](const learning::TrialRecord& t) { return t.success ? 1.0 : 0.0; });
+}
+
+/// Reach: the touch score of each trial's best touch (pads 1 > palm 0.5 > knuckles 0.3 >
+/// back 0.25, 0 without touch), averaged as the rates are.
+SetRates calcTouchScores(const std::vector<Row>& rows) {
+  return calcLocationMeans(rows, "reach", "",
+                           [](const learning::TrialRecord& t) { return t.score; });
 }
 
 json ratesJson(const SetRates& r) {
@@ -254,7 +247,7 @@ Evaluation EvaluationRun::finish() const {
   for (const std::string& stage : stages) {
     all[stage] = calcRates(rows, stage, "");
     json s = ratesJson(all[stage]);
-    if (stage == "reach") s["touch_score"] = calcMeanScores(rows, stage);
+    if (stage == "reach") s["touch_score"] = ratesJson(calcTouchScores(rows));
     if (stage == "simple") {
       json per = json::object();
       for (const char* p : {"grasp", "slap", "punch"}) per[p] = ratesJson(calcRates(rows, stage, p));

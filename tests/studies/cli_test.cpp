@@ -284,14 +284,10 @@ TEST(Cli, SmokeTrainingOfReachThenSimpleWritesSelfContainedModels) {
   EXPECT_EQ(summary["trials_per_cell"], 1);
   // the reach touch score per set is the mean of the reach rows' scores (one per location)
   {
-    std::ifstream csv(eval / "evaluation.csv");
-    std::string line;
-    std::getline(csv, line);
+    const auto csvRows = readCsvRows(eval / "evaluation.csv");
     std::map<std::string, std::pair<double, int>> bySet;
-    while (std::getline(csv, line)) {
-      std::vector<std::string> f;
-      std::stringstream ss(line);
-      for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+    for (std::size_t i = 1; i < csvRows.size(); ++i) {
+      const auto& f = csvRows[i];
       if (f.at(0) != "reach") continue;
       bySet[f.at(3)].first += std::stod(f.at(9));
       bySet[f.at(3)].second += 1;
