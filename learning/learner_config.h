@@ -272,6 +272,11 @@ struct SimpleConfig {
   /// match, did worse from the revision-7 reach models, seeds 1–4, seen (5 trials per cell)
   /// / 40 validation locations (3 per cell) [%]: 72.2/66.4, 93.3/74.7, 80.0/70.6, 83.3/66.4
   /// against 80.0/69.4, 86.7/82.2, 84.4/78.9, 90.0/83.3 (means 82.2/69.5 against 85.3/78.5).
+  /// Again with the balanced store, probes and fed jitter, from the world-revision-8 reach
+  /// models, seeds 1–4, seen (5 per cell) / 40 far validation locations / their balanced set
+  /// (3 per cell): 88.9/77.8/75.6, 94.4/77.5/75.8, 88.9/66.1/66.7, 88.9/53.6/48.6 (means
+  /// 90.3/68.8/66.7 against 91.1/74.6/74.5; far grasp 45.0 against 61.5; seed 4's far
+  /// punches 40.8), with 3190–3352 trials in all: more trials do not carry grasps further.
   int trials = 1500;
   std::string object = "cylinder";    ///< target object name
   /// Its trials (the tolerance is unused: one perturbation). d stays 10 cm: the causative
