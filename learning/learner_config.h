@@ -277,6 +277,8 @@ struct SimpleConfig {
   /// (3 per cell): 88.9/77.8/75.6, 94.4/77.5/75.8, 88.9/66.1/66.7, 88.9/53.6/48.6 (means
   /// 90.3/68.8/66.7 against 91.1/74.6/74.5; far grasp 45.0 against 61.5; seed 4's far
   /// punches 40.8), with 3190–3352 trials in all: more trials do not carry grasps further.
+  /// 1000, likewise stretched: 86.7/77.8/81.1, 81.1/68.6/71.4, 80.0/64.4/67.2,
+  /// 84.4/79.4/83.6 (means 83.1/72.6/75.8; seen grasp 61.7 against 82.5).
   int trials = 1500;
   std::string object = "cylinder";    ///< target object name
   /// Its trials (the tolerance is unused: one perturbation). d stays 10 cm: the causative
