@@ -38,7 +38,8 @@ struct TactileParameters {
   /// instead of 30.0, 37.5 and 29.2 % (seeds 2 and 4: 0 either way); the simple stages of
   /// seeds 1–5 from them, seen / far validation: 93.8 / 78.1 % against 90.2 / 74.3 % (far
   /// paired differences −20.0 … +22.2 points; README, "Why slaps and grasps carry over ...").
-  /// Not taken yet.
+  /// Seeds 6–8 lost 18.9, gained 8.3 and lost 13.0 far points: over eight seeds −0.6, not
+  /// taken.
   double touchForceScale = 1.0;
 
   // Grasp: the thumb (pad or proximal pad) and a finger (pad or proximal pad)
