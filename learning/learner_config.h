@@ -52,7 +52,9 @@ struct ReplayParams {
   /// 87.8/75.6, 83.3/67.8, 85.6/71.7 against 80.0/69.4, 86.7/82.2, 84.4/78.9, 90.0/83.3
   /// (means 83.6/71.8 against 85.3/78.5; grasp 78.3/50.8 against 61.7/54.6). A store
   /// balanced over (seen location, class) instead, which caps the grasps at about a third,
-  /// is the simple default since the probes and fed jitter (balancedStore).
+  /// is the simple default since the probes and fed jitter (balancedStore). A balanced simple
+  /// store of 400, from the world-revision-8 reach models, seeds 1–8, seen / 40 far validation
+  /// locations: means 90.3/78.2 against 91.9/76.3 (far +1.9, paired t ≈ 1.0; README), not taken.
   std::size_t storeCapacity = 200;
   double learningRate = 0.5;        ///< SGD rate at score 1; an item's rate is rate × score [1]
   int epochsPerRetrain = 5;         ///< passes over the store after each logged trial

@@ -23,7 +23,10 @@ enum class AnnealClock {
 /// The noise is a uniform draw in [−a, a]·(range of the value), added to the network's
 /// output (goal joint angles or perturbation components) and reflected into the range.
 struct NoiseSchedule {
-  double initial = 1.0;   ///< a0, as a fraction of the value's range [1]; 1 ≈ uniform over the range
+  /// a0, as a fraction of the value's range [1]; 1 ≈ uniform over the range. 2.0 in the simple
+  /// stage (uniform for its first half), seeds 1–6, seen / far validation: 85.4/77.6 against
+  /// 90.7/76.1 (README), not taken.
+  double initial = 1.0;
   int annealSteps = 300;  ///< S: steps until the noise is zero
   AnnealShape shape = AnnealShape::Linear;
   double sharpness = 3.0; ///< k of the exponential shape [1]
