@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "learning/motor_programs.h"
 #include "learning/random_draws.h"
 #include "learning/replay_training.h"
 #include "learning/trial_batches.h"
@@ -141,10 +142,14 @@ TrialRecord runReachEvaluationTrial(const ReachNetwork& net, const std::string& 
   r.y = at.y;
   r.request = "reach";
   r.goal = net.calcGoal(world.perceive(at, object));
-  const ReachResult res = world.reach(at, object, r.goal);
+  // a plain reach to the trial's end, so that the outcome shows any rich class it produced
+  const ReachResult res = world.plainReach(at, object, r.goal);
   r.failed = res.failed;
   r.success = res.touched && !res.failed;
-  r.outcome = res.failed ? "failed" : res.touched ? "touch" : "none";
+  r.outcome = res.failed         ? "failed"
+              : res.richClass    ? getName(*res.richClass)
+              : res.touched      ? "touch"
+                                 : "none";
   r.score = res.touchScore;
   return r;
 }

@@ -99,7 +99,8 @@ std::vector<TrialRecord> trainReach(const ReachConfig& config, ReachTrainerState
 std::vector<TrialRecord> trainReach(const ReachConfig& config, ReachTrainerState& state,
                                     StageWorld& world, int trials);
 
-/// Noise-free reach to the object at `at` (evaluation); success = touched.
+/// Noise-free plain reach to the object at `at`, run to the trial's end (evaluation);
+/// success = touched; the outcome is the rich class it produced, if any, else touch or none.
 TrialRecord runReachEvaluationTrial(const ReachNetwork& network, const std::string& object,
                                     StageWorld& world, const Location& at);
 

@@ -45,6 +45,9 @@ struct ReachResult {
   double touchScore = 0;                  ///< best touch score of the trial [0–1]
   std::array<double, 3> bestTouchAngles{};///< arm joint angles at the best touch [rad]
   bool failed = false;                    ///< the simulation failed (never logged)
+  /// The rich tactile class that won, if any. Only StageWorld::plainReach sets it: reach()
+  /// stops at the first full touch, too early for a grasp to be held.
+  std::optional<SimpleProgram> richClass;
 };
 
 /// Outcome of a perturbed reach (stage 2).
@@ -74,9 +77,15 @@ class StageWorld {
   virtual Location randomReachableLocation(std::mt19937_64& rng) = 0;
   /// What the retina reports for `object` standing at `at`.
   virtual Percept perceive(const Location& at, const std::string& object) = 0;
-  /// PID reach toward `goal` with `object` standing at `at`.
+  /// PID reach toward `goal` with `object` standing at `at`, stopped at the first full touch
+  /// (Algorithm 1 logs the best touch before the hand presses on).
   virtual ReachResult reach(const Location& at, const std::string& object,
                             const std::array<double, 3>& goal) = 0;
+  /// The same reach run to the trial's end, with the rich tactile class it produced: what a
+  /// plain reach does (the evaluation's reach trials). It should almost never grasp, slap or
+  /// punch: the paper's rich stimuli come from special trajectories.
+  virtual ReachResult plainReach(const Location& at, const std::string& object,
+                                 const std::array<double, 3>& goal) = 0;
   /// Reach toward goal + perturbation, the perturbation removed at distance d (paper §2.3.2).
   virtual SimpleResult simpleAction(const Location& at, const std::string& object,
                                     const std::array<double, 3>& goal,

@@ -56,6 +56,9 @@ std::string resultsTable(const json& summary) {
       << percent(p.is_object() ? p["seen"] : json()) << "           "
       << percent(p.is_object() ? p["unseen"] : json()) << "   "
       << (pv.is_number() ? std::to_string(pv.get<double>()) : std::string("-")) << "\n";
+    if (s.contains("plain_reach_rich"))
+      t << "  plain reaches with a rich class  " << percent(s["plain_reach_rich"]["any"].value("seen", json()))
+        << "     " << percent(s["plain_reach_rich"]["any"].value("unseen", json())) << "\n";
     for (const char* key : {"per_program", "per_object"})
       if (s.contains(key))
         for (const auto& [name, r] : s[key].items())

@@ -86,6 +86,20 @@ json ratesJson(const SetRates& r) {
   return j;
 }
 
+/// Reach: the fraction of plain reaches whose outcome was each rich class, and any of them,
+/// averaged as the rates are (DESIGN: a plain reach should almost never give one).
+json calcPlainReachRichRates(const std::vector<Row>& rows) {
+  json j = json::object();
+  for (const char* c : {"grasp", "slap", "punch"})
+    j[c] = ratesJson(calcLocationMeans(rows, "reach", "", [c](const learning::TrialRecord& t) {
+      return t.outcome == c ? 1.0 : 0.0;
+    }));
+  j["any"] = ratesJson(calcLocationMeans(rows, "reach", "", [](const learning::TrialRecord& t) {
+    return t.outcome == "grasp" || t.outcome == "slap" || t.outcome == "punch" ? 1.0 : 0.0;
+  }));
+  return j;
+}
+
 json pSeenOverUnseen(const SetRates& r) {
   const auto s = r.perLocation.find("seen"), u = r.perLocation.find("unseen");
   if (s == r.perLocation.end() || u == r.perLocation.end()) return nullptr;
@@ -247,7 +261,10 @@ Evaluation EvaluationRun::finish() const {
   for (const std::string& stage : stages) {
     all[stage] = calcRates(rows, stage, "");
     json s = ratesJson(all[stage]);
-    if (stage == "reach") s["touch_score"] = ratesJson(calcTouchScores(rows));
+    if (stage == "reach") {
+      s["touch_score"] = ratesJson(calcTouchScores(rows));
+      s["plain_reach_rich"] = calcPlainReachRichRates(rows);
+    }
     if (stage == "simple") {
       json per = json::object();
       for (const char* p : {"grasp", "slap", "punch"}) per[p] = ratesJson(calcRates(rows, stage, p));

@@ -65,16 +65,42 @@ TrialRecord SimulatedStageWorld::run(const learning::TrialParams& stage, const s
   return record;
 }
 
-learning::ReachResult SimulatedStageWorld::reach(const learning::Location& at,
-                                                 const std::string& object,
-                                                 const std::array<double, 3>& goal) {
-  const TrialRecord r = run(stages_.reach, object, at, goal, {}, /*stopAtFullTouch=*/true);
+namespace {
+
+/// The simple program a trial's winning tactile class stands for, if it is a rich one.
+std::optional<SimpleProgram> richClassOf(const TrialRecord& r) {
+  switch (r.outcome.tactile.winner) {
+    case TactileClass::Grasp: return SimpleProgram::Grasp;
+    case TactileClass::Slap: return SimpleProgram::Slap;
+    case TactileClass::Punch: return SimpleProgram::Punch;
+    default: return std::nullopt;
+  }
+}
+
+learning::ReachResult reachResultOf(const TrialRecord& r) {
   learning::ReachResult out;
   out.failed = !r.outcome.failure.empty();
   out.touched = r.outcome.firstContactTime >= 0;
   out.touchScore = r.outcome.tactile.touchScore;
   const int best = r.outcome.tactile.bestTouchSample;
   if (best >= 0 && best < static_cast<int>(r.samples.size())) out.bestTouchAngles = r.samples[best].q;
+  return out;
+}
+
+}  // namespace
+
+learning::ReachResult SimulatedStageWorld::reach(const learning::Location& at,
+                                                 const std::string& object,
+                                                 const std::array<double, 3>& goal) {
+  return reachResultOf(run(stages_.reach, object, at, goal, {}, /*stopAtFullTouch=*/true));
+}
+
+learning::ReachResult SimulatedStageWorld::plainReach(const learning::Location& at,
+                                                      const std::string& object,
+                                                      const std::array<double, 3>& goal) {
+  const TrialRecord r = run(stages_.reach, object, at, goal, {}, /*stopAtFullTouch=*/false);
+  learning::ReachResult out = reachResultOf(r);
+  if (!out.failed) out.richClass = richClassOf(r);
   return out;
 }
 
@@ -87,12 +113,7 @@ learning::SimpleResult SimulatedStageWorld::simpleAction(const learning::Locatio
   out.failed = !r.outcome.failure.empty();
   out.touched = r.outcome.firstContactTime >= 0;
   out.perturbationsEnded = static_cast<int>(r.outcome.switchTimes.size());
-  switch (r.outcome.tactile.winner) {
-    case TactileClass::Grasp: out.richClass = SimpleProgram::Grasp; break;
-    case TactileClass::Slap: out.richClass = SimpleProgram::Slap; break;
-    case TactileClass::Punch: out.richClass = SimpleProgram::Punch; break;
-    default: break;
-  }
+  out.richClass = richClassOf(r);
   if (out.richClass) out.score = r.outcome.tactile.score;
   return out;
 }

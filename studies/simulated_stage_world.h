@@ -36,6 +36,8 @@ class SimulatedStageWorld : public learning::StageWorld {
   learning::Percept perceive(const learning::Location& at, const std::string& object) override;
   learning::ReachResult reach(const learning::Location& at, const std::string& object,
                               const std::array<double, 3>& goal) override;
+  learning::ReachResult plainReach(const learning::Location& at, const std::string& object,
+                                   const std::array<double, 3>& goal) override;
   learning::SimpleResult simpleAction(const learning::Location& at, const std::string& object,
                                       const std::array<double, 3>& goal,
                                       const std::array<double, 3>& perturbation) override;

@@ -50,6 +50,13 @@ class FakeWorld : public StageWorld {
     }
     return r;
   }
+  /// reach() with the class that Δ = 0 falls into (the regions below), if it touched.
+  ReachResult plainReach(const Location& at, const std::string& object,
+                         const std::array<double, 3>& goal) override {
+    ReachResult r = reach(at, object, goal);
+    if (r.touched) r.richClass = simpleAction(at, object, goal, {0.0, 0.0, 0.0}).richClass;
+    return r;
+  }
 
   /// Rich class regions in perturbation space, shifted with the goal; grasp has two.
   struct Region {

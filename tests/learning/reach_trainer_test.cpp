@@ -157,3 +157,25 @@ TEST(ReachTrainer, TheNextTrialRunAlongsideGivesThePapersLoopExactly) {
   EXPECT_GT(ran, c.trials);                  // trials run alongside and dropped
   EXPECT_GT(r.second.reachCalls - (ran - c.trials), 100);  // and many kept
 }
+
+TEST(ReachTrainer, EvaluationTrialNamesTheRichClassAPlainReachProduced) {
+  // the evaluation's reach runs to the trial's end (StageWorld::plainReach) and reports the
+  // class its Δ = 0 produced; success stays "touched"
+  const ReachConfig c = testConfig();
+  FakeWorld world;
+  ReachTrainerState s = makeReachTrainerState(c, 1);
+  trainReach(c, s, world, c.trials);
+  const Location at = gridLocations()[14];
+  TrialRecord r = runReachEvaluationTrial(s.network, c.object, world, at);
+  ASSERT_TRUE(r.success);
+  EXPECT_EQ(r.outcome, "touch");  // Δ = 0 lies in no class region of the default fake
+  world.regions = {{SimpleProgram::Punch, {0.0, 0.0, 0.0}}};
+  world.regionRadius = 10.0;  // every Δ punches, Δ = 0 among them
+  r = runReachEvaluationTrial(s.network, c.object, world, at);
+  EXPECT_TRUE(r.success);
+  EXPECT_EQ(r.outcome, "punch");
+  world.touchTolerance = 0.0;  // nothing touches, so no class either
+  r = runReachEvaluationTrial(s.network, c.object, world, at);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.outcome, "none");
+}

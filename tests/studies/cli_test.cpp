@@ -295,6 +295,23 @@ TEST(Cli, SmokeTrainingOfReachThenSimpleWritesSelfContainedModels) {
     ASSERT_EQ(bySet.size(), 2u);
     for (const auto& [set, s] : bySet)
       EXPECT_NEAR(summary["reach"]["touch_score"][set].get<double>(), s.first / s.second, 1e-12) << set;
+    // and the plain reaches' rich classes per set are the fractions of reach rows with that
+    // outcome (column 7), which is touch, none, failed or the class
+    for (const char* c : {"grasp", "slap", "punch", "any"})
+      for (const auto& [set, s] : bySet) {
+        int n = 0, k = 0;
+        for (std::size_t i = 1; i < csvRows.size(); ++i) {
+          const auto& f = csvRows[i];
+          if (f.at(0) != "reach" || f.at(3) != set) continue;
+          const std::string& o = f.at(7);
+          EXPECT_TRUE(o == "touch" || o == "none" || o == "failed" || o == "grasp" ||
+                      o == "slap" || o == "punch") << o;
+          ++n;
+          k += (o == c || (std::string(c) == "any" && (o == "grasp" || o == "slap" || o == "punch")));
+        }
+        EXPECT_NEAR(summary["reach"]["plain_reach_rich"][c][set].get<double>(), double(k) / n, 1e-12)
+            << c << " " << set;
+      }
   }
   const std::size_t nLocations = countLines(simple / "locations.csv") - 1;
   EXPECT_EQ(countLines(eval / "evaluation.csv"), 1 + nLocations * (1 + 3));
