@@ -56,9 +56,6 @@ std::string resultsTable(const json& summary) {
       << percent(p.is_object() ? p["seen"] : json()) << "           "
       << percent(p.is_object() ? p["unseen"] : json()) << "   "
       << (pv.is_number() ? std::to_string(pv.get<double>()) : std::string("-")) << "\n";
-    if (s.contains("plain_reach_rich"))
-      t << "  plain reaches with a rich class  " << percent(s["plain_reach_rich"]["any"].value("seen", json()))
-        << "     " << percent(s["plain_reach_rich"]["any"].value("unseen", json())) << "\n";
     for (const char* key : {"per_program", "per_object"})
       if (s.contains(key))
         for (const auto& [name, r] : s[key].items())
@@ -68,6 +65,12 @@ std::string resultsTable(const json& summary) {
   }
   const json pv = summary["p_values"]["simple_vs_causative"];
   if (pv.is_number()) t << "simple vs causative (two-sided): p = " << pv.get<double>() << "\n";
+  if (summary.contains("reach") && summary["reach"].contains("plain_reach_rich")) {
+    const json& any = summary["reach"]["plain_reach_rich"]["any"];
+    t << "plain reaches that grasped, slapped or punched (should be near 0): seen "
+      << percent(any.value("seen", json())) << " %, unseen " << percent(any.value("unseen", json()))
+      << " %\n";
+  }
   return t.str();
 }
 

@@ -405,6 +405,8 @@ TEST(Cli, SmokeCurriculumWritesEveryFileOfTheContract) {
   for (const char* t : {"reach", "simple", "causative", "evaluation"})
     EXPECT_TRUE(run["timings"][t]["wall_s"].is_number()) << t;
   EXPECT_TRUE(r.out.find("causative") != std::string::npos);  // the results table
+  EXPECT_TRUE(r.out.find("plain reaches that grasped, slapped or punched") != std::string::npos)
+      << r.out;
 
   // simple and causative trained side by side (run.json names them) give the records and
   // networks that `train` gives for each alone, from the curriculum's reach network
