@@ -89,14 +89,15 @@ json ratesJson(const SetRates& r) {
 /// Reach: the fraction of plain reaches whose outcome was each rich class, and any of them,
 /// averaged as the rates are (DESIGN: a plain reach should almost never give one).
 json calcPlainReachRichRates(const std::vector<Row>& rows) {
-  json j = json::object();
-  for (const char* c : {"grasp", "slap", "punch"})
-    j[c] = ratesJson(calcLocationMeans(rows, "reach", "", [c](const learning::TrialRecord& t) {
-      return t.outcome == c ? 1.0 : 0.0;
+  const std::vector<std::string> rich{"grasp", "slap", "punch"};
+  auto rateOf = [&](const std::vector<std::string>& classes) {
+    return ratesJson(calcLocationMeans(rows, "reach", "", [&](const learning::TrialRecord& t) {
+      return std::find(classes.begin(), classes.end(), t.outcome) != classes.end() ? 1.0 : 0.0;
     }));
-  j["any"] = ratesJson(calcLocationMeans(rows, "reach", "", [](const learning::TrialRecord& t) {
-    return t.outcome == "grasp" || t.outcome == "slap" || t.outcome == "punch" ? 1.0 : 0.0;
-  }));
+  };
+  json j = json::object();
+  for (const std::string& c : rich) j[c] = rateOf({c});
+  j["any"] = rateOf(rich);
   return j;
 }
 

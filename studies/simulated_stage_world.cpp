@@ -100,7 +100,7 @@ learning::ReachResult SimulatedStageWorld::plainReach(const learning::Location& 
                                                       const std::array<double, 3>& goal) {
   const TrialRecord r = run(stages_.reach, object, at, goal, {}, /*stopAtFullTouch=*/false);
   learning::ReachResult out = reachResultOf(r);
-  if (!out.failed) out.richClass = richClassOf(r);
+  out.richClass = richClassOf(r);  // as simpleAction: the caller reads `failed` first
   return out;
 }
 
