@@ -14,7 +14,31 @@ PidController::PidController(const SimbodyMatterSubsystem& matter, const ArmHand
 void PidController::realizeTopology(State& state) const {
   goalIx_ = matter_.allocateDiscreteVariable(state, Stage::Dynamics,
                                              new Value<Vec3>(Vec3(body_.arm().rest.data())));
-  zIx_ = matter_.allocateZ(state, Vector(3, Real(0)));
+  Vector z(filtered() ? 9 : 3, Real(0));
+  if (filtered())
+    for (int j = 0; j < 3; ++j) z[3 + j] = body_.arm().rest[j];
+  zIx_ = matter_.allocateZ(state, z);
+}
+
+ArmAngles PidController::getSetPoint(const State& state) const {
+  if (!filtered()) return getGoal(state);
+  const Vector& z = matter_.getZ(state);
+  return {z[zIx_ + 3], z[zIx_ + 4], z[zIx_ + 5]};
+}
+
+ArmAngles PidController::getSetPointRate(const State& state) const {
+  if (!filtered()) return {0.0, 0.0, 0.0};
+  const Vector& z = matter_.getZ(state);
+  return {z[zIx_ + 6], z[zIx_ + 7], z[zIx_ + 8]};
+}
+
+void PidController::setSetPoint(State& state, const ArmAngles& s) const {
+  if (!filtered()) return;
+  Vector& z = matter_.updZ(state);
+  for (int j = 0; j < 3; ++j) {
+    z[zIx_ + 3 + j] = s[j];
+    z[zIx_ + 6 + j] = 0.0;
+  }
 }
 
 void PidController::setGoal(State& state, const ArmAngles& goal) const {
@@ -37,14 +61,15 @@ void PidController::setIntegral(State& state, const ArmAngles& z) const {
 }
 
 void PidController::command(const State& state, ArmAngles& raw, ArmAngles& applied) const {
-  const ArmAngles g = getGoal(state);
+  const ArmAngles s = getSetPoint(state), sd = getSetPointRate(state);
   const ArmAngles q = body_.armAngles(state);
   const ArmAngles u = body_.armRates(state);
   const ArmAngles z = getIntegral(state);
   ArmAngles ff{0, 0, 0};
   if (feedforward_) ff = feedforward_(state);
   for (int j = 0; j < 3; ++j) {
-    raw[j] = gains_.kp[j] * (g[j] - q[j]) + gains_.ki[j] * z[j] - gains_.kd[j] * u[j] + ff[j];
+    raw[j] = gains_.kp[j] * (s[j] - q[j]) + gains_.ki[j] * z[j] - gains_.kd[j] * (u[j] - sd[j]) +
+             ff[j];
     applied[j] = std::clamp(raw[j], -gains_.torqueLimit[j], gains_.torqueLimit[j]);
   }
 }
@@ -65,11 +90,16 @@ void PidController::calcForce(const State& state, Vector_<SpatialVec>&, Vector_<
 void PidController::realizeAcceleration(const State& state) const {
   ArmAngles raw, applied;
   command(state, raw, applied);
-  const ArmAngles g = getGoal(state);
+  const ArmAngles g = getGoal(state), s = getSetPoint(state), sd = getSetPointRate(state);
   const ArmAngles q = body_.armAngles(state);
   Vector& zdot = matter_.updZDot(state);
+  const double w = gains_.setPointOmega;
   for (int j = 0; j < 3; ++j) {
-    const double e = g[j] - q[j];
+    if (filtered()) {
+      zdot[zIx_ + 3 + j] = sd[j];
+      zdot[zIx_ + 6 + j] = w * w * (g[j] - s[j]) - 2.0 * w * sd[j];
+    }
+    const double e = s[j] - q[j];
     const bool saturated = raw[j] != applied[j];
     // integrate near the goal, and never to drive a saturated torque further out
     const bool hold = std::abs(e) > gains_.integralBand || (saturated && e * raw[j] > 0);

@@ -34,16 +34,25 @@ struct PidGains {
   /// 5 of 46 locations (plain reaches should almost never grasp, slap or punch);
   /// with 0.60 none of the 46 does.
   double integralBand = 0.60;
+  /// Natural frequency ω of the set-point filter [rad/s]; 0: no filter, the PID tracks the
+  /// active goal itself. With a filter the PID tracks a set-point s that follows the goal g
+  /// through a critically damped second-order system, s̈ = ω²(g − s) − 2ω·ṡ, from the rest
+  /// posture at rest: an equilibrium-point trajectory (Flash & Hogan 1985), so the arm
+  /// moves as the set-point does, smoothly, instead of at its torque limits. A goal switch
+  /// re-aims the filter from where it is. 95 % of a step is covered in 4.74/ω s.
+  double setPointOmega = 8.0;
 };
 
 /// PID on the three arm joints toward the active goal, as a Simbody force.
 ///
-/// τ = sat(kp·(g − q) + ki·z − kd·q̇ + τ_ff), with z the integral of (g − q).
+/// τ = sat(kp·(s − q) + ki·z − kd·(q̇ − ṡ) + τ_ff), with z the integral of (s − q) and s
+/// the set-point: the goal g itself, or g through the set-point filter (PidGains).
 /// The integral z is a continuous state (Simbody z, integrated with q and u);
 /// anti-windup by conditional integration: ż = 0 on a joint whose error is
 /// outside `integralBand`, or whose torque is saturated in the direction the
 /// error would push it further. The derivative
-/// acts on the measurement, so a goal switch gives no derivative kick. The
+/// acts on the measurement relative to the set-point's rate, which is continuous, so a goal
+/// switch gives no derivative kick. The
 /// active goal is a discrete state variable that the perturbation schedule
 /// switches during a trial.
 class PidController : public SimTK::Force::Custom::Implementation {
@@ -60,9 +69,15 @@ class PidController : public SimTK::Force::Custom::Implementation {
   /// Sets the active goal; invalidates Stage::Dynamics.
   void setGoal(SimTK::State& state, const ArmAngles& goal) const;
   ArmAngles getGoal(const SimTK::State& state) const;
-  /// Integral of the joint error [rad·s].
+  /// Integral of the joint error s − q [rad·s].
   ArmAngles getIntegral(const SimTK::State& state) const;
   void setIntegral(SimTK::State& state, const ArmAngles& z) const;
+  /// The set-point s the PID tracks [rad] and its rate ṡ [rad/s]: the goal and 0 without a
+  /// filter (PidGains::setPointOmega).
+  ArmAngles getSetPoint(const SimTK::State& state) const;
+  ArmAngles getSetPointRate(const SimTK::State& state) const;
+  /// Starts the filter at rest at `s` (it starts at ArmParameters::rest); no-op without one.
+  void setSetPoint(SimTK::State& state, const ArmAngles& s) const;
   /// Torque the controller applies at `state` (after saturation) [N·m]. Stage::Velocity.
   ArmAngles calcTorque(const SimTK::State& state) const;
 
@@ -82,7 +97,9 @@ class PidController : public SimTK::Force::Custom::Implementation {
   PidGains gains_;
   Feedforward feedforward_;
   mutable SimTK::DiscreteVariableIndex goalIx_;
+  /// z[zIx_ + 0..2]: integral; with a filter, + 3..5: set-point, + 6..8: its rate.
   mutable SimTK::ZIndex zIx_;
+  bool filtered() const { return gains_.setPointOmega > 0; }
 };
 
 }  // namespace causact

@@ -47,7 +47,8 @@ json trialSpecJson(const TrialSpec& s) {
         {"fallback", s.integrator.fallback ? json(toString(*s.integrator.fallback)) : json(nullptr)}}},
       {"pid",
        {{"kp", g.kp}, {"ki", g.ki}, {"kd", g.kd}, {"torque_limit", g.torqueLimit},
-        {"integral_band_rad", g.integralBand}}},
+        {"integral_band_rad", g.integralBand},
+        {"set_point_omega_rad_per_s", g.setPointOmega}}},
   };
 }
 

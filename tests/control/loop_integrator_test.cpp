@@ -106,6 +106,7 @@ struct ElbowStep {
     params.gravity = false;
     params.body.contact = false;
     PidGains gains;
+    gains.setPointOmega = 0;  // the analytic second-order system tracks the goal itself
     gains.ki = {0, 0, 0};
     gains.kd[2] = 1.0;
     world = std::make_unique<World>(params, nullptr, TablePlacement{0.35, 0.0},

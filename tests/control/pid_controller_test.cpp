@@ -57,6 +57,7 @@ void singleJointStep(IntegratorKind kind) {
   params.gravity = false;
   params.body.contact = false;
   PidGains gains;
+  gains.setPointOmega = 0;  // the PID law itself: it tracks the goal
   gains.ki = {0, 0, 0};
   gains.kp[2] = 20.0;
   gains.kd[2] = 0.8;  // underdamped, so the test sees frequency and decay
@@ -148,6 +149,7 @@ TEST(PidController, ProportionalOnlySteadyErrorIsGravityTorqueOverKp) {
   WorldParameters params;
   params.body.contact = false;
   PidGains gains;
+  gains.setPointOmega = 0;  // the PID law itself: it tracks the goal
   gains.ki = {0, 0, 0};
   PidWorld pw(params, gains);
   const ArmAngles goal = freeSpaceGoal(params);
@@ -185,7 +187,8 @@ TEST(PidController, IntegralRemovesSteadyErrorUnderGravity) {
 TEST(PidController, NoWindupWhileSaturatedOutsideTheIntegralBand) {
   WorldParameters params;
   params.body.contact = false;
-  const PidGains gains;
+  PidGains gains;
+  gains.setPointOmega = 0;  // the PID law itself: it tracks the goal
   PidWorld pw(params, gains);
   const World& world = *pw.world;
   const ArmHand& body = world.body();
@@ -246,7 +249,8 @@ TEST(PidController, ConditionalIntegrationRuleAtOneState) {
   WorldParameters params;
   params.body.contact = false;
   params.gravity = false;
-  const PidGains gains;
+  PidGains gains;
+  gains.setPointOmega = 0;  // the PID law itself: it tracks the goal
   PidWorld pw(params, gains);
   const World& world = *pw.world;
   State s = world.restState();
@@ -307,6 +311,51 @@ TEST(PidController, IntegralRemovesGravityOffsetOfTenNmFromBelow) {
   ASSERT_EQ(integ->advanceTo(4.0).kind, AdvanceResult::ReachedTime);
   const ArmAngles q = world.body().armAngles(integ->state());
   for (int j = 0; j < 3; ++j) EXPECT_LT(std::abs(goal[j] - q[j]), 1e-3) << "joint " << j;
+}
+
+}  // namespace
+}  // namespace causact
+
+namespace causact {
+namespace {
+
+TEST(PidController, SetPointFollowsTheCriticallyDampedFilterFromRest) {
+  // s̈ = ω²(g − s) − 2ω ṡ from s(0) = rest, ṡ(0) = 0: s(t) = g + (s0 − g)(1 + ωt)e^{−ωt},
+  // ṡ(t) = −(s0 − g) ω² t e^{−ωt}, whatever the arm does (PidGains::setPointOmega)
+  WorldParameters params;
+  params.body.contact = false;
+  const PidGains gains;
+  ASSERT_GT(gains.setPointOmega, 0.0);
+  PidWorld pw(params, gains);
+  const World& world = *pw.world;
+  State s = world.restState();
+  const ArmAngles s0 = world.body().arm().rest, g{0.3, 1.3, 1.2};
+  for (int j = 0; j < 3; ++j) EXPECT_EQ(pw.pid->getSetPoint(s)[j], s0[j]);
+  pw.pid->setGoal(s, g);
+  IntegratorSettings settings;
+  settings.accuracy = 1e-7;
+  auto integ = makeLoopIntegrator(world.system(), settings, nullptr);
+  integ->initialize(s);
+  const double w = gains.setPointOmega;
+  for (double t : {0.05, 0.2, 0.4, 0.8}) {
+    ASSERT_EQ(integ->advanceTo(t).kind, AdvanceResult::ReachedTime);
+    const ArmAngles sp = pw.pid->getSetPoint(integ->state());
+    const ArmAngles rate = pw.pid->getSetPointRate(integ->state());
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_NEAR(sp[j], g[j] + (s0[j] - g[j]) * (1 + w * t) * std::exp(-w * t), 1e-5)
+          << "t " << t << " joint " << j;
+      EXPECT_NEAR(rate[j], -(s0[j] - g[j]) * w * w * t * std::exp(-w * t), 1e-4)
+          << "t " << t << " joint " << j;
+    }
+  }
+  // without a filter the set-point is the goal
+  PidGains direct;
+  direct.setPointOmega = 0;
+  PidWorld pd(params, direct);
+  State sd = pd.world->restState();
+  pd.pid->setGoal(sd, g);
+  EXPECT_EQ(pd.pid->getSetPoint(sd), g);
+  EXPECT_EQ(pd.world->matter().getZ(sd).size(), 3);
 }
 
 }  // namespace

@@ -165,6 +165,7 @@ TrialSpec pitchPastItsStop() {
   spec.schedule.perturbations = {{0.0, spec.world.arm.range[1].high + 0.3 - g[1], 0.0},
                                  {0.0, -0.2, 0.0}};
   spec.duration = 2.0;
+  spec.pid.setPointOmega = 0;  // the unfiltered PID's fast swing, which the checks below expect
   spec.schedule.settleSpeed = 0.15;  // not the default speed (0.2) or time (0.1 s)
   spec.schedule.settleTime = 0.08;
   spec.schedule.settleEndsLast = false;  // only Δ1 may end at rest (the default)
@@ -370,6 +371,7 @@ TEST(TrialRunner, GentleSideReachIsATouch) {
   ASSERT_TRUE(g.has_value());
   spec.schedule.goal = *g;
   spec.duration = 1.5;
+  spec.pid.setPointOmega = 0;  // unfiltered: the hand arrives fast enough to press the fingers
   const TrialRecord r = runTrial(spec);
   ASSERT_EQ(r.outcome.failure, "") << r.outcome.failureMessage;
   EXPECT_GE(r.outcome.firstContactTime, 0.0);
@@ -478,6 +480,7 @@ TEST(TrialRunner, AFailedIntegrationRunsAgainWithTheFallbackIntegrator) {
       {-0.27502971191882852, 0.55894191312607067, -0.22907357325765143},
       {0.54311544811548185, 0.35608631492185339, 0.011238113296784924}};
   spec.schedule.removalDistance = 0.05;
+  spec.pid.setPointOmega = 0;  // the revision-7 trial: the PID without a set-point filter
   spec.integrator.maxRhsEvaluations = 20'000;  // CVODE stalls long before; RK-Merson needs ~6 400
 
   TrialSpec alone = spec;
