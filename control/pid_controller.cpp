@@ -45,6 +45,11 @@ void PidController::setGoal(State& state, const ArmAngles& goal) const {
   Value<Vec3>::updDowncast(matter_.updDiscreteVariable(state, goalIx_)) = Vec3(goal.data());
 }
 
+void PidController::jumpToGoal(State& state, const ArmAngles& goal) const {
+  setGoal(state, goal);
+  setSetPoint(state, goal);
+}
+
 ArmAngles PidController::getGoal(const State& state) const {
   const Vec3& g = Value<Vec3>::downcast(matter_.getDiscreteVariable(state, goalIx_));
   return {g[0], g[1], g[2]};

@@ -22,7 +22,7 @@ struct PidGains {
   std::array<double, 3> ki{100.0, 100.0, 50.0};       ///< [N·m/(rad·s)]
   std::array<double, 3> kd{8.0, 8.0, 3.0};            ///< [N·m·s/rad]
   std::array<double, 3> torqueLimit{25.0, 25.0, 12.0};///< |τ| ≤ limit [N·m]
-  /// The integral accumulates only while |g − q| is below this band [rad]
+  /// The integral accumulates only while |s − q| is below this band [rad]
   /// (integral separation: no wind-up during the large-error transport phase,
   /// nor while the hand is blocked far from its goal). kp·band exceeds the
   /// largest gravity torque on each joint (shoulder ~10 N·m, elbow ~2.5 N·m),
@@ -37,9 +37,16 @@ struct PidGains {
   /// Natural frequency ω of the set-point filter [rad/s]; 0: no filter, the PID tracks the
   /// active goal itself. With a filter the PID tracks a set-point s that follows the goal g
   /// through a critically damped second-order system, s̈ = ω²(g − s) − 2ω·ṡ, from the rest
-  /// posture at rest: an equilibrium-point trajectory (Flash & Hogan 1985), so the arm
-  /// moves as the set-point does, smoothly, instead of at its torque limits. A goal switch
-  /// re-aims the filter from where it is. 95 % of a step is covered in 4.74/ω s.
+  /// posture at rest: an equilibrium-point trajectory (Flash & Hogan 1985), so the planned
+  /// reach out of rest arrives at its goal instead of overshooting it. A plain reach to a
+  /// seen5 touch posture (simulated_stage_world_test): unfiltered, peak speed 6.9 rad/s, the
+  /// pitch 0.08 rad past its goal and the azimuth creeping 0.08 rad past it, into a grasp;
+  /// at 8 rad/s, 5.2 rad/s and both within 0.02 rad, a touch.
+  /// setGoal re-aims the filter from where it is; jumpToGoal moves s to the goal at once.
+  /// The trial runner filters only a trial's first goal: each later goal (the return after
+  /// a perturbation is removed, Δ2 of a causative pair) is jumped to, so corrections are
+  /// the PID's own fast movement (README, "The planned reach out of rest is smooth").
+  /// 95 % of a step is covered in 4.74/ω s.
   double setPointOmega = 8.0;
 };
 
@@ -78,6 +85,9 @@ class PidController : public SimTK::Force::Custom::Implementation {
   ArmAngles getSetPointRate(const SimTK::State& state) const;
   /// Starts the filter at rest at `s` (it starts at ArmParameters::rest); no-op without one.
   void setSetPoint(SimTK::State& state, const ArmAngles& s) const;
+  /// Sets the active goal and the set-point to it at rest: from here the PID tracks the goal
+  /// as an unfiltered one would (ṡ = 0, s = g). Same as setGoal without a filter.
+  void jumpToGoal(SimTK::State& state, const ArmAngles& goal) const;
   /// Torque the controller applies at `state` (after saturation) [N·m]. Stage::Velocity.
   ArmAngles calcTorque(const SimTK::State& state) const;
 

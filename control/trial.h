@@ -43,6 +43,7 @@ struct TrialSample {
   int phase = 0;                      ///< perturbation phase (PerturbationSchedule)
   ArmAngles q{}, u{};                 ///< arm angles [rad] and rates [rad/s]
   ArmAngles goal{};                   ///< active goal [rad]
+  ArmAngles setPoint{};               ///< what the PID tracks: the filtered goal [rad] (PidGains)
   JointTorques torques;               ///< [N·m]
   std::array<double, 3> hand{};       ///< palm centre, W [m]
   /// The object's reference point in the hand frame H (palm; HandParameters), 0 if no object [m].

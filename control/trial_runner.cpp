@@ -122,7 +122,8 @@ TrialRecord runTrialOnce(const TrialSpec& spec) {
                                  : schedule.endedByPosture(phase, q, distance) ? PhaseEnd::kPosture
                                                                                : PhaseEnd::kDistance);
       ++phase;
-      pid->setGoal(s, schedule.activeGoal(phase));
+      // only the first goal is filtered (PidGains::setPointOmega): later ones are jumped to
+      pid->jumpToGoal(s, schedule.activeGoal(phase));
       system.realize(s, Stage::Position);
       forced = settled = false;
       restSince = -1;
@@ -156,6 +157,7 @@ TrialRecord runTrialOnce(const TrialSpec& spec) {
     x.q = body.armAngles(s);
     x.u = body.armRates(s);
     x.goal = pid->getGoal(s);
+    x.setPoint = pid->getSetPoint(s);
     x.torques.pid = pid->calcTorque(s);
     x.torques.gravity = calcGravityTorque(world.matter(), world.gravity(), body, s);
     x.torques.coriolis = calcCoriolisTorque(world.matter(), body, s);

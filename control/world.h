@@ -41,9 +41,10 @@ namespace causact {
 ///      (IntegratorSettings::fallback): the palm sliding on the table under a 50–160 N push
 ///      stalled CVODE's Newton iteration in 4 of the revision-7 curricula's 4500 causative
 ///      training trials; every other trial is unchanged
-///   9  the PID tracks a set-point that follows the goal through a critically damped filter
-///      (PidGains::setPointOmega, 8 rad/s) instead of the goal itself: plain reaches no
-///      longer grasp or slap at one evaluation cell in five (README, "Plain reaches")
+///   9  the swing out of rest tracks a set-point that follows the first goal through a
+///      critically damped filter (PidGains::setPointOmega, 8 rad/s); later goals are taken
+///      at once: plain reaches no longer grasp or slap at one evaluation cell in five
+///      (README, "The planned reach out of rest is smooth")
 inline constexpr int kWorldRevision = 9;
 
 /// Physical settings of the world.

@@ -348,6 +348,18 @@ TEST(PidController, SetPointFollowsTheCriticallyDampedFilterFromRest) {
           << "t " << t << " joint " << j;
     }
   }
+  // a jump puts the set-point on a new goal at rest, and it stays there
+  const ArmAngles g2{0.1, 1.1, 1.4};
+  State jumped = integ->state();
+  pw.pid->jumpToGoal(jumped, g2);
+  EXPECT_EQ(pw.pid->getGoal(jumped), g2);
+  auto after = makeLoopIntegrator(world.system(), settings, nullptr);
+  after->initialize(jumped);
+  ASSERT_EQ(after->advanceTo(jumped.getTime() + 0.3).kind, AdvanceResult::ReachedTime);
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_NEAR(pw.pid->getSetPoint(after->state())[j], g2[j], 1e-12) << "joint " << j;
+    EXPECT_NEAR(pw.pid->getSetPointRate(after->state())[j], 0.0, 1e-12) << "joint " << j;
+  }
   // without a filter the set-point is the goal
   PidGains direct;
   direct.setPointOmega = 0;

@@ -139,10 +139,20 @@ TEST(TrialRunner, TwoPerturbationsSwitchOnReachThenOnDistance) {
   EXPECT_LT(r.outcome.switchTimes[0], r.outcome.switchTimes[1]);
   EXPECT_NEAR(sampledDistanceAt(r, r.outcome.switchTimes[1]), d, 5e-4);
 
+  // the PID tracks the first goal through the set-point filter from rest,
+  // s(t) = g1 + (rest − g1)(1 + ωt)e^{−ωt}, and each later goal itself (PidGains::setPointOmega)
+  const double w = spec.pid.setPointOmega;
+  ASSERT_GT(w, 0.0);
+  const ArmAngles rest = spec.world.arm.rest;
   for (const TrialSample& x : r.samples) {
     const int expected = x.t < r.outcome.switchTimes[0] ? 0 : x.t < r.outcome.switchTimes[1] ? 1 : 2;
     ASSERT_EQ(x.phase, expected) << "t " << x.t;
     EXPECT_EQ(x.goal, expected == 0 ? g1 : expected == 1 ? g2 : spec.schedule.goal) << "t " << x.t;
+    for (int j = 0; j < 3; ++j) {
+      const double filtered = g1[j] + (rest[j] - g1[j]) * (1 + w * x.t) * std::exp(-w * x.t);
+      EXPECT_NEAR(x.setPoint[j], expected == 0 ? filtered : x.goal[j], 1e-5)
+          << "t " << x.t << " joint " << j;
+    }
     if (expected == 0) {
       EXPECT_GT(angleNorm(x.q, g1), tol) << "t " << x.t;
     }

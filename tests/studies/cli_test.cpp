@@ -143,7 +143,12 @@ TEST(Cli, SceneDrawsARecordedTrialAtTheSampleAsked) {
   EXPECT_DOUBLE_EQ(j["at_m"][0].get<double>(), 0.34);
   // arm (columns q1..q3 after t, phase) and hand (wrist_flexion onward) as recorded
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(j["arm_rad"][k].get<double>(), cells[2 + k], 1e-12);
-  const std::size_t wrist = 26;  // t, phase, 6 × 3 joint columns, hand_xyz, object_hxyz
+  std::vector<std::string> names;
+  std::stringstream hs(header);
+  for (std::string c; std::getline(hs, c, ',');) names.push_back(c);
+  const std::size_t wrist =
+      std::find(names.begin(), names.end(), "wrist_flexion") - names.begin();
+  ASSERT_EQ(wrist, 29u);  // t, phase, 7 × 3 joint columns, hand_xyz, object_hxyz
   ASSERT_EQ(j["hand_rad"].size(), 10u);
   for (std::size_t k = 0; k < 10; ++k) EXPECT_NEAR(j["hand_rad"][k].get<double>(), cells[wrist + k], 1e-12);
   EXPECT_EQ(j["object_q"].get<double>(), 0.0);  // the cylinder has no coordinate

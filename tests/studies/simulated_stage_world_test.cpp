@@ -96,14 +96,17 @@ TEST(SimulatedStageWorld, ResultsCountThePerturbationPhasesThatEnded) {
 }
 
 TEST(SimulatedStageWorld, PlainReachRunsToTheEndAndReportsItsRichClass) {
-  // At world revision 8 a plain reach to this goal at seen5 (a seed-3 reach network's, at
-  // the nominal placement) lands on the table to the right of the cylinder, creeps left
-  // past the goal's azimuth, and holds the cylinder between thumb and fingers from 0.9 s on
-  // (`causact trial`: grasp, held 1.15 s). reach() stops at the first full touch, before.
+  // With the unfiltered swing out of rest of world revision 8 (set-point filter off), a
+  // plain reach to this goal at seen5 (a seed-3 reach network's, at the nominal placement)
+  // lands on the table to the right of the cylinder, creeps left past the goal's azimuth,
+  // and holds the cylinder between thumb and fingers from 0.9 s on (`causact trial`: grasp,
+  // held 1.15 s). reach() stops at the first full touch, before.
   const learning::Location seen5{"seen5", 0.44, 0.0};
   const std::array<double, 3> grasping{-0.19598447203191549, 1.228756853218022,
                                        1.0894741596541582};
-  SimulatedStageWorld world{TrialSpec{}, StageTrials{}};
+  TrialSpec unfiltered;
+  unfiltered.pid.setPointOmega = 0;
+  SimulatedStageWorld world{unfiltered, StageTrials{}};
   const learning::ReachResult stopped = world.reach(seen5, "cylinder", grasping);
   EXPECT_TRUE(stopped.touched);
   EXPECT_FALSE(stopped.richClass.has_value());
@@ -112,6 +115,12 @@ TEST(SimulatedStageWorld, PlainReachRunsToTheEndAndReportsItsRichClass) {
   EXPECT_TRUE(plain.touched);
   ASSERT_TRUE(plain.richClass.has_value());
   EXPECT_EQ(*plain.richClass, learning::SimpleProgram::Grasp);
+  // the smooth reach out of rest of the default world (revision 9) only touches there
+  const learning::ReachResult smooth =
+      SimulatedStageWorld{TrialSpec{}, StageTrials{}}.plainReach(seen5, "cylinder", grasping);
+  ASSERT_FALSE(smooth.failed);
+  EXPECT_TRUE(smooth.touched);
+  EXPECT_FALSE(smooth.richClass.has_value());
   // the same network's goal at seen2 only touches
   const learning::Location seen2{"seen2", 0.34, 0.0};
   const learning::ReachResult touch =
