@@ -106,7 +106,7 @@ void PidController::realizeAcceleration(const State& state) const {
     }
     const double e = s[j] - q[j];
     const bool saturated = raw[j] != applied[j];
-    // integrate near the goal, and never to drive a saturated torque further out
+    // integrate near the set-point, and never to drive a saturated torque further out
     const bool hold = std::abs(e) > gains_.integralBand || (saturated && e * raw[j] > 0);
     zdot[zIx_ + j] = hold ? 0.0 : e;
   }

@@ -43,7 +43,9 @@ struct TrialSample {
   int phase = 0;                      ///< perturbation phase (PerturbationSchedule)
   ArmAngles q{}, u{};                 ///< arm angles [rad] and rates [rad/s]
   ArmAngles goal{};                   ///< active goal [rad]
-  ArmAngles setPoint{};               ///< what the PID tracks: the filtered goal [rad] (PidGains)
+  /// What the PID tracks [rad]: the first goal through the set-point filter, each later goal
+  /// itself (PidGains::setPointOmega).
+  ArmAngles setPoint{};
   JointTorques torques;               ///< [N·m]
   std::array<double, 3> hand{};       ///< palm centre, W [m]
   /// The object's reference point in the hand frame H (palm; HandParameters), 0 if no object [m].

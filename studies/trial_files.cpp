@@ -96,7 +96,8 @@ std::vector<std::string> handAngleColumns(const HandParameters& hand) {
 
 void writeTrialCsv(std::ostream& out, const TrialRecord& r, const HandParameters& hand) {
   out << "t,phase";
-  for (const char* group : {"q", "u", "goal", "set_point", "tau_pid", "tau_gravity", "tau_coriolis"})
+  for (const char* group :
+       {"q", "u", "goal", "set_point", "tau_pid", "tau_gravity", "tau_coriolis"})
     for (int j = 1; j <= 3; ++j) out << ',' << group << j;
   out << ",hand_x,hand_y,hand_z,object_hx,object_hy,object_hz";
   for (const std::string& name : handAngleColumns(hand)) out << ',' << name;
@@ -107,8 +108,8 @@ void writeTrialCsv(std::ostream& out, const TrialRecord& r, const HandParameters
   out << std::setprecision(9);
   for (const TrialSample& s : r.samples) {
     out << s.t << ',' << s.phase;
-    for (const ArmAngles* v : {&s.q, &s.u, &s.goal, &s.setPoint, &s.torques.pid, &s.torques.gravity,
-                               &s.torques.coriolis})
+    for (const ArmAngles* v : {&s.q, &s.u, &s.goal, &s.setPoint, &s.torques.pid,
+                               &s.torques.gravity, &s.torques.coriolis})
       for (double x : *v) out << ',' << x;
     for (double x : s.hand) out << ',' << x;
     for (double x : s.objectInHand) out << ',' << x;
