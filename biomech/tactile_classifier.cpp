@@ -85,12 +85,13 @@ static void checkFrame(const std::vector<SkinRegion>& regions, const TactileFram
 double touchScore(const std::vector<SkinRegion>& regions, const TactileFrame& frame,
                   const TactileParameters& p) {
   checkFrame(regions, frame);
-  double best = 0.0;
+  double total = 0.0, weighted = 0.0;  // [N]
   for (std::size_t r = 0; r < regions.size(); ++r)
-    if (frame.regionForce[r] > 0.0)
-      best = std::max(best, weightOf(regions[r].skin, p) *
-                                saturate(frame.regionForce[r] / p.touchForceScale));
-  return best;
+    if (frame.regionForce[r] > 0.0) {
+      total += frame.regionForce[r];
+      weighted += weightOf(regions[r].skin, p) * frame.regionForce[r];
+    }
+  return total > 0.0 ? saturate(total / p.touchForceScale) * weighted / total : 0.0;
 }
 
 TactileOutcome classifyTactile(const std::vector<SkinRegion>& regions,

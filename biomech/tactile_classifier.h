@@ -24,15 +24,20 @@ TactileClass parseTactileClass(const std::string& s);
 
 /// Thresholds of the tactile classes.
 struct TactileParameters {
-  // Touch score: the best region in contact, weighted by skin class, times its
-  // force saturated at touchForceScale. Pads rank above palm above back.
+  // Touch score: the skin-class weights averaged over the regions in contact, each by its
+  // share of the hand's contact force, times that force saturated at touchForceScale
+  // (touchScore()). Pads rank above palm above back; a pad press beside a harder press of
+  // the backs of the fingers scores as mostly a back touch (world revision 10).
   double padWeight = 1.0;       ///< distal fingerpads and tips [-]
   double phalanxWeight = 0.8;   ///< proximal phalanx pads [-]
   double palmWeight = 0.5;      ///< [-]
   double knuckleWeight = 0.3;   ///< [-]
   double backWeight = 0.25;     ///< [-]
-  /// Force at which a region's touch saturates [N]. The reach stage logs the posture of a
-  /// trial's best touch, the first sample at the maximum. At 3 N instead of 1 (the firmest pad
+  /// Contact force at which the touch saturates [N] (a region's force until world revision
+  /// 10, the hand's since). The reach stage logs the posture of a trial's best touch, the
+  /// first sample at the maximum. At revision 10, 0.4 N instead of 1 left the reach goals
+  /// grasping in plain reaches about as often (README, "Which touch the reach stage learns
+  /// from"). At revision 8, 3 N instead of 1 (the firmest pad
   /// press, firm presses weighing more), the reach networks of seeds 1, 3 and 5 touched with
   /// the back of the fingers at 0, 10.8 and 14.2 % of the 40 validation locations' trials
   /// instead of 30.0, 37.5 and 29.2 % (seeds 2 and 4: 0 either way); the simple stages of
@@ -94,7 +99,12 @@ struct TactileOutcome {
   double graspSqueeze = 0.0;
 };
 
-/// Touch score of one sample: max over regions of weight × min(1, F / scale).
+/// Touch score of one sample: min(1, F / scale) · Σ_r w_r F_r / F, where F_r is region r's
+/// force, F = Σ_r F_r the hand's contact force [N] and w_r the region's skin-class weight.
+/// One region in contact scores w_r · min(1, F_r / scale). It is 1 only for distal pads alone
+/// pressing with ≥ scale in all. Until world revision 10 it was the best region's
+/// w_r · min(1, F_r / scale), which scored a pad press of 3.3 N beside 13.9 N on the backs
+/// of the fingers as a full touch (README, "Which touch the reach stage learns from").
 double touchScore(const std::vector<SkinRegion>& regions, const TactileFrame& frame,
                   const TactileParameters& p);
 

@@ -45,7 +45,11 @@ namespace causact {
 ///      critically damped filter (PidGains::setPointOmega, 8 rad/s); later goals are taken
 ///      at once: plain reaches no longer grasp or slap at one evaluation cell in five
 ///      (README, "The planned reach out of rest is smooth")
-inline constexpr int kWorldRevision = 9;
+///  10  the touch score averages the skin-class weights over the regions in contact by their
+///      share of the contact force (touchScore()) instead of taking the best region: a pad
+///      press beside a harder press of the finger backs no longer counts as a full pad touch
+///      (README, "Which touch the reach stage learns from")
+inline constexpr int kWorldRevision = 10;
 
 /// Physical settings of the world.
 struct WorldParameters {

@@ -128,7 +128,10 @@ struct TrialParams {
 
 /// Stage 1: the reach network (paper §2.3.1, Algorithm 1).
 struct ReachConfig {
-  int trials = 1000;                  ///< training trials
+  /// Training trials. 2000 (noise and threshold schedules over all of them): with 1000, the
+  /// goal check left seed 1's network few items in the far row, and it touched in 23 of 30
+  /// seen and 86 of 120 far validation trials; with 2000, in all (world revision 10).
+  int trials = 2000;
   std::string object = "cylinder";    ///< target object name
   TrialParams trial;                  ///< its trials (d and the tolerance are unused: no perturbation)
   int hidden = 3;                     ///< hidden units (paper: 3)
@@ -154,8 +157,16 @@ struct ReachConfig {
   /// touch rate 97.5, 100, 100 → 100 % (and 100 % at the seen locations). The simple stage
   /// trained from these goals, seen (5 per cell) / validation: 51.1/47.5, 45.6/35.8,
   /// 57.8/42.5 % from 0.3; 65.6/50.8, 75.6/61.7, 57.8/48.3 % from 0.75.
-  ReplayParams replay{200, 0.5, 50, {1.0, 1000, AnnealShape::Linear, 3.0, AnnealClock::Trial},
-                      {0.0, 0.75, 1000}};
+  ReplayParams replay{200, 0.5, 50, {1.0, 2000, AnnealShape::Linear, 3.0, AnnealClock::Trial},
+                      {0.0, 0.75, 2000}};
+  /// Log a touch only if a plain reach to its posture, run to the trial's end, neither fails
+  /// nor grasps, slaps or punches: the network learns goals that touch (Algorithm 1 logs the
+  /// best touch posture unchecked). With the force-share touch score (world revision 10) the
+  /// logged pad touches far from the body hold the cylinder in the hand's C, and plain reaches
+  /// to the learned goals grasped at 26.7 % of the seen and 31.7 % of the far validation trials
+  /// (seeds 1–4); checked, at 3.3 and 0.8 % (README, "Which touch the reach stage learns
+  /// from"). Each check is one more reach trial.
+  bool checkTouchGoal = true;
 };
 
 /// Coarse-code settings shared by the cascades (paper §2.3.2).

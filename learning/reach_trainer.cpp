@@ -87,14 +87,30 @@ ReachTrialPlan planReachTrial(const ReachConfig& c, ReachTrainerState& s, StageW
   return plan;
 }
 
+ReachResult reachAndCheck(const ReachConfig& c, StageWorld& world, const ReachTrialPlan& plan) {
+  ReachResult res = world.reach(plan.at, c.object, plan.record.goal);
+  if (c.checkTouchGoal && res.touched && !res.failed) {
+    const ReachResult check = world.plainReach(plan.at, c.object, res.bestTouchAngles);
+    res.goalChecked = true;
+    res.goalCheckFailed = check.failed;
+    res.goalRichClass = check.failed ? std::nullopt : check.richClass;
+  }
+  return res;
+}
+
 TrialRecord learnFromReachTrial(const ReachConfig& c, ReachTrainerState& s,
                                 const ReachTrialPlan& plan, const ReachResult& res) {
   TrialRecord r = plan.record;
   r.failed = res.failed;
   r.success = res.touched && !res.failed;
   r.outcome = res.failed ? "failed" : res.touched ? "touch" : "none";
+  // a touch whose posture, reached plainly, fails or gives a rich class is not logged
+  const bool goalRejected = res.goalCheckFailed || res.goalRichClass.has_value();
+  if (r.success && goalRejected)
+    r.outcome = res.goalCheckFailed ? "touch_goal_failed"
+                                    : std::string("touch_goal_") + getName(*res.goalRichClass);
   r.score = res.touchScore;
-  if (r.success && res.touchScore >= r.threshold) {
+  if (r.success && !goalRejected && res.touchScore >= r.threshold) {
     logAndRetrain(s.network.updNetwork(), s.store,
                   {s.network.makeInput(plan.percept), s.network.makeTarget(res.bestTouchAngles),
                    res.touchScore},
@@ -107,7 +123,7 @@ TrialRecord learnFromReachTrial(const ReachConfig& c, ReachTrainerState& s,
 
 TrialRecord runReachTrial(const ReachConfig& c, ReachTrainerState& s, StageWorld& world) {
   const ReachTrialPlan plan = planReachTrial(c, s, world);
-  return learnFromReachTrial(c, s, plan, world.reach(plan.at, c.object, plan.record.goal));
+  return learnFromReachTrial(c, s, plan, reachAndCheck(c, world, plan));
 }
 
 std::vector<TrialRecord> trainReach(const ReachConfig& c, ReachTrainerState& s,
@@ -115,9 +131,7 @@ std::vector<TrialRecord> trainReach(const ReachConfig& c, ReachTrainerState& s,
                                     const BatchDone& batchDone) {
   if (worlds.empty()) throw std::invalid_argument("trainReach: no world");
   auto plan = [&](StageWorld& w) { return planReachTrial(c, s, w); };
-  auto act = [&](const ReachTrialPlan& p, StageWorld& w) {
-    return w.reach(p.at, c.object, p.record.goal);
-  };
+  auto act = [&](const ReachTrialPlan& p, StageWorld& w) { return reachAndCheck(c, w, p); };
   auto learn = [&](const ReachTrialPlan& p, const ReachResult& r) {
     return learnFromReachTrial(c, s, p, r);
   };

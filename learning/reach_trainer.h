@@ -80,7 +80,13 @@ struct ReachTrialPlan {
 ReachTrialPlan planReachTrial(const ReachConfig& config, ReachTrainerState& state,
                               StageWorld& world);
 
-/// The second half: if touched with a touch score at or above the rising threshold, log
+/// The reach of a planned trial, and, if it touched and config.checkTouchGoal is set, a plain
+/// reach to its best touch posture (ReachResult::goalChecked and what the check gave).
+ReachResult reachAndCheck(const ReachConfig& config, StageWorld& world, const ReachTrialPlan& plan);
+
+/// The second half: if touched with a touch score at or above the rising threshold, and the
+/// goal check (if it ran) neither failed nor gave a rich class (outcome touch_goal_<class> or
+/// touch_goal_failed, not logged), log
 /// (percept → best touch angles, score) and retrain on the whole store (epochsPerRetrain
 /// shuffled passes, rate × score per item).
 TrialRecord learnFromReachTrial(const ReachConfig& config, ReachTrainerState& state,

@@ -216,7 +216,8 @@ json learnerConfigJson(const LearnerConfig& c) {
         {"percept", rangesJson(c.reach.percept.lo, c.reach.percept.hi)},
         {"goal_range_rad", rangesJson(c.reach.joints.lo, c.reach.joints.hi)},
         {"init_range", c.reach.initRange},
-        {"replay", scheduleJson(c.reach.replay)}}},
+        {"replay", scheduleJson(c.reach.replay)},
+        {"check_touch_goal", c.reach.checkTouchGoal}}},
       {"simple",
        {{"trials", c.simple.trials},
         {"object", c.simple.object},
@@ -260,6 +261,7 @@ LearnerConfig applyLearnerConfigJson(LearnerConfig c, const json& overrides) {
     readRanges(r.at("goal_range_rad"), c.reach.joints.lo, c.reach.joints.hi, "reach.goal_range_rad");
     c.reach.initRange = r.at("init_range").get<double>();
     readSchedule(r.at("replay"), c.reach.replay, "reach.replay");
+    c.reach.checkTouchGoal = r.at("check_touch_goal").get<bool>();
     if (c.reach.replay.fedJitter != 0.0)
       throw BadInput(
           "--config: 'reach.replay.fed_jitter' must be 0 (the reach network is no cascade)");

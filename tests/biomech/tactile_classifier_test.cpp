@@ -174,14 +174,34 @@ TEST(TactileClassifierTest, TouchScoreRanksPadAbovePalmAboveBackAtEqualForce) {
   }
 }
 
-TEST(TactileClassifierTest, TouchScoreIsTheBestRegionNotTheSum) {
+TEST(TactileClassifierTest, TouchScoreIsTheForceShareWeightedSkinClass) {
+  // documented definition (world revision 10): min(1, F / scale) · Σ w_r F_r / F
   TactileFrame f = emptyFrame(0.0);
   press(f, "palm", 0.5 * P.touchForceScale);
   press(f, "back", 0.5 * P.touchForceScale);
   press(f, "ring_pad", 0.1 * P.touchForceScale);
-  const double expected = std::max({P.palmWeight * 0.5, P.backWeight * 0.5, P.padWeight * 0.1});
+  // F = 1.1 scale, saturated; weights by force share 0.5/1.1, 0.5/1.1, 0.1/1.1
+  const double expected = (P.palmWeight * 0.5 + P.backWeight * 0.5 + P.padWeight * 0.1) / 1.1;
   EXPECT_DOUBLE_EQ(touchScore(regions(), f, P), expected);
   EXPECT_DOUBLE_EQ(touchScore(regions(), emptyFrame(0.0), P), 0.0);
+
+  // below saturation the total force scales it: two pads at 0.3 scale each score 0.6
+  TactileFrame light = emptyFrame(0.0);
+  press(light, "index_pad", 0.3 * P.touchForceScale);
+  press(light, "middle_pad", 0.3 * P.touchForceScale);
+  EXPECT_DOUBLE_EQ(touchScore(regions(), light, P), P.padWeight * 0.6);
+
+  // a firm pad press beside a harder press of the finger backs is mostly a back touch
+  // (the reach posture of README's "Which touch the reach stage learns from": 3.3 and 13.9 N)
+  TactileFrame mixed = emptyFrame(0.0);
+  press(mixed, "index_pad", 3.3 * P.touchForceScale);
+  press(mixed, "digit_backs", 13.9 * P.touchForceScale);
+  const double mixedScore = touchScore(regions(), mixed, P);
+  EXPECT_NEAR(mixedScore, (P.padWeight * 3.3 + P.backWeight * 13.9) / 17.2, 1e-12);
+  EXPECT_LT(mixedScore, P.palmWeight);
+  TactileFrame clean = emptyFrame(0.0);
+  press(clean, "index_pad", 3.3 * P.touchForceScale);
+  EXPECT_DOUBLE_EQ(touchScore(regions(), clean, P), 1.0);
 }
 
 TEST(TactileClassifierTest, SingleGentleContactIsTouchWithItsBestSample) {

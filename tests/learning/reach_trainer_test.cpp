@@ -1,6 +1,8 @@
 // Algorithm 1 on an analytic fake world: the touch rate improves; runs are reproducible.
 #include "learning/reach_trainer.h"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "fake_worlds.h"
@@ -148,6 +150,7 @@ TEST(ReachTrainer, TheNextTrialRunAlongsideGivesThePapersLoopExactly) {
   // if the current one logged nothing, and is kept only when it did not
   ReachConfig c = testConfig();
   c.trials = 400;
+  c.checkTouchGoal = false;  // it counts reach calls, which the goal check's reaches add to
   const OneWorldAndTwo r(c, 9);
   EXPECT_EQ(r.serial, r.parallel);
   EXPECT_EQ(r.serialState, r.parallelState);
@@ -156,6 +159,42 @@ TEST(ReachTrainer, TheNextTrialRunAlongsideGivesThePapersLoopExactly) {
   EXPECT_EQ(r.one.reachCalls, c.trials);
   EXPECT_GT(ran, c.trials);                  // trials run alongside and dropped
   EXPECT_GT(r.second.reachCalls - (ran - c.trials), 100);  // and many kept
+}
+
+TEST(ReachTrainer, TheGoalCheckRefusesTouchesWhosePostureGivesARichClass) {
+  // where a plain reach to every posture only touches, the check changes nothing; where it
+  // punches, no touch is logged, and each such trial is labelled
+  const ReachConfig checked = testConfig();
+  ASSERT_TRUE(checked.checkTouchGoal);  // the default
+  ReachConfig unchecked = checked;
+  unchecked.checkTouchGoal = false;
+  FakeWorld w1, w2;
+  ReachTrainerState s1 = makeReachTrainerState(checked, 4), s2 = makeReachTrainerState(unchecked, 4);
+  const auto a = trainReach(checked, s1, w1, checked.trials);
+  const auto b = trainReach(unchecked, s2, w2, checked.trials);
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(s1.network, s2.network);
+  const int touches =
+      static_cast<int>(std::count_if(a.begin(), a.end(), [](const TrialRecord& r) { return r.success; }));
+  ASSERT_GT(touches, 20);
+  EXPECT_EQ(w1.reachCalls, checked.trials + touches);  // one plain reach (FakeWorld: reach()) per touch
+  EXPECT_EQ(w2.reachCalls, checked.trials);
+
+  FakeWorld punching;
+  punching.regions = {{SimpleProgram::Punch, {0.0, 0.0, 0.0}}};
+  punching.regionRadius = 10.0;  // every Δ punches, Δ = 0 among them
+  ReachTrainerState s3 = makeReachTrainerState(checked, 4);
+  const auto p = trainReach(checked, s3, punching, checked.trials);
+  int refused = 0;
+  for (const TrialRecord& r : p) {
+    EXPECT_FALSE(r.logged);
+    if (r.success) {
+      EXPECT_EQ(r.outcome, "touch_goal_punch");
+      ++refused;
+    }
+  }
+  EXPECT_GT(refused, 20);
+  EXPECT_EQ(s3.store.size(), 0u);
 }
 
 TEST(ReachTrainer, EvaluationTrialNamesTheRichClassAPlainReachProduced) {
