@@ -159,6 +159,12 @@ TEST(ReachTrainer, TheNextTrialRunAlongsideGivesThePapersLoopExactly) {
   EXPECT_EQ(r.one.reachCalls, c.trials);
   EXPECT_GT(ran, c.trials);                  // trials run alongside and dropped
   EXPECT_GT(r.second.reachCalls - (ran - c.trials), 100);  // and many kept
+  // with the goal check (the default), whose plain reaches run on the trial's own world
+  c.checkTouchGoal = true;
+  const OneWorldAndTwo checked(c, 9);
+  EXPECT_EQ(checked.serial, checked.parallel);
+  EXPECT_EQ(checked.serialState, checked.parallelState);
+  EXPECT_GT(checked.first.reachCalls + checked.second.reachCalls, ran);  // the checks ran
 }
 
 TEST(ReachTrainer, TheGoalCheckRefusesTouchesWhosePostureGivesARichClass) {
