@@ -91,7 +91,6 @@ ReachResult reachAndCheck(const ReachConfig& c, StageWorld& world, const ReachTr
   ReachResult res = world.reach(plan.at, c.object, plan.record.goal);
   if (c.checkTouchGoal && res.touched && !res.failed) {
     const ReachResult check = world.plainReach(plan.at, c.object, res.bestTouchAngles);
-    res.goalChecked = true;
     res.goalCheckFailed = check.failed;
     res.goalRichClass = check.failed ? std::nullopt : check.richClass;
   }

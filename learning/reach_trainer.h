@@ -81,7 +81,7 @@ ReachTrialPlan planReachTrial(const ReachConfig& config, ReachTrainerState& stat
                               StageWorld& world);
 
 /// The reach of a planned trial, and, if it touched and config.checkTouchGoal is set, a plain
-/// reach to its best touch posture (ReachResult::goalChecked and what the check gave).
+/// reach to its best touch posture (ReachResult::goalCheckFailed, goalRichClass).
 ReachResult reachAndCheck(const ReachConfig& config, StageWorld& world, const ReachTrialPlan& plan);
 
 /// The second half: if touched with a touch score at or above the rising threshold, and the
