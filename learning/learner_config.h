@@ -165,7 +165,8 @@ struct ReachConfig {
   /// logged pad touches far from the body hold the cylinder in the hand's C, and plain reaches
   /// to the learned goals grasped at 26.7 % of the seen and 31.7 % of the far validation trials
   /// (seeds 1–4); checked, at 3.3 and 0.8 % (README, "Which touch the reach stage learns
-  /// from"). Each check is one more reach trial.
+  /// from"). Each check is one more reach trial; a touch scoring below the trial's logging
+  /// threshold, which would not be logged anyway, is not checked.
   bool checkTouchGoal = true;
 };
 

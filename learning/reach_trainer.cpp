@@ -89,7 +89,8 @@ ReachTrialPlan planReachTrial(const ReachConfig& c, ReachTrainerState& s, StageW
 
 ReachResult reachAndCheck(const ReachConfig& c, StageWorld& world, const ReachTrialPlan& plan) {
   ReachResult res = world.reach(plan.at, c.object, plan.record.goal);
-  if (c.checkTouchGoal && res.touched && !res.failed) {
+  // only a touch that would be logged is checked: one below the trial's threshold is not
+  if (c.checkTouchGoal && res.touched && !res.failed && res.touchScore >= plan.record.threshold) {
     const ReachResult check = world.plainReach(plan.at, c.object, res.bestTouchAngles);
     res.goalCheckFailed = check.failed;
     res.goalRichClass = check.failed ? std::nullopt : check.richClass;

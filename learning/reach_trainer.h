@@ -80,8 +80,9 @@ struct ReachTrialPlan {
 ReachTrialPlan planReachTrial(const ReachConfig& config, ReachTrainerState& state,
                               StageWorld& world);
 
-/// The reach of a planned trial, and, if it touched and config.checkTouchGoal is set, a plain
-/// reach to its best touch posture (ReachResult::goalCheckFailed, goalRichClass).
+/// The reach of a planned trial, and, if config.checkTouchGoal is set and it touched with a
+/// touch score at or above the trial's logging threshold, a plain reach to its best touch
+/// posture (ReachResult::goalCheckFailed, goalRichClass).
 ReachResult reachAndCheck(const ReachConfig& config, StageWorld& world, const ReachTrialPlan& plan);
 
 /// The second half: if touched with a touch score at or above the rising threshold, and the

@@ -180,10 +180,14 @@ TEST(ReachTrainer, TheGoalCheckRefusesTouchesWhosePostureGivesARichClass) {
   const auto b = trainReach(unchecked, s2, w2, checked.trials);
   EXPECT_EQ(a, b);
   EXPECT_EQ(s1.network, s2.network);
-  const int touches =
-      static_cast<int>(std::count_if(a.begin(), a.end(), [](const TrialRecord& r) { return r.success; }));
+  // a touch is checked only if it would be logged: its score at or above the threshold
+  const auto loggable = [](const TrialRecord& r) { return r.success && r.score >= r.threshold; };
+  const int touches = static_cast<int>(std::count_if(a.begin(), a.end(), loggable));
+  const int weakTouches = static_cast<int>(std::count_if(
+      a.begin(), a.end(), [&](const TrialRecord& r) { return r.success && !loggable(r); }));
   ASSERT_GT(touches, 20);
-  EXPECT_EQ(w1.reachCalls, checked.trials + touches);  // one plain reach (FakeWorld: reach()) per touch
+  ASSERT_GT(weakTouches, 5);
+  EXPECT_EQ(w1.reachCalls, checked.trials + touches);  // one plain reach (FakeWorld: reach()) each
   EXPECT_EQ(w2.reachCalls, checked.trials);
 
   FakeWorld punching;
@@ -191,15 +195,19 @@ TEST(ReachTrainer, TheGoalCheckRefusesTouchesWhosePostureGivesARichClass) {
   punching.regionRadius = 10.0;  // every Δ punches, Δ = 0 among them
   ReachTrainerState s3 = makeReachTrainerState(checked, 4);
   const auto p = trainReach(checked, s3, punching, checked.trials);
-  int refused = 0;
+  int refused = 0, belowThreshold = 0;
   for (const TrialRecord& r : p) {
     EXPECT_FALSE(r.logged);
-    if (r.success) {
+    if (r.success && r.score >= r.threshold) {
       EXPECT_EQ(r.outcome, "touch_goal_punch");
       ++refused;
+    } else if (r.success) {
+      EXPECT_EQ(r.outcome, "touch");  // below the threshold: not checked, and not logged
+      ++belowThreshold;
     }
   }
   EXPECT_GT(refused, 20);
+  EXPECT_GT(belowThreshold, 5);
   EXPECT_EQ(s3.store.size(), 0u);
 }
 
