@@ -87,30 +87,36 @@ ReachTrialPlan planReachTrial(const ReachConfig& c, ReachTrainerState& s, StageW
   return plan;
 }
 
-ReachResult reachAndCheck(const ReachConfig& c, StageWorld& world, const ReachTrialPlan& plan) {
-  ReachResult res = world.reach(plan.at, c.object, plan.record.goal);
-  // only a touch that would be logged is checked: one below the trial's threshold is not
-  if (c.checkTouchGoal && res.touched && !res.failed && res.touchScore >= plan.record.threshold) {
-    const ReachResult check = world.plainReach(plan.at, c.object, res.bestTouchAngles);
-    res.goalCheckFailed = check.failed;
-    res.goalRichClass = check.failed ? std::nullopt : check.richClass;
-  }
-  return res;
+namespace {
+/// Algorithm 1's logging condition before the goal check: a touch scoring at or above the
+/// trial's threshold.
+bool isLoggableTouch(const ReachResult& res, double threshold) {
+  return res.touched && !res.failed && res.touchScore >= threshold;
+}
+}  // namespace
+
+CheckedReach reachAndCheck(const ReachConfig& c, StageWorld& world, const ReachTrialPlan& plan) {
+  CheckedReach out{world.reach(plan.at, c.object, plan.record.goal), std::nullopt};
+  if (c.checkTouchGoal && isLoggableTouch(out.reach, plan.record.threshold))
+    out.goalCheck = world.plainReach(plan.at, c.object, out.reach.bestTouchAngles);
+  return out;
 }
 
 TrialRecord learnFromReachTrial(const ReachConfig& c, ReachTrainerState& s,
-                                const ReachTrialPlan& plan, const ReachResult& res) {
+                                const ReachTrialPlan& plan, const CheckedReach& checked) {
+  const ReachResult& res = checked.reach;
   TrialRecord r = plan.record;
   r.failed = res.failed;
   r.success = res.touched && !res.failed;
   r.outcome = res.failed ? "failed" : res.touched ? "touch" : "none";
   // a touch whose posture, reached plainly, fails or gives a rich class is not logged
-  const bool goalRejected = res.goalCheckFailed || res.goalRichClass.has_value();
-  if (r.success && goalRejected)
-    r.outcome = res.goalCheckFailed ? "touch_goal_failed"
-                                    : std::string("touch_goal_") + getName(*res.goalRichClass);
+  const bool goalRejected = checked.isGoalRejected();
+  if (goalRejected)
+    r.outcome = checked.goalCheck->failed
+                    ? "touch_goal_failed"
+                    : std::string("touch_goal_") + getName(*checked.goalCheck->richClass);
   r.score = res.touchScore;
-  if (r.success && !goalRejected && res.touchScore >= r.threshold) {
+  if (isLoggableTouch(res, r.threshold) && !goalRejected) {
     logAndRetrain(s.network.updNetwork(), s.store,
                   {s.network.makeInput(plan.percept), s.network.makeTarget(res.bestTouchAngles),
                    res.touchScore},
@@ -132,14 +138,14 @@ std::vector<TrialRecord> trainReach(const ReachConfig& c, ReachTrainerState& s,
   if (worlds.empty()) throw std::invalid_argument("trainReach: no world");
   auto plan = [&](StageWorld& w) { return planReachTrial(c, s, w); };
   auto act = [&](const ReachTrialPlan& p, StageWorld& w) { return reachAndCheck(c, w, p); };
-  auto learn = [&](const ReachTrialPlan& p, const ReachResult& r) {
+  auto learn = [&](const ReachTrialPlan& p, const CheckedReach& r) {
     return learnFromReachTrial(c, s, p, r);
   };
   // one trial per update: the next trial runs alongside, kept when nothing was logged
   if (c.replay.trialsPerUpdate == 1)
-    return runTrialsSpeculating<ReachTrialPlan, ReachResult>(trials, s, worlds, plan, act, learn,
+    return runTrialsSpeculating<ReachTrialPlan, CheckedReach>(trials, s, worlds, plan, act, learn,
                                                              batchDone);
-  return runTrialBatches<ReachTrialPlan, ReachResult>(trials, c.replay.trialsPerUpdate, worlds,
+  return runTrialBatches<ReachTrialPlan, CheckedReach>(trials, c.replay.trialsPerUpdate, worlds,
                                                       plan, act, learn, batchDone);
 }
 

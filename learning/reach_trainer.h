@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -80,10 +81,19 @@ struct ReachTrialPlan {
 ReachTrialPlan planReachTrial(const ReachConfig& config, ReachTrainerState& state,
                               StageWorld& world);
 
-/// The reach of a planned trial, and, if config.checkTouchGoal is set and it touched with a
-/// touch score at or above the trial's logging threshold, a plain reach to its best touch
-/// posture (ReachResult::goalCheckFailed, goalRichClass).
-ReachResult reachAndCheck(const ReachConfig& config, StageWorld& world, const ReachTrialPlan& plan);
+/// A reach trial's outcome and, if it ran, the goal check's (ReachConfig::checkTouchGoal).
+struct CheckedReach {
+  ReachResult reach;
+  std::optional<ReachResult> goalCheck;  ///< plain reach to reach.bestTouchAngles
+
+  /// The check failed or gave a rich class: the touch is not logged.
+  bool isGoalRejected() const { return goalCheck && (goalCheck->failed || goalCheck->richClass); }
+};
+
+/// The reach of a planned trial, and, if config.checkTouchGoal is set and the touch would be
+/// logged (it touched with a touch score at or above the trial's logging threshold), a plain
+/// reach to its best touch posture.
+CheckedReach reachAndCheck(const ReachConfig& config, StageWorld& world, const ReachTrialPlan& plan);
 
 /// The second half: if touched with a touch score at or above the rising threshold, and the
 /// goal check (if it ran) neither failed nor gave a rich class (outcome touch_goal_<class> or
@@ -91,7 +101,7 @@ ReachResult reachAndCheck(const ReachConfig& config, StageWorld& world, const Re
 /// (percept → best touch angles, score) and retrain on the whole store (epochsPerRetrain
 /// shuffled passes, rate × score per item).
 TrialRecord learnFromReachTrial(const ReachConfig& config, ReachTrainerState& state,
-                                const ReachTrialPlan& plan, const ReachResult& result);
+                                const ReachTrialPlan& plan, const CheckedReach& result);
 
 /// One whole trial: plan, reach, learn.
 TrialRecord runReachTrial(const ReachConfig& config, ReachTrainerState& state, StageWorld& world);

@@ -48,10 +48,6 @@ struct ReachResult {
   /// The rich tactile class that won, if any. Only StageWorld::plainReach sets it: reach()
   /// stops at the first full touch, too early for a grasp to be held.
   std::optional<SimpleProgram> richClass;
-  /// Set by the reach stage's goal check (ReachConfig::checkTouchGoal, learning/reach_trainer.h):
-  /// what the plain reach to bestTouchAngles gave, a failed simulation or a rich class.
-  bool goalCheckFailed = false;
-  std::optional<SimpleProgram> goalRichClass;
 };
 
 /// Outcome of a perturbed reach (stage 2).
