@@ -168,6 +168,14 @@ struct ReachConfig {
   /// from"). Each check is one more reach trial; a touch scoring below the trial's logging
   /// threshold, which would not be logged anyway, is not checked.
   bool checkTouchGoal = true;
+  /// The goal check also refuses a touch whose posture, reached plainly, touches nothing
+  /// (outcome touch_goal_none): a logged goal is then one that touches when reached. Measured
+  /// and not taken (README, "Why the reach goal misses at seen6"): reach retrained, seeds
+  /// 1–6, plain reaches touch in 175 of 180 seen (5 per cell) and 682 of 720 far validation
+  /// trials (3 per cell; rich class in 1 and 25), against 166 / 693 (6 and 28 rich) without;
+  /// but the simple stage trained from those goals carries over less: seen / far 95.6 / 86.4 %
+  /// (grasp at far 72.5 %) against 94.1 / 93.3 % (89.7 %).
+  bool checkNeedsTouch = false;
 };
 
 /// Coarse-code settings shared by the cascades (paper §2.3.2).

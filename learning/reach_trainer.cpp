@@ -96,7 +96,7 @@ bool isLoggableTouch(const ReachResult& res, double threshold) {
 }  // namespace
 
 CheckedReach reachAndCheck(const ReachConfig& c, StageWorld& world, const ReachTrialPlan& plan) {
-  CheckedReach out{world.reach(plan.at, c.object, plan.record.goal), std::nullopt};
+  CheckedReach out{world.reach(plan.at, c.object, plan.record.goal), std::nullopt, c.checkNeedsTouch};
   if (c.checkTouchGoal && isLoggableTouch(out.reach, plan.record.threshold))
     out.goalCheck = world.plainReach(plan.at, c.object, out.reach.bestTouchAngles);
   return out;
@@ -112,9 +112,10 @@ TrialRecord learnFromReachTrial(const ReachConfig& c, ReachTrainerState& s,
   // a touch whose posture, reached plainly, fails or gives a rich class is not logged
   const bool goalRejected = checked.isGoalRejected();
   if (goalRejected)
-    r.outcome = checked.goalCheck->failed
-                    ? "touch_goal_failed"
-                    : std::string("touch_goal_") + getName(*checked.goalCheck->richClass);
+    r.outcome = checked.goalCheck->failed       ? "touch_goal_failed"
+                : checked.goalCheck->richClass ? std::string("touch_goal_") +
+                                                     getName(*checked.goalCheck->richClass)
+                                               : "touch_goal_none";
   r.score = res.touchScore;
   if (isLoggableTouch(res, r.threshold) && !goalRejected) {
     logAndRetrain(s.network.updNetwork(), s.store,

@@ -85,9 +85,14 @@ ReachTrialPlan planReachTrial(const ReachConfig& config, ReachTrainerState& stat
 struct CheckedReach {
   ReachResult reach;
   std::optional<ReachResult> goalCheck;  ///< plain reach to reach.bestTouchAngles
+  bool checkNeedsTouch = false;          ///< ReachConfig::checkNeedsTouch
 
-  /// The check failed or gave a rich class: the touch is not logged.
-  bool isGoalRejected() const { return goalCheck && (goalCheck->failed || goalCheck->richClass); }
+  /// The check failed, gave a rich class, or (if it must touch) touched nothing: the touch is
+  /// not logged.
+  bool isGoalRejected() const {
+    return goalCheck && (goalCheck->failed || goalCheck->richClass ||
+                         (checkNeedsTouch && !goalCheck->touched));
+  }
 };
 
 /// The reach of a planned trial, and, if config.checkTouchGoal is set and the touch would be
@@ -96,8 +101,9 @@ struct CheckedReach {
 CheckedReach reachAndCheck(const ReachConfig& config, StageWorld& world, const ReachTrialPlan& plan);
 
 /// The second half: if touched with a touch score at or above the rising threshold, and the
-/// goal check (if it ran) neither failed nor gave a rich class (outcome touch_goal_<class> or
-/// touch_goal_failed, not logged), log
+/// goal check (if it ran) neither failed, gave a rich class nor, if config.checkNeedsTouch,
+/// touched nothing (outcome touch_goal_<class>, touch_goal_failed or touch_goal_none, not
+/// logged), log
 /// (percept → best touch angles, score) and retrain on the whole store (epochsPerRetrain
 /// shuffled passes, rate × score per item).
 TrialRecord learnFromReachTrial(const ReachConfig& config, ReachTrainerState& state,

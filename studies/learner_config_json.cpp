@@ -217,7 +217,8 @@ json learnerConfigJson(const LearnerConfig& c) {
         {"goal_range_rad", rangesJson(c.reach.joints.lo, c.reach.joints.hi)},
         {"init_range", c.reach.initRange},
         {"replay", scheduleJson(c.reach.replay)},
-        {"check_touch_goal", c.reach.checkTouchGoal}}},
+        {"check_touch_goal", c.reach.checkTouchGoal},
+        {"check_needs_touch", c.reach.checkNeedsTouch}}},
       {"simple",
        {{"trials", c.simple.trials},
         {"object", c.simple.object},
@@ -262,6 +263,7 @@ LearnerConfig applyLearnerConfigJson(LearnerConfig c, const json& overrides) {
     c.reach.initRange = r.at("init_range").get<double>();
     readSchedule(r.at("replay"), c.reach.replay, "reach.replay");
     c.reach.checkTouchGoal = r.at("check_touch_goal").get<bool>();
+    c.reach.checkNeedsTouch = r.at("check_needs_touch").get<bool>();
     if (c.reach.replay.fedJitter != 0.0)
       throw BadInput(
           "--config: 'reach.replay.fed_jitter' must be 0 (the reach network is no cascade)");

@@ -211,6 +211,49 @@ TEST(ReachTrainer, TheGoalCheckRefusesTouchesWhosePostureGivesARichClass) {
   EXPECT_EQ(s3.store.size(), 0u);
 }
 
+/// A world whose plain reaches touch nothing on its left half (y > 0): there the posture of a
+/// touch, reached without the trial's noisy goal beyond it, stops short of the object.
+class WorldWithAGap : public FakeWorld {
+ public:
+  ReachResult plainReach(const Location& at, const std::string& object,
+                         const std::array<double, 3>& goal) override {
+    if (at.y > 0.0) {
+      ++reachCalls;
+      return {};
+    }
+    return FakeWorld::plainReach(at, object, goal);
+  }
+};
+
+TEST(ReachTrainer, TheGoalCheckThatNeedsATouchRefusesPosturesThatTouchNothing) {
+  ReachConfig c = testConfig();
+  ASSERT_FALSE(c.checkNeedsTouch);  // the default: a posture that touches nothing is logged
+  WorldWithAGap w1, w2;
+  ReachTrainerState s1 = makeReachTrainerState(c, 5);
+  const auto lenient = trainReach(c, s1, w1, c.trials);
+  c.checkNeedsTouch = true;
+  ReachTrainerState s2 = makeReachTrainerState(c, 5);
+  const auto strict = trainReach(c, s2, w2, c.trials);
+  int loggedLeft = 0, refusedLeft = 0, loggedRight = 0;
+  for (const TrialRecord& r : lenient)
+    if (r.logged && r.y > 0.0) ++loggedLeft;
+  for (const TrialRecord& r : strict) {
+    if (!r.success || r.score < r.threshold) continue;
+    if (r.y > 0.0) {
+      EXPECT_FALSE(r.logged);
+      EXPECT_EQ(r.outcome, "touch_goal_none");
+      ++refusedLeft;
+    } else {
+      EXPECT_TRUE(r.logged);
+      EXPECT_EQ(r.outcome, "touch");
+      ++loggedRight;
+    }
+  }
+  EXPECT_GT(loggedLeft, 10);  // without the requirement the left's touches are logged
+  EXPECT_GT(refusedLeft, 10);
+  EXPECT_GT(loggedRight, 10);
+}
+
 TEST(ReachTrainer, EvaluationTrialNamesTheRichClassAPlainReachProduced) {
   // the evaluation's reach runs to the trial's end (StageWorld::plainReach) and reports the
   // class its Δ = 0 produced; success stays "touched"
