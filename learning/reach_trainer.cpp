@@ -1,7 +1,9 @@
 #include "learning/reach_trainer.h"
 
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
+#include <string>
 
 #include "learning/motor_programs.h"
 #include "learning/random_draws.h"
@@ -93,10 +95,21 @@ namespace {
 bool isLoggableTouch(const ReachResult& res, double threshold) {
   return res.touched && !res.failed && res.touchScore >= threshold;
 }
+
+/// Why the goal check refuses the touch, as its outcome label, or nullopt if it does not (or
+/// did not run): the plain reach failed, gave a rich class or, if it must, touched nothing.
+std::optional<std::string> goalCheckRefusal(const ReachConfig& c, const CheckedReach& checked) {
+  if (!checked.goalCheck) return std::nullopt;
+  const ReachResult& g = *checked.goalCheck;
+  if (g.failed) return "touch_goal_failed";
+  if (g.richClass) return std::string("touch_goal_") + getName(*g.richClass);
+  if (c.checkNeedsTouch && !g.touched) return "touch_goal_none";
+  return std::nullopt;
+}
 }  // namespace
 
 CheckedReach reachAndCheck(const ReachConfig& c, StageWorld& world, const ReachTrialPlan& plan) {
-  CheckedReach out{world.reach(plan.at, c.object, plan.record.goal), std::nullopt, c.checkNeedsTouch};
+  CheckedReach out{world.reach(plan.at, c.object, plan.record.goal), std::nullopt};
   if (c.checkTouchGoal && isLoggableTouch(out.reach, plan.record.threshold))
     out.goalCheck = world.plainReach(plan.at, c.object, out.reach.bestTouchAngles);
   return out;
@@ -109,15 +122,11 @@ TrialRecord learnFromReachTrial(const ReachConfig& c, ReachTrainerState& s,
   r.failed = res.failed;
   r.success = res.touched && !res.failed;
   r.outcome = res.failed ? "failed" : res.touched ? "touch" : "none";
-  // a touch whose posture, reached plainly, fails or gives a rich class is not logged
-  const bool goalRejected = checked.isGoalRejected();
-  if (goalRejected)
-    r.outcome = checked.goalCheck->failed       ? "touch_goal_failed"
-                : checked.goalCheck->richClass ? std::string("touch_goal_") +
-                                                     getName(*checked.goalCheck->richClass)
-                                               : "touch_goal_none";
+  // a touch whose posture, reached plainly, the goal check refuses is not logged
+  const std::optional<std::string> refusal = goalCheckRefusal(c, checked);
+  if (refusal) r.outcome = *refusal;
   r.score = res.touchScore;
-  if (isLoggableTouch(res, r.threshold) && !goalRejected) {
+  if (isLoggableTouch(res, r.threshold) && !refusal) {
     logAndRetrain(s.network.updNetwork(), s.store,
                   {s.network.makeInput(plan.percept), s.network.makeTarget(res.bestTouchAngles),
                    res.touchScore},

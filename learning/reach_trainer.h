@@ -85,14 +85,6 @@ ReachTrialPlan planReachTrial(const ReachConfig& config, ReachTrainerState& stat
 struct CheckedReach {
   ReachResult reach;
   std::optional<ReachResult> goalCheck;  ///< plain reach to reach.bestTouchAngles
-  bool checkNeedsTouch = false;          ///< ReachConfig::checkNeedsTouch
-
-  /// The check failed, gave a rich class, or (if it must touch) touched nothing: the touch is
-  /// not logged.
-  bool isGoalRejected() const {
-    return goalCheck && (goalCheck->failed || goalCheck->richClass ||
-                         (checkNeedsTouch && !goalCheck->touched));
-  }
 };
 
 /// The reach of a planned trial, and, if config.checkTouchGoal is set and the touch would be
