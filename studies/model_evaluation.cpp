@@ -107,23 +107,38 @@ json pSeenOverUnseen(const SetRates& r) {
   return calcUnpairedTTest(s->second, u->second).pOneSided;
 }
 
+/// Where each trial of each location's cell puts the object, the same for every stage: the
+/// trainers' portable jitter (the same seed gives the same placements with every standard
+/// library), the first trial exact, a repeat that would leave the region at the exact spot.
+/// A stage's trials so do not depend on which other stages are evaluated with it.
+std::vector<std::vector<NamedLocation>> placeTrials(const std::vector<NamedLocation>& locations,
+                                                    int trials, std::uint64_t seed) {
+  const TableWorkspace workspace;
+  std::mt19937_64 rng(seed);
+  std::vector<std::vector<NamedLocation>> placements;
+  for (const NamedLocation& l : locations) {
+    std::vector<NamedLocation>& cell = placements.emplace_back();
+    for (int k = 0; k < trials; ++k) {
+      NamedLocation where = l;
+      if (k > 0) {
+        const learning::Location moved = learning::jitterLocation(l.at, kJitter, rng);
+        if (workspace.contains(moved.x, moved.y)) where.at = moved;
+      }
+      cell.push_back(where);
+    }
+  }
+  return placements;
+}
+
 std::vector<Task> planTasks(const std::vector<std::string>& stages,
                             const std::vector<NamedLocation>& locations,
                             const EvaluationOptions& o) {
-  const TableWorkspace workspace;
-  // the trainers' portable jitter: the same seed gives the same placements with every
-  // standard library; a repeat that would leave the region keeps the exact spot
-  std::mt19937_64 rng(o.seed);
-  auto placeFor = [&](const NamedLocation& l, int k) {
-    if (k == 0) return l.at;
-    const learning::Location moved = learning::jitterLocation(l.at, kJitter, rng);
-    return workspace.contains(moved.x, moved.y) ? moved : l.at;
-  };
+  const std::vector<std::vector<NamedLocation>> placements =
+      placeTrials(locations, o.trials, o.seed);
   std::vector<Task> tasks;
   for (const std::string& stage : stages)
-    for (const NamedLocation& l : locations)
-      for (int k = 0; k < o.trials; ++k) {
-        const NamedLocation where{placeFor(l, k), l.set};
+    for (const std::vector<NamedLocation>& cell : placements)
+      for (const NamedLocation& where : cell) {
         if (stage == "reach") {
           tasks.push_back({stage, "reach", where, std::nullopt, std::nullopt});
         } else if (stage == "simple") {

@@ -57,8 +57,10 @@ std::vector<std::string> trainedStages(const learning::ModelFile& model);
 /// An evaluation planned in full up front and run one stage at a time, so that a stage can be
 /// evaluated as soon as it is trained (`causact curriculum` evaluates reach and simple while
 /// causative still trains). Every trial is planned at construction, stage by stage in the
-/// order given (locations jittered in that fixed order), and results land in plan order, so
-/// they do not depend on which stages run when, in which order, or on the thread count.
+/// order given, each stage at the same placements (a location's k-th trial puts the object at
+/// the same jittered spot for every stage), and results land in plan order, so they do not
+/// depend on which stages run when, in which order, on the thread count, or on which other
+/// stages are evaluated with a stage.
 class EvaluationRun {
  public:
   /// Plans the trials of `stages`, in that order (evaluateModel: as the user named them, or
@@ -104,7 +106,7 @@ class EvaluationRun {
 
 /// Runs every planned trial: reach (touch), simple (grasp, slap, punch each) and causative
 /// (each object) at each location; repeated trials in a cell move the object by a seeded
-/// uniform offset of up to 1 cm (the first is exact). Rates are the mean over locations of
+/// uniform offset of up to 1 cm (the first is exact), the same offsets for every stage. Rates are the mean over locations of
 /// each location's success fraction, per set, with per-program and per-object rates; p-values:
 /// seen > unseen one-sided per stage, simple vs causative two-sided (Student's unpaired t-tests
 /// over per-location rates of all sets, as in the paper). options.stages empty: every stage

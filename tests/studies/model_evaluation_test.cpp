@@ -5,7 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+#include <set>
+#include <sstream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "learning/causative_trainer.h"
 #include "learning/reach_trainer.h"
@@ -57,6 +62,55 @@ TEST(EvaluationRun, StagesRunInAnyOrderGiveTheWholeModelsEvaluation) {
   EXPECT_EQ(staged.csv, whole.csv);
   EXPECT_EQ(staged.summary, whole.summary);
   EXPECT_EQ(whole.summary["simulated_trials"], 2 * 2 * (1 + 3 + 3));
+}
+
+/// The rows of `csv` (header first) whose stage column is `stage`.
+std::string rowsOfStage(const std::string& csv, const std::string& stage) {
+  std::istringstream in(csv);
+  std::string line, out;
+  std::getline(in, line);
+  out = line + "\n";
+  while (std::getline(in, line))
+    if (line.rfind(stage + ",", 0) == 0) out += line + "\n";
+  return out;
+}
+
+// `causact evaluate --stages simple` on a curriculum's models gives the curriculum's simple
+// rows: a stage's trials are placed the same whichever stages are evaluated with it.
+TEST(EvaluationRun, AStageEvaluatedAloneGivesItsRowsOfTheWholeEvaluation) {
+  const learning::LearnerConfig config = resolveLearnerConfig("smoke");
+  const learning::ModelFile model = makeUntrainedModel(config);
+  EvaluationOptions o;
+  o.trials = 3;  // repeats are jittered: their placements must not depend on the other stages
+  o.seed = 7;
+  o.setFromConfig(config);
+  const std::vector<NamedLocation> locations = twoLocations();
+  const Evaluation whole = evaluateModel(model, locations, o);
+  for (const char* stage : {"simple", "causative"}) {
+    o.stages = {stage};
+    const Evaluation alone = evaluateModel(model, locations, o);
+    EXPECT_EQ(alone.csv, rowsOfStage(whole.csv, stage)) << stage;
+    EXPECT_EQ(alone.summary[stage], whole.summary[stage]) << stage;
+  }
+  // and every stage's k-th trial at a location is at one spot
+  std::istringstream in(whole.csv);
+  std::string line;
+  std::getline(in, line);
+  std::map<std::string, std::set<std::string>> spots;  // location → distinct "x,y"
+  std::map<std::string, int> rowsAt;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::istringstream fields(line);
+    for (std::string v; std::getline(fields, v, ',');) f.push_back(v);
+    ASSERT_GE(f.size(), 6u);
+    spots[f[2]].insert(f[4] + "," + f[5]);
+    ++rowsAt[f[2]];
+  }
+  ASSERT_EQ(spots.size(), 2u);
+  for (const auto& [where, xy] : spots) {
+    EXPECT_EQ(xy.size(), 3u) << where;  // three distinct placements per cell, shared by all
+    EXPECT_EQ(rowsAt[where], 3 * (1 + 3 + 3)) << where;
+  }
 }
 
 TEST(EvaluationRun, RefusesStagesNotPlannedOrNotInTheModel) {
