@@ -174,7 +174,7 @@ struct ReachConfig {
   /// 1–6, plain reaches touch in 175 of 180 seen (5 per cell) and 682 of 720 far validation
   /// trials (3 per cell; rich class in 1 and 25), against 166 / 693 (6 and 28 rich) without;
   /// but the simple stage trained from those goals carries over less: seen / far 95.6 / 86.4 %
-  /// (grasp at far 72.5 %) against 94.1 / 93.3 % (89.7 %).
+  /// (grasp at far 72.5 %) against 92.6 / 93.7 % (89.9 %), all evaluated with seed 1.
   bool checkNeedsTouch = false;
 };
 
