@@ -106,10 +106,10 @@ class EvaluationRun {
 
 /// Runs every planned trial: reach (touch), simple (grasp, slap, punch each) and causative
 /// (each object) at each location; repeated trials in a cell move the object by a seeded
-/// uniform offset of up to 1 cm (the first is exact), the same offsets for every stage. Rates are the mean over locations of
-/// each location's success fraction, per set, with per-program and per-object rates; p-values:
-/// seen > unseen one-sided per stage, simple vs causative two-sided (Student's unpaired t-tests
-/// over per-location rates of all sets, as in the paper). options.stages empty: every stage
+/// uniform offset of up to 1 cm (the first is exact), the same offsets for every stage. Rates
+/// are the mean over locations of each location's success fraction, per set, with per-program
+/// and per-object rates; p-values: seen > unseen one-sided per stage, simple vs causative
+/// two-sided (Student's unpaired t-tests over per-location rates of all sets, as in the paper). options.stages empty: every stage
 /// `model` holds (trainedStages). One EvaluationRun, every stage run in turn.
 /// @throws BadInput if a requested stage is not in `model` or options are out of range.
 Evaluation evaluateModel(const learning::ModelFile& model,

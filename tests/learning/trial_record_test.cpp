@@ -6,18 +6,12 @@
 #include <vector>
 
 #include "learning/trial_record.h"
+#include "tests/csv_cells.h"
 
 namespace causact::learning {
 namespace {
 
-std::vector<std::string> splitLine(const std::string& line) {
-  std::vector<std::string> out;
-  std::string field;
-  std::istringstream in(line);
-  while (std::getline(in, field, ',')) out.push_back(field);
-  if (!line.empty() && line.back() == ',') out.push_back("");
-  return out;
-}
+using causact::testing::splitCsvLine;
 
 std::vector<std::string> csvLines(const std::vector<TrialRecord>& records) {
   std::ostringstream out;
@@ -40,14 +34,14 @@ TEST(LearningCurveCsv, RowsCarryGoalAndPerturbationsUnderTheirHeaders) {
   causative.perturbationsEnded = 2;
   const auto lines = csvLines({simple, causative});
   ASSERT_EQ(lines.size(), 3u);
-  const auto header = splitLine(lines[0]);
+  const auto header = splitCsvLine(lines[0]);
   auto column = [&](const std::string& name) {
     for (std::size_t i = 0; i < header.size(); ++i)
       if (header[i] == name) return i;
     ADD_FAILURE() << "no column " << name;
     return header.size();
   };
-  const auto a = splitLine(lines[1]), b = splitLine(lines[2]);
+  const auto a = splitCsvLine(lines[1]), b = splitCsvLine(lines[2]);
   ASSERT_EQ(a.size(), header.size());
   ASSERT_EQ(b.size(), header.size());
   EXPECT_EQ(a[column("trial")], "3");

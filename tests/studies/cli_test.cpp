@@ -18,6 +18,7 @@
 #include "biomech/retina/png_writer.h"
 #include "biomech/tactile_classifier.h"
 #include "learning/model_file.h"
+#include "tests/csv_cells.h"
 
 namespace {
 
@@ -28,11 +29,7 @@ std::vector<std::vector<std::string>> readCsvRows(const fs::path& p) {
   std::ifstream f(p);
   std::vector<std::vector<std::string>> rows;
   for (std::string line; std::getline(f, line);) {
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
-    if (!line.empty() && line.back() == ',') cells.push_back("");
-    rows.push_back(cells);
+    rows.push_back(causact::testing::splitCsvLine(line));
   }
   return rows;
 }
@@ -143,9 +140,7 @@ TEST(Cli, SceneDrawsARecordedTrialAtTheSampleAsked) {
   EXPECT_DOUBLE_EQ(j["at_m"][0].get<double>(), 0.34);
   // arm (columns q1..q3 after t, phase) and hand (wrist_flexion onward) as recorded
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(j["arm_rad"][k].get<double>(), cells[2 + k], 1e-12);
-  std::vector<std::string> names;
-  std::stringstream hs(header);
-  for (std::string c; std::getline(hs, c, ',');) names.push_back(c);
+  const std::vector<std::string> names = causact::testing::splitCsvLine(header);
   const std::size_t wrist =
       std::find(names.begin(), names.end(), "wrist_flexion") - names.begin();
   ASSERT_EQ(wrist, 29u);  // t, phase, 7 × 3 joint columns, hand_xyz, object_hxyz

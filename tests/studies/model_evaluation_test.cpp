@@ -17,6 +17,7 @@
 #include "learning/simple_trainer.h"
 #include "studies/cli_errors.h"
 #include "studies/learner_config_json.h"
+#include "tests/csv_cells.h"
 
 namespace causact {
 namespace {
@@ -99,9 +100,7 @@ TEST(EvaluationRun, AStageEvaluatedAloneGivesItsRowsOfTheWholeEvaluation) {
   std::map<std::string, std::set<std::string>> spots;  // location → distinct "x,y"
   std::map<std::string, int> rowsAt;
   while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::istringstream fields(line);
-    for (std::string v; std::getline(fields, v, ',');) f.push_back(v);
+    const std::vector<std::string> f = testing::splitCsvLine(line);
     ASSERT_GE(f.size(), 6u);
     spots[f[2]].insert(f[4] + "," + f[5]);
     ++rowsAt[f[2]];
