@@ -29,6 +29,21 @@ target_compile_options(causact_simbody INTERFACE -UNDEBUG -Wno-array-bounds -Wno
 add_library(causact_warnings INTERFACE)
 target_compile_options(causact_warnings INTERFACE -Wall -Wextra -Wno-unused-parameter)
 
+# The commit this build is made from, for every output's version (studies/version.h.in):
+# read when CMake configures (scripts/build.sh configures on every build).
+set(CAUSACT_COMMIT "unknown")
+find_package(Git QUIET)
+if(GIT_FOUND AND EXISTS "${PROJECT_SOURCE_DIR}/.git")
+  execute_process(COMMAND "${GIT_EXECUTABLE}" describe --always --dirty --abbrev=12
+                  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
+                  OUTPUT_VARIABLE git_describe OUTPUT_STRIP_TRAILING_WHITESPACE
+                  RESULT_VARIABLE git_result ERROR_QUIET)
+  if(git_result EQUAL 0 AND NOT git_describe STREQUAL "")
+    set(CAUSACT_COMMIT "${git_describe}")
+  endif()
+endif()
+message(STATUS "causact ${PROJECT_VERSION}+${CAUSACT_COMMIT}")
+set(CAUSACT_PLOT_SCRIPT_DIR "${PROJECT_SOURCE_DIR}/notebooks_data")
 configure_file(studies/version.h.in ${CMAKE_BINARY_DIR}/generated/causact/version.h @ONLY)
 
 add_subdirectory(biomech)
@@ -37,6 +52,17 @@ add_subdirectory(objects)
 add_subdirectory(learning)
 add_subdirectory(control)
 add_subdirectory(studies)
+
+# cmake --install build --prefix P: P/bin/causact, the plot scripts and example configs in
+# P/share/causact (the binary looks there first, beside its own bin/), the guide in
+# P/share/doc/causact.
+include(GNUInstallDirs)
+install(TARGETS causact RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES notebooks_data/figure7.py scripts/map-transfer.py scripts/draw-validation-locations.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/causact)
+install(DIRECTORY notebooks_data/configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/causact/configs)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR} PATTERN "_incoming" EXCLUDE)
 
 if(CAUSACT_BUILD_TESTS)
   enable_testing()

@@ -4,6 +4,7 @@ add_library(causact_tactile
   taxel_layout.cpp
   tactile_classifier.cpp
 )
+add_library(causact::tactile ALIAS causact_tactile)
 target_include_directories(causact_tactile PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(causact_tactile PRIVATE causact_warnings)
 
@@ -14,5 +15,6 @@ add_library(causact_biomech
   simbody_body_contacts.cpp
   taxel_sensor.cpp
 )
+add_library(causact::biomech ALIAS causact_biomech)
 target_include_directories(causact_biomech PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(causact_biomech PUBLIC causact_tactile causact_simbody PRIVATE causact_warnings)

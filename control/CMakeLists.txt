@@ -10,6 +10,7 @@ add_library(causact_control
   trial_runner.cpp
   world.cpp
 )
+add_library(causact::control ALIAS causact_control)
 target_include_directories(causact_control PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(causact_control PUBLIC causact_biomech causact_objects causact_simbody PRIVATE causact_warnings)
 
@@ -19,7 +20,7 @@ target_link_libraries(causact_control PUBLIC causact_biomech causact_objects cau
 # Whole-archive makes the SUNDIALS definitions part of every binary whatever its
 # link order (a regular definition beats a shared library's), and
 # --exclude-libs,ALL keeps them out of the dynamic symbol table so Simbody's own
-# CPodes still binds to its copies (PLATFORM_NOTES.md).
+# CPodes still binds to its copies (docs/platform.md).
 find_package(SUNDIALS REQUIRED)
 target_link_libraries(causact_control PRIVATE
   "$<LINK_LIBRARY:WHOLE_ARCHIVE,SUNDIALS::cvode_static>")

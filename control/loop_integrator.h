@@ -32,17 +32,15 @@ struct IntegratorSettings {
   /// contact takes a few thousand).
   std::int64_t maxSteps = 200'000;
   /// Equations-of-motion evaluations per trial before giving up: a healthy 2 s trial pressing
-  /// the cylinder takes about 5 k; a stiff stall can spend minutes inside a few steps (at
-  /// 300 k, the 11 stalls of a default causative stage cost 220 of its 636 s).
+  /// the cylinder takes about 5 k, while a stiff stall can spend minutes inside a few steps
+  /// (choice measured: docs/experiments.md, "Integration: evaluation budget and fallback").
   std::int64_t maxRhsEvaluations = 100'000;
   /// When the integration fails, the trial runs again from its start with this integrator
   /// (runTrial; none, or the same kind: the failure stands). A failure that stands costs a
   /// second budget (maxRhsEvaluations) in the fallback. The BDF methods' Newton iterations
-  /// can stop converging where the palm slides on the table under a 50–160 N push: the 4
-  /// failed causative training trials of the revision-7 curricula (of 4500) each ran out of
-  /// evaluations under CVODE after some 2800 Newton convergence failures (3 of them under
-  /// CPodes too), and RK-Merson, which has no Newton iteration, integrated each to its end
-  /// in 6,400–23,000 evaluations (0.5 s of wall time for the first).
+  /// can stop converging where the palm slides on the table under a strong push; RK-Merson
+  /// has no Newton iteration (choice measured: docs/experiments.md, "Integration: evaluation
+  /// budget and fallback").
   std::optional<IntegratorKind> fallback = IntegratorKind::RKMerson;
 };
 

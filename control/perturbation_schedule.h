@@ -30,9 +30,8 @@ namespace causact {
 /// has come to rest short of its posture: joint speed ‖q̇‖ below `settleSpeed` at
 /// every sample for `settleTime` (the trial runner checks at its samples). An
 /// object or a joint limit in the way otherwise holds Δ1 for the whole trial,
-/// and Δ2 never runs (the paper, whose arm reaches θp, is silent on this; in
-/// seed-1 causative training without the rule Δ1 never ended in 200 of 511 door
-/// trials, and 188 of those failed). The defaults are the learner's
+/// and Δ2 never runs (the paper, whose arm reaches θp, is silent on this; choice
+/// measured: docs/experiments.md, "Settle rule"). The defaults are the learner's
 /// (learner_config.h TrialParams, with the measurements that chose them); they
 /// leave a schedule of one perturbation (the simple stage's) as the paper's.
 /// A trial starts from the rest posture, far from every goal: the arm is past

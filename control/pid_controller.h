@@ -26,26 +26,19 @@ struct PidGains {
   /// (integral separation: no wind-up during the large-error transport phase,
   /// nor while the hand is blocked far from its goal). kp·band exceeds the
   /// largest gravity torque on each joint (shoulder ~10 N·m, elbow ~2.5 N·m),
-  /// so the proportional term alone always brings a sagging joint into it.
-  /// 0.60 rather than 0.30: with 0.30 the integral started only in the last part
-  /// of the approach, the arm arrived sagging under gravity (pitch and elbow
-  /// 0.04–0.08 rad off, the hand on the table) and rose to its goal over the next
-  /// second, so a plain reach to a touch posture pressed in past it and grasped at
-  /// 5 of 46 locations (plain reaches should almost never grasp, slap or punch);
-  /// with 0.60 none of the 46 does.
+  /// so the proportional term alone always brings a sagging joint into it
+  /// (choice measured: docs/experiments.md, "PID: integral band").
   double integralBand = 0.60;
   /// Natural frequency ω of the set-point filter [rad/s]; 0: no filter, the PID tracks the
   /// active goal itself. With a filter the PID tracks a set-point s that follows the goal g
   /// through a critically damped second-order system, s̈ = ω²(g − s) − 2ω·ṡ, from the rest
   /// posture at rest: an equilibrium-point trajectory (Flash & Hogan 1985), so the planned
-  /// reach out of rest arrives at its goal instead of overshooting it. A plain reach to a
-  /// seen5 touch posture (simulated_stage_world_test): unfiltered, peak speed 6.9 rad/s, the
-  /// pitch 0.08 rad past its goal and the azimuth creeping 0.08 rad past it, into a grasp;
-  /// at 8 rad/s, 5.2 rad/s and both within 0.02 rad, a touch.
+  /// reach out of rest arrives at its goal instead of overshooting it (choice measured:
+  /// docs/experiments.md, "PID: set-point filter").
   /// setGoal re-aims the filter from where it is; jumpToGoal moves s to the goal at once.
   /// The trial runner filters only a trial's first goal: each later goal (the return after
   /// a perturbation is removed, Δ2 of a causative pair) is jumped to, so corrections are
-  /// the PID's own fast movement (README, "The planned reach out of rest is smooth").
+  /// the PID's own fast movement (docs/world-revisions.md, revision 9).
   /// 95 % of a step is covered in 4.74/ω s.
   double setPointOmega = 8.0;
 };

@@ -17,38 +17,7 @@ namespace causact {
 /// controller defaults. Every change that alters trial outcomes bumps it. Model
 /// directories record the revision they were trained in (world.json), and a build with
 /// another revision refuses them instead of evaluating a network in a body it never had.
-///   1  the first recorded revision: digits solid from behind, shoulder pitch up to
-///      2.0 rad, door without a latch post
-///   2  hand contact by HandContactForce instead of Simbody's tracker: the same force
-///      law, but Simbody's dissipated-energy state no longer grows in contact, so the
-///      integrator takes other steps and trials end slightly differently
-///   3  the PID's integral band widened from 0.30 to 0.60 rad (PidGains): the arm no
-///      longer arrives sagging under gravity
-///   4  a Δ1 that Δ2 follows also ends once the arm is at rest short of its posture
-///      (PerturbationSchedule's settle rule, now on by default for Δ1): causative trials
-///      whose Δ1 an object or a joint limit stops go on to Δ2
-///   5  skin friction 0.4 / 0.3 instead of 1.0 / 0.8 (HandParameters): the cylinder slides
-///      along the pads into the C of the hand, and grasp becomes learnable
-///   6  the curvature of object fillets (edges, corners, the cylinder's rim) ramps in from
-///      their tangent lines instead of stepping there (objects/primitive_contact.h): the
-///      normal force no longer jumps as a sphere slides from a face onto an edge, on which
-///      CVODE stalled (43 of the 44 causative training trials of the revision-5 seed-1
-///      curriculum that failed run to the end)
-///   7  slap and punch scores saturate at 200 and 80 N of palm and knuckle force instead of
-///      6 and 12 N (TactileParameters): the arm strikes at tens to hundreds of newtons, so
-///      every slap and punch scored 1, and the simple stage's store filled with them
-///   8  a trial whose integration fails runs again from its start with RK-Merson
-///      (IntegratorSettings::fallback): the palm sliding on the table under a 50–160 N push
-///      stalled CVODE's Newton iteration in 4 of the revision-7 curricula's 4500 causative
-///      training trials; every other trial is unchanged
-///   9  the swing out of rest tracks a set-point that follows the first goal through a
-///      critically damped filter (PidGains::setPointOmega, 8 rad/s); later goals are taken
-///      at once: plain reaches no longer grasp or slap at one evaluation cell in five
-///      (README, "The planned reach out of rest is smooth")
-///  10  the touch score averages the skin-class weights over the regions in contact by their
-///      share of the contact force (touchScore()) instead of taking the best region: a pad
-///      press beside a harder press of the finger backs no longer counts as a full pad touch
-///      (README, "Which touch the reach stage learns from")
+/// What each revision changed, and why: docs/world-revisions.md.
 inline constexpr int kWorldRevision = 10;
 
 /// Physical settings of the world.

@@ -16,6 +16,7 @@ add_library(causact_learning
   replay_store.cpp
   replay_training.cpp
   simple_trainer.cpp
+  stage.cpp
   trial_record.cpp
 )
 add_library(causact::learning ALIAS causact_learning)

@@ -270,14 +270,12 @@ Cascade readCascade(Reader& r, const std::string& where) {
   }
 }
 
-ReplayStore readStore(Reader& r, const std::string& where, long long inputs, long long targets,
-                      int version) {
+ReplayStore readStore(Reader& r, const std::string& where, long long inputs, long long targets) {
   r.expect("replay-store", where);
   const auto cap = static_cast<std::size_t>(r.integer("replay-store capacity of " + where, 1, 1000000));
   const auto n = static_cast<std::size_t>(
       r.integer("replay-store item count of " + where, 0, static_cast<long long>(cap)));
-  const bool balanced =
-      version >= 3 && r.integer("replay-store balance flag of " + where, 0, 1) == 1;
+  const bool balanced = r.integer("replay-store balance flag of " + where, 0, 1) == 1;
   ReplayStore s(cap, balanced);
   for (std::size_t i = 0; i < n; ++i) {
     const std::string w = "item " + std::to_string(i) + " of " + where + " replay-store";
@@ -286,24 +284,20 @@ ReplayStore readStore(Reader& r, const std::string& where, long long inputs, lon
     it.input = readValues(r, r.integer("input size of " + w, inputs, inputs), "input of " + w);
     it.target = readValues(r, r.integer("target size of " + w, targets, targets), "target of " + w);
     it.score = r.real("score of " + w);
-    if (version >= 3)
-      it.group = static_cast<int>(r.integer("group of " + w, std::numeric_limits<int>::min(),
-                                            std::numeric_limits<int>::max()));
-    if (version >= 5) {
-      it.coverage = static_cast<int>(r.integer("coverage of " + w, 0, 1000000));
-      it.weight = r.real("weight of " + w);
-      if (!(it.weight > 0 && it.weight <= 1))
-        r.fail("weight of " + w + ": must lie in (0, 1]");
-      if (it.coverage == 0 && it.weight != 1)
-        r.fail("weight of " + w + ": an item no sweep weighed (coverage 0) has weight 1");
-    }
+    it.group = static_cast<int>(r.integer("group of " + w, std::numeric_limits<int>::min(),
+                                          std::numeric_limits<int>::max()));
+    it.coverage = static_cast<int>(r.integer("coverage of " + w, 0, 1000000));
+    it.weight = r.real("weight of " + w);
+    if (!(it.weight > 0 && it.weight <= 1)) r.fail("weight of " + w + ": must lie in (0, 1]");
+    if (it.coverage == 0 && it.weight != 1)
+      r.fail("weight of " + w + ": an item no sweep weighed (coverage 0) has weight 1");
     s.add(std::move(it));
   }
   return s;
 }
 
 void readProbes(Reader& r, const std::string& where, int requests, int perturbationSize,
-                int version, bool sweeps, int& probeTrials, std::deque<LocationProbe>& probes) {
+                bool sweeps, int& probeTrials, std::deque<LocationProbe>& probes) {
   r.expect("probes", where);
   probeTrials = static_cast<int>(r.integer("probe trials of " + where, 0, 2000000000));
   const long long n = r.integer("probe count of " + where, 0, 1000000);
@@ -318,23 +312,19 @@ void readProbes(Reader& r, const std::string& where, int requests, int perturbat
     p.chainLeft = static_cast<int>(r.integer("chain-left of " + w, 0, 1000000));
     const long long t = r.integer("tried count of " + w, 1, 1000000);
     for (long long k = 0; k < t; ++k) p.tried.push_back(r.integer("tried flag of " + w, 0, 1) == 1);
-    if (version >= 4) {
-      p.sweep = r.integer("sweep flag of " + w, 0, 1) == 1;
-      const long long set = std::count(p.tried.begin(), p.tried.end(), true);
-      p.recurred = static_cast<int>(r.integer("recurred count of " + w, 0, set));
-      if (p.sweep && (!sweeps || p.chainLeft != 0 || p.recurred < 1))
-        r.fail(w + " is a sweep where none can be (only the simple stage sweeps, with no chain "
-                   "left and at least the location it was logged at)");
-      if (!p.sweep && p.recurred != 0) r.fail("recurred count of " + w + " is set, but it is no sweep");
-    }
-    if (version >= 6) {
-      const long long g = r.integer("pending-goal size of " + w, 0, 3);
-      if (g != 0 && (g != 3 || !sweeps || p.sweep))
-        r.fail("pending-goal size of " + w + ": must be 0, or 3 for a confirmation (simple "
-               "stage only, no sweep)");
-      for (long long k = 0; k < g; ++k) p.pendingGoal.push_back(r.real("pending goal of " + w));
-      if (g) p.pendingScore = r.real("pending score of " + w);
-    }
+    p.sweep = r.integer("sweep flag of " + w, 0, 1) == 1;
+    const long long set = std::count(p.tried.begin(), p.tried.end(), true);
+    p.recurred = static_cast<int>(r.integer("recurred count of " + w, 0, set));
+    if (p.sweep && (!sweeps || p.chainLeft != 0 || p.recurred < 1))
+      r.fail(w + " is a sweep where none can be (only the simple stage sweeps, with no chain "
+                 "left and at least the location it was logged at)");
+    if (!p.sweep && p.recurred != 0) r.fail("recurred count of " + w + " is set, but it is no sweep");
+    const long long g = r.integer("pending-goal size of " + w, 0, 3);
+    if (g != 0 && (g != 3 || !sweeps || p.sweep))
+      r.fail("pending-goal size of " + w + ": must be 0, or 3 for a confirmation (simple "
+             "stage only, no sweep)");
+    for (long long k = 0; k < g; ++k) p.pendingGoal.push_back(r.real("pending goal of " + w));
+    if (g) p.pendingScore = r.real("pending score of " + w);
     if (p.location >= p.tried.size() || !p.tried[p.location])
       r.fail("location of " + w + " is not among its tried flags, or not flagged as tried");
     probes.push_back(std::move(p));
@@ -357,7 +347,7 @@ void readClock(Reader& r, const std::string& where, int& trial, int& noiseStep,
   if (is.fail()) r.fail("rng state of " + where + " is not a valid std::mt19937_64 state");
 }
 
-ReachTrainerState readReach(Reader& r, int version) {
+ReachTrainerState readReach(Reader& r) {
   const std::string where = "reach-trainer";
   ReachTrainerState s;
   readClock(r, where, s.trial, s.noiseStep, s.rng);
@@ -372,16 +362,16 @@ ReachTrainerState readReach(Reader& r, int version) {
   } catch (const std::invalid_argument& e) {
     r.fail(e.what());
   }
-  s.store = readStore(r, where, 3, 3, version);
+  s.store = readStore(r, where, 3, 3);
   r.expect("end-reach-trainer", where);
   return s;
 }
 
-SimpleTrainerState readSimple(Reader& r, int version) {
+SimpleTrainerState readSimple(Reader& r) {
   const std::string where = "simple-trainer";
   SimpleTrainerState s;
   readClock(r, where, s.trial, s.noiseStep, s.rng);
-  if (version >= 2) readProbes(r, where, 3, 3, version, true, s.probeTrials, s.probes);
+  readProbes(r, where, 3, 3, true, s.probeTrials, s.probes);
   r.expect("simple-network", where);
   JointRanges g;
   readRanges(r, "goal-ranges", "simple-network", g.lo, g.hi);
@@ -392,16 +382,16 @@ SimpleTrainerState readSimple(Reader& r, int version) {
     r.fail(e.what());
   }
   s.store = readStore(r, where, s.network.getCascade().getContextSize(),
-                      s.network.getCascade().getComponentCount(), version);
+                      s.network.getCascade().getComponentCount());
   r.expect("end-simple-trainer", where);
   return s;
 }
 
-CausativeTrainerState readCausative(Reader& r, int version) {
+CausativeTrainerState readCausative(Reader& r) {
   const std::string where = "causative-trainer";
   CausativeTrainerState s;
   readClock(r, where, s.trial, s.noiseStep, s.rng);
-  if (version >= 2) readProbes(r, where, 1000, 6, version, false, s.probeTrials, s.probes);
+  readProbes(r, where, 1000, 6, false, s.probeTrials, s.probes);
   r.expect("causative-network", where);
   JointRanges g;
   readRanges(r, "goal-ranges", "causative-network", g.lo, g.hi);
@@ -426,7 +416,7 @@ CausativeTrainerState readCausative(Reader& r, int version) {
       r.fail("a probe of " + where + " asks for object " + std::to_string(p.request) +
              " of " + std::to_string(s.plan.getCategories().size()));
   s.store = readStore(r, where, s.network.getCascade().getContextSize(),
-                      s.network.getCascade().getComponentCount(), version);
+                      s.network.getCascade().getComponentCount());
   r.expect("end-causative-trainer", where);
   return s;
 }
@@ -482,7 +472,6 @@ void writeModelFile(std::ostream& out, const ModelFile& m) {
 ModelFile readModelFile(std::istream& in) {
   const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   if (text.empty()) throw std::runtime_error("causact-model: empty file");
-  int version = 0;
   const std::string first = text.substr(0, text.find('\n'));
   {
     std::istringstream h(first);
@@ -492,13 +481,11 @@ ModelFile readModelFile(std::istream& in) {
       throw std::runtime_error("causact-model: not a causact model file (first line is '" +
                                first.substr(0, 60) + "', expected 'causact-model " +
                                std::to_string(kModelFileVersion) + "')");
-    if (versionText == "1" || versionText == "2" || versionText == "3" || versionText == "4" ||
-        versionText == "5" || versionText == std::to_string(kModelFileVersion))
-      version = std::stoi(versionText);
-    else
-      throw std::runtime_error("causact-model: unsupported format version '" + versionText +
-                               "' (this build reads versions 1 to " +
-                               std::to_string(kModelFileVersion) + ")");
+    if (versionText != std::to_string(kModelFileVersion))
+      throw std::runtime_error(
+          "causact-model: format version '" + versionText + "' is not this build's " +
+          std::to_string(kModelFileVersion) +
+          " (a model written in another format was trained in an earlier world; retrain it)");
     if (h >> extra) throw std::runtime_error("causact-model: line 1: unexpected '" + extra + "'");
   }
   Reader r(text);
@@ -508,9 +495,9 @@ ModelFile readModelFile(std::istream& in) {
   for (;;) {
     const std::string t = r.token("a section or 'end-model'");
     if (t == "end-model") break;
-    if (t == "reach-trainer" && !m.reach) m.reach = readReach(r, version);
-    else if (t == "simple-trainer" && !m.simple) m.simple = readSimple(r, version);
-    else if (t == "causative-trainer" && !m.causative) m.causative = readCausative(r, version);
+    if (t == "reach-trainer" && !m.reach) m.reach = readReach(r);
+    else if (t == "simple-trainer" && !m.simple) m.simple = readSimple(r);
+    else if (t == "causative-trainer" && !m.causative) m.causative = readCausative(r);
     else if (t == "reach-trainer" || t == "simple-trainer" || t == "causative-trainer")
       r.fail("section '" + t + "' appears twice");
     else

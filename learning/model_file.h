@@ -12,13 +12,9 @@
 
 namespace causact::learning {
 
-/// Format version written by this build. It reads this one, version 5, whose probes have no
-/// pending goal (read as none: no confirmation waits), version 4, whose replay items
-/// have no coverage and weight (read as 0 and 1: not swept), version 3, whose probes have no
-/// sweep flag and count (read as chained probes, not sweeps), version 2, whose replay stores
-/// have no balance flag and no item groups either (read as a plain FIFO, every item in group
-/// 0), and version 1, which has no `probes` line either (a simple trainer read from it has no
-/// probes).
+/// The one format version this build writes and reads. Every model trained in this build's
+/// world (kWorldRevision) is in it; older versions are refused (their models came from
+/// earlier worlds, which model directories refuse anyway).
 inline constexpr int kModelFileVersion = 6;
 
 /// The stages trained so far, each as its full trainer state (networks, replay store,
@@ -49,12 +45,12 @@ struct ModelFile {
 ///     end-reach-trainer
 ///     simple-trainer
 ///       trial … rng …
-///       probes <probe trials run> <count>  (ProbeParams; not in version 1)
+///       probes <probe trials run> <count>  (ProbeParams)
 ///         then per waiting probe, first to run first: probe <seen-location index>
 ///         <class 0 grasp, 1 slap, 2 punch> 3 <Δ [rad] ×3> <chain left> <n> <tried 0|1 ×n>
-///         <sweep 0|1> <locations where the class recurred>  (LocationProbe; not in 1–3)
+///         <sweep 0|1> <locations where the class recurred>  (LocationProbe)
 ///         <n 0|3> <the goal [rad] ×n and score of the explored trial awaiting confirmation,
-///         if n is 3>  (LocationProbe::pendingGoal, pendingScore; not in 1–5)
+///         if n is 3>  (LocationProbe::pendingGoal, pendingScore)
 ///       simple-network  goal-ranges <lo hi> ×3  <cascade>
 ///       <replay-store>
 ///     end-simple-trainer
@@ -73,10 +69,10 @@ struct ModelFile {
 ///                    w1 <hidden·inputs, row-major> b1 <hidden> w2 <outputs·hidden> b2 <outputs>
 ///   <cascade>      = cascade <context size> <components>
 ///                    then per component: code <lo> <hi> <buckets> <peak> <flank> <mlp>
-///   <replay-store> = replay-store <capacity> <count> <balanced 0|1>  (flag not in 1, 2)
+///   <replay-store> = replay-store <capacity> <count> <balanced 0|1>
 ///                    then per item (oldest first): item <n> <input…> <m> <target…> <score>
-///                    <group>  (ReplayItem::group; not in versions 1 and 2)
-///                    <coverage> <weight>  (ReplayItem; not in versions 1–4)
+///                    <group>  (ReplayItem::group)
+///                    <coverage> <weight>  (ReplayItem)
 ///
 /// @throws std::invalid_argument if a category name is empty or holds whitespace or '#'.
 void writeModelFile(std::ostream& out, const ModelFile& model);

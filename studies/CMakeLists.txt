@@ -1,12 +1,16 @@
-# studies: the causact command line, model description, and (later) the studies.
+# studies: the causact command line (one *_command.cpp per subcommand), the evaluation
+# protocol, model description and benchmarks.
 
 add_library(causact_studies
   bench_command.cpp
   cli_errors.cpp
+  cli_options.cpp
   curriculum_command.cpp
+  describe_command.cpp
   evaluate_command.cpp
   learner_config_json.cpp
   locations.cpp
+  map_command.cpp
   model_description.cpp
   model_evaluation.cpp
   output_files.cpp
@@ -19,11 +23,13 @@ add_library(causact_studies
   train_command.cpp
   training_bench.cpp
   trial_files.cpp
+  trial_command.cpp
 )
+add_library(causact::studies ALIAS causact_studies)
 target_include_directories(causact_studies PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(causact_studies
   PUBLIC causact_control causact_objects causact_retina causact_learning nlohmann_json::nlohmann_json
-  PRIVATE causact_warnings)
+  PRIVATE CLI11::CLI11 causact_warnings)
 
 find_package(Threads REQUIRED)
 target_link_libraries(causact_studies PUBLIC Threads::Threads)

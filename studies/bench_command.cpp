@@ -1,5 +1,15 @@
 #include "studies/bench_command.h"
 
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include <CLI/CLI.hpp>
+
+#include "studies/cli_errors.h"
+#include "studies/cli_options.h"
+#include "studies/output_files.h"
+
 #include <algorithm>
 #include <chrono>
 #include <iomanip>
@@ -121,6 +131,40 @@ std::string formatBench(const json& r) {
         << t["wall_s"].get<double>() << " s, " << t["trials_per_s"].get<double>()
         << " trials/s (first trials of the default schedule)\n";
   return s.str();
+}
+
+void addBenchCommand(CLI::App& app) {
+  auto r = std::make_shared<BenchRequest>();
+  CLI::App* cmd = app.add_subcommand(
+      "bench", "Time the standard trials under CVODE, CPodes and RK-Merson (median of repeats)");
+  cmd->add_option("--json", r->jsonPath, "Also write the results to this JSON file");
+  cmd->add_option("--repeats", r->repeats, "Runs per trial and integrator")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
+  cmd->add_option("--accuracy", r->accuracy, "Relative tolerance for all integrators")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-10, 1e-1));
+  cmd->add_option("--training-trials", r->trainingTrials,
+                  "Also time this many trials of each stage trainer (0: skip)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000));
+  cmd->add_option("--models", r->models, "Reach model directory, to time the simple trainer too");
+  cmd->callback([r] {
+    if (!r->jsonPath.empty()) {
+      const std::filesystem::path json(r->jsonPath);
+      if (std::filesystem::exists(json))
+        throw BadInput("--json: '" + r->jsonPath + "' exists; choose a new file");
+      const std::filesystem::path dir = json.has_parent_path() ? json.parent_path() : ".";
+      if (!std::filesystem::is_directory(dir))
+        throw BadInput("--json: directory '" + dir.string() + "' does not exist");
+    }
+    const auto result = runBench(*r);
+    std::cout << formatBench(result);
+    if (!r->jsonPath.empty()) {
+      writeFileAtomically(r->jsonPath, result.dump(2) + "\n");
+      std::cout << "wrote " << r->jsonPath << "\n";
+    }
+  });
 }
 
 }  // namespace causact

@@ -5,6 +5,10 @@
 
 #include <nlohmann/json.hpp>
 
+namespace CLI {
+class App;
+}
+
 namespace causact {
 
 /// What to measure.
@@ -25,5 +29,8 @@ nlohmann::json runBench(const BenchRequest& request);
 
 /// A short table of runBench()'s result.
 std::string formatBench(const nlohmann::json& result);
+
+/// Registers `bench` on `app`: its options, and a callback that runs it.
+void addBenchCommand(CLI::App& app);
 
 }  // namespace causact

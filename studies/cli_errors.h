@@ -1,4 +1,4 @@
-// Exit codes and the bad-input error of the causact command line (DESIGN.md contract).
+// Exit codes and the bad-input error of the causact command line (docs/cli.md, "Exit codes, and outputs never overwritten").
 #pragma once
 
 #include <stdexcept>

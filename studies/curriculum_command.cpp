@@ -1,5 +1,14 @@
 #include "studies/curriculum_command.h"
 
+#include <iostream>
+#include <memory>
+
+#include <CLI/CLI.hpp>
+
+#include "studies/cli_errors.h"
+#include "studies/cli_options.h"
+#include "studies/output_files.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -34,6 +43,12 @@ json paperFigure7() {
           {"causative", {{"seen", 0.867}, {"unseen", 0.838}}}};
 }
 
+std::vector<std::string> stageNames(const std::vector<learning::Stage>& stages) {
+  std::vector<std::string> names;
+  for (learning::Stage s : stages) names.push_back(learning::toString(s));
+  return names;
+}
+
 std::string percent(const json& v) {
   if (!v.is_number()) return "    -";
   std::ostringstream s;
@@ -45,7 +60,8 @@ std::string resultsTable(const json& summary) {
   const json paper = paperFigure7();
   std::ostringstream t;
   t << "stage        seen %  unseen %   paper seen %  paper unseen %   p(seen>unseen)\n";
-  for (const std::string& stage : stageNames()) {
+  for (learning::Stage st : learning::kStages) {
+    const std::string stage = learning::toString(st);
     if (!summary.contains(stage)) continue;
     const json& s = summary[stage];
     const json none;
@@ -74,9 +90,21 @@ std::string resultsTable(const json& summary) {
   return t.str();
 }
 
+/// A plot script: in share/causact/ beside the binary's bin/ once installed, else in the
+/// source tree's notebooks_data/.
+fs::path findPlotScript(const std::string& name) {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path installed = exe.parent_path().parent_path() / "share" / "causact" / name;
+    if (fs::exists(installed, ec)) return installed;
+  }
+  return fs::path(kPlotScriptDir) / name;
+}
+
 /// Draws figure7.png from summary.json with the plotting script; "" on success, else why not.
 std::string drawFigure(const fs::path& summary, const fs::path& png) {
-  const fs::path script = fs::path(kPlotScriptDir) / "figure7.py";
+  const fs::path script = findPlotScript("figure7.py");
   if (!fs::exists(script)) return "plot script " + script.string() + " not found";
   const std::string cmd = "/usr/bin/python3 '" + script.string() + "' '" + summary.string() +
                           "' '" + png.string() + "' 2>&1";
@@ -92,24 +120,19 @@ void runCurriculum(const CurriculumRequest& r) {
   const std::vector<NamedLocation> locations =
       r.locations.empty() ? defaultLocations() : readLocationsCsv(r.locations);
   const std::vector<learning::Location> seen = locationsInSet(locations, "seen");
-  std::vector<std::string> stages = r.stages.empty() ? stageNames() : r.stages;
-  for (const std::string& s : stages)
-    if (std::find(stageNames().begin(), stageNames().end(), s) == stageNames().end())
-      throw BadInput("--stages: unknown stage '" + s + "' (reach, simple, causative)");
-  std::sort(stages.begin(), stages.end(), [](const std::string& a, const std::string& b) {
-    auto at = [](const std::string& s) {
-      return std::find(stageNames().begin(), stageNames().end(), s) - stageNames().begin();
-    };
-    return at(a) < at(b);
-  });
+  using learning::Stage;
+  std::vector<Stage> stages =
+      r.stages.empty() ? std::vector<Stage>(learning::kStages.begin(), learning::kStages.end())
+                       : r.stages;
+  std::sort(stages.begin(), stages.end());  // curriculum order
   stages.erase(std::unique(stages.begin(), stages.end()), stages.end());
   learning::ModelFile model;
   if (!r.models.empty()) model = loadModelDirectory(r.models);
-  if (stages.front() != "reach" && !model.reach)
+  if (stages.front() != Stage::Reach && !model.reach)
     throw BadInput("--stages: without reach, --models must hold a trained reach network");
-  if ((stages.size() > 1 || stages.front() != "reach") && seen.empty())
+  if ((stages.size() > 1 || stages.front() != Stage::Reach) && seen.empty())
     throw BadInput("--locations: no location in set 'seen' to train on");
-  for (const std::string& stage : stages) requireStagePlacementsInside(stage, config, seen);
+  for (Stage stage : stages) requireStagePlacementsInside(stage, config, seen);
   if (r.threads < 1 || r.threads > 64) throw BadInput("--threads: must lie in [1, 64]");
   if (r.trials < 1 || r.trials > 1000) throw BadInput("--trials: must lie in [1, 1000]");
   if (r.out.empty()) throw BadInput("--out: a directory is required");
@@ -128,9 +151,9 @@ void runCurriculum(const CurriculumRequest& r) {
   put(models / "world.json", worldRecordText());
 
   // every stage the model will hold is evaluated: those trained here and those it was given
-  std::vector<std::string> evaluated;
-  const std::vector<std::string> given = trainedStages(model);
-  for (const std::string& stage : stageNames())
+  std::vector<Stage> evaluated;
+  const std::vector<Stage> given = trainedStages(model);
+  for (Stage stage : learning::kStages)
     if (std::find(stages.begin(), stages.end(), stage) != stages.end() ||
         std::find(given.begin(), given.end(), stage) != given.end())
       evaluated.push_back(stage);
@@ -143,9 +166,9 @@ void runCurriculum(const CurriculumRequest& r) {
   // evaluating the finished model
   EvaluationRun evaluation(evaluated, locations, options);
   std::mutex evaluationLock;
-  std::vector<std::string> evaluationStarted;
+  std::vector<Stage> evaluationStarted;
   json evaluationWalls = json::object();
-  auto evaluate = [&](const std::string& stage, const learning::ModelFile& holding) {
+  auto evaluate = [&](Stage stage, const learning::ModelFile& holding) {
     {
       std::lock_guard<std::mutex> hold(evaluationLock);
       if (std::find(evaluationStarted.begin(), evaluationStarted.end(), stage) !=
@@ -153,13 +176,13 @@ void runCurriculum(const CurriculumRequest& r) {
         return;
       evaluationStarted.push_back(stage);
       std::ostringstream line;  // one write: training progress may be printed meanwhile
-      line << "evaluating " << stage << " at " << locations.size() << " locations on "
+      line << "evaluating " << learning::toString(stage) << " at " << locations.size() << " locations on "
            << r.threads << " thread(s)\n";
       std::cerr << line.str() << std::flush;
     }
     const double wall = evaluation.runStage(stage, holding);
     std::lock_guard<std::mutex> hold(evaluationLock);
-    evaluationWalls[stage] = wall;
+    evaluationWalls[learning::toString(stage)] = wall;
   };
 
   const auto t0 = std::chrono::steady_clock::now();
@@ -167,18 +190,19 @@ void runCurriculum(const CurriculumRequest& r) {
   auto trainingEnded = t0;  // when the last stage to end did (evaluations may run after it)
   auto record = [&](const StageRun& run, const learning::ModelFile& trained) {
     trainingEnded = std::max(trainingEnded, std::chrono::steady_clock::now());
-    put(out / ("learning_" + run.stage + ".csv"), learningCurveCsv(run));
+    const std::string stage = learning::toString(run.stage);
+    put(out / ("learning_" + stage + ".csv"), learningCurveCsv(run));
     put(models / "model.causact", modelFileText(trained));  // checkpoint after every stage
-    timings[run.stage] = stageRunJson(run);
+    timings[stage] = stageRunJson(run);
   };
   // the stages after reach read only its network: they train side by side, with the same
   // records and networks as one after another; as each ends, it (and reach) is evaluated on
   // its thread while the other trains on
-  std::vector<std::string> sideBySide;
-  for (const std::string& stage : stages)
-    if (readsOnlyTheReachNetwork(stage)) sideBySide.push_back(stage);
-  if (stages.front() == "reach") {
-    const StageRun run = trainStage("reach", config, r.seed, seen, model, r.threads);
+  std::vector<Stage> sideBySide;
+  for (Stage stage : stages)
+    if (learning::readsOnlyTheReachNetwork(stage)) sideBySide.push_back(stage);
+  if (stages.front() == Stage::Reach) {
+    const StageRun run = trainStage(Stage::Reach, config, r.seed, seen, model, r.threads);
     record(run, model);
   }
   if (sideBySide.size() == 1) {
@@ -186,13 +210,13 @@ void runCurriculum(const CurriculumRequest& r) {
     record(run, model);
   } else if (sideBySide.size() > 1) {
     trainStagesSideBySide(sideBySide, config, r.seed, seen, model, r.threads, record,
-                          [&](const std::string& stage, const learning::ModelFile& holding) {
-                            evaluate("reach", holding);
+                          [&](Stage stage, const learning::ModelFile& holding) {
+                            evaluate(Stage::Reach, holding);
                             evaluate(stage, holding);
                           });
-    timings["side_by_side"] = sideBySide;
+    timings["side_by_side"] = stageNames(sideBySide);
   }
-  for (const std::string& stage : evaluation.stages()) evaluate(stage, model);  // those left
+  for (Stage stage : evaluation.stages()) evaluate(stage, model);  // those left
   Evaluation e = evaluation.finish();
   const double tail =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - trainingEnded).count();
@@ -216,7 +240,7 @@ void runCurriculum(const CurriculumRequest& r) {
                     {"command", "curriculum"},
                     {"seed", r.seed},
                     {"config", r.config},
-                    {"stages", stages},
+                    {"stages", stageNames(stages)},
                     {"models_from", r.models.empty() ? json(nullptr) : json(r.models)},
                     {"timings", timings},
                     {"figure", figureProblem.empty() ? json("figure7.png") : json(nullptr)},
@@ -224,10 +248,32 @@ void runCurriculum(const CurriculumRequest& r) {
   put(out / "run.json", run.dump(2) + "\n");
   std::cout << resultsTable(e.summary) << "curriculum: " << std::fixed << std::setprecision(1)
             << total << " s in all";
-  for (const std::string& stage : stages)
-    std::cout << ", " << stage << " " << timings[stage]["wall_s"].get<double>() << " s";
+  for (Stage stage : stages)
+    std::cout << ", " << learning::toString(stage) << " "
+              << timings[learning::toString(stage)]["wall_s"].get<double>() << " s";
   if (timings.contains("side_by_side")) std::cout << " (side by side)";
   std::cout << ", evaluation " << tail << " s after training\nwrote " << r.out << "\n";
+}
+
+void addCurriculumCommand(CLI::App& app) {
+  auto r = std::make_shared<CurriculumRequest>();
+  CLI::App* cmd = app.add_subcommand(
+      "curriculum",
+      "Train reach, then simple and causative side by side, evaluate them, draw Figure 7 (the main "
+      "job)");
+  cmd->add_option("--out", r->out, "Directory to create")->required();
+  cmd->add_option("--config", r->config, "Learner configuration: default, smoke, or a JSON file")
+      ->capture_default_str();
+  cmd->add_option("--seed", r->seed, "Random seed")->capture_default_str();
+  cmd->add_option("--threads", r->threads,
+                  "Worlds per training stage and evaluation threads (results do not depend on it)")
+      ->capture_default_str();
+  cmd->add_option("--trials", r->trials, "Evaluation trials per cell")->capture_default_str();
+  addStageList(*cmd, "--stages", r->stages,
+               "Comma-separated subset of reach,simple,causative (default: all)");
+  cmd->add_option("--models", r->models, "Start from the stages in this model directory");
+  cmd->add_option("--locations", r->locations, "Locations CSV name,x,y,set (default: built-in)");
+  cmd->callback([r] { runCurriculum(*r); });
 }
 
 }  // namespace causact

@@ -6,6 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "learning/stage.h"
+
+namespace CLI {
+class App;
+}
+
 namespace causact {
 
 struct CurriculumRequest {
@@ -13,7 +19,7 @@ struct CurriculumRequest {
   std::string config = "default";   ///< "default", "smoke", or a JSON file
   std::string locations;            ///< locations CSV; built-in locations if empty
   std::string models;               ///< optional: start from the stages in this directory
-  std::vector<std::string> stages;  ///< stages to train, in order; empty: all three
+  std::vector<learning::Stage> stages;  ///< stages to train (in curriculum order); empty: all
   std::uint64_t seed = 1;           ///< every stage's trainer and the evaluation jitter
   int threads = 1;                  ///< worlds for training batches and evaluation; results do not depend on it
   int trials = 5;                   ///< evaluation trials per cell (repeats jittered by ≤ 1 cm)
@@ -35,5 +41,8 @@ struct CurriculumRequest {
 /// evaluation timings); prints a results table.
 /// @throws BadInput for a bad request (nothing is written then).
 void runCurriculum(const CurriculumRequest& request);
+
+/// Registers `curriculum` on `app`: its options, and a callback that runs it.
+void addCurriculumCommand(CLI::App& app);
 
 }  // namespace causact

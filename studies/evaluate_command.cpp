@@ -1,5 +1,14 @@
 #include "studies/evaluate_command.h"
 
+#include <iostream>
+#include <memory>
+
+#include <CLI/CLI.hpp>
+
+#include "studies/cli_errors.h"
+#include "studies/cli_options.h"
+#include "studies/output_files.h"
+
 #include <filesystem>
 #include <iostream>
 
@@ -47,6 +56,22 @@ void runEvaluate(const EvaluateRequest& req) {
   put("summary.json", e.summary.dump(2) + "\n");
   put("locations.csv", locationsCsv(locations));
   std::cout << e.summary.dump(2) << "\n";
+}
+
+void addEvaluateCommand(CLI::App& app) {
+  auto r = std::make_shared<EvaluateRequest>();
+  CLI::App* cmd = app.add_subcommand(
+      "evaluate", "Evaluate trained stages at the seen and unseen locations (summary.json, evaluation.csv)");
+  cmd->add_option("--models", r->models, "Directory with model.causact")->required();
+  cmd->add_option("--out", r->out, "Directory to create")->required();
+  cmd->add_option("--locations", r->locations, "Locations CSV name,x,y,set");
+  cmd->add_option("--trials", r->trials, "Trials per cell")->capture_default_str();
+  cmd->add_option("--seed", r->seed, "Seed of the location jitter")->capture_default_str();
+  cmd->add_option("--threads", r->threads, "Parallel workers (results do not depend on it)")
+      ->capture_default_str();
+  addStageList(*cmd, "--stages", r->stages,
+               "Comma-separated: reach,simple,causative (default: all trained)");
+  cmd->callback([r] { runEvaluate(*r); });
 }
 
 }  // namespace causact

@@ -5,6 +5,12 @@
 #include <string>
 #include <vector>
 
+#include "learning/stage.h"
+
+namespace CLI {
+class App;
+}
+
 namespace causact {
 
 /// What to evaluate and where to write it.
@@ -15,7 +21,7 @@ struct EvaluateRequest {
   int trials = 1;                   ///< trials per (stage, request, location) cell
   std::uint64_t seed = 1;           ///< for the location jitter of repeated trials
   int threads = 1;                  ///< parallel workers; results do not depend on it
-  std::vector<std::string> stages;  ///< reach, simple, causative; default: every trained stage
+  std::vector<learning::Stage> stages;  ///< stages to evaluate; default: every trained stage
 };
 
 /// Noise-free trials at every location of every set (evaluateModel); writes
@@ -25,5 +31,8 @@ struct EvaluateRequest {
 /// trials per cell, seed, version, models) and `out`/locations.csv.
 /// @throws BadInput for a bad request (nothing is written then).
 void runEvaluate(const EvaluateRequest& request);
+
+/// Registers `evaluate` on `app`: its options, and a callback that runs it.
+void addEvaluateCommand(CLI::App& app);
 
 }  // namespace causact

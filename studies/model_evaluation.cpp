@@ -9,6 +9,7 @@
 
 #include "causact/version.h"
 #include "learning/causative_trainer.h"
+#include "biomech/tactile_classifier.h"
 #include "learning/motor_programs.h"
 #include "learning/reach_trainer.h"
 #include "learning/simple_trainer.h"
@@ -42,7 +43,7 @@ struct SetRates {
 /// Mean over locations of each location's mean `value` of its trials (of `request`, or all
 /// if empty), per set.
 template <typename Value>
-SetRates calcLocationMeans(const std::vector<Row>& rows, const std::string& stage,
+SetRates calcLocationMeans(const std::vector<Row>& rows, learning::Stage stage,
                            const std::string& request, Value value) {
   std::map<std::string, std::pair<double, int>> perLoc;  // name → (sum of values, trials)
   std::map<std::string, std::string> setOf;
@@ -67,7 +68,7 @@ SetRates calcLocationMeans(const std::vector<Row>& rows, const std::string& stag
   return out;
 }
 
-SetRates calcRates(const std::vector<Row>& rows, const std::string& stage,
+SetRates calcRates(const std::vector<Row>& rows, learning::Stage stage,
                    const std::string& request) {
   return calcLocationMeans(rows, stage, request,
                            [](const learning::TrialRecord& t) { return t.success ? 1.0 : 0.0; });
@@ -76,7 +77,7 @@ SetRates calcRates(const std::vector<Row>& rows, const std::string& stage,
 /// Reach: the touch score of each trial's best touch (pads 1 > palm 0.5 > knuckles 0.3 >
 /// back 0.25, 0 without touch), averaged as the rates are.
 SetRates calcTouchScores(const std::vector<Row>& rows) {
-  return calcLocationMeans(rows, "reach", "",
+  return calcLocationMeans(rows, learning::Stage::Reach, "",
                            [](const learning::TrialRecord& t) { return t.score; });
 }
 
@@ -87,11 +88,13 @@ json ratesJson(const SetRates& r) {
 }
 
 /// Reach: the fraction of plain reaches whose outcome was each rich class, and any of them,
-/// averaged as the rates are (DESIGN: a plain reach should almost never give one).
+/// averaged as the rates are (a plain reach should almost never give one: docs/architecture.md).
 json calcPlainReachRichRates(const std::vector<Row>& rows) {
-  const std::vector<std::string> rich{"grasp", "slap", "punch"};
+  std::vector<std::string> rich;
+  for (TactileClass c : {TactileClass::Grasp, TactileClass::Slap, TactileClass::Punch})
+    rich.push_back(toString(c));
   auto rateOf = [&](const std::vector<std::string>& classes) {
-    return ratesJson(calcLocationMeans(rows, "reach", "", [&](const learning::TrialRecord& t) {
+    return ratesJson(calcLocationMeans(rows, learning::Stage::Reach, "", [&](const learning::TrialRecord& t) {
       return std::find(classes.begin(), classes.end(), t.outcome) != classes.end() ? 1.0 : 0.0;
     }));
   };
@@ -130,18 +133,18 @@ std::vector<std::vector<NamedLocation>> placeTrials(const std::vector<NamedLocat
   return placements;
 }
 
-std::vector<Task> planTasks(const std::vector<std::string>& stages,
+std::vector<Task> planTasks(const std::vector<learning::Stage>& stages,
                             const std::vector<NamedLocation>& locations,
                             const EvaluationOptions& o) {
   const std::vector<std::vector<NamedLocation>> placements =
       placeTrials(locations, o.trials, o.seed);
   std::vector<Task> tasks;
-  for (const std::string& stage : stages)
+  for (learning::Stage stage : stages)
     for (const std::vector<NamedLocation>& cell : placements)
       for (const NamedLocation& where : cell) {
-        if (stage == "reach") {
+        if (stage == learning::Stage::Reach) {
           tasks.push_back({stage, "reach", where, std::nullopt, std::nullopt});
-        } else if (stage == "simple") {
+        } else if (stage == learning::Stage::Simple) {
           for (auto p : {learning::SimpleProgram::Grasp, learning::SimpleProgram::Slap,
                          learning::SimpleProgram::Punch})
             tasks.push_back({stage, learning::getName(p), where, p, std::nullopt});
@@ -159,7 +162,7 @@ std::string evaluationCsv(const std::vector<Row>& rows) {
   csv << "stage,request,location,set,x,y,success,outcome,failure,score,"
       << learning::kGoalAndPerturbationColumns << ",perturbations_ended\n";
   for (const Row& r : rows) {
-    csv << r.stage << ',' << r.request << ',' << r.where.at.name << ',' << r.where.set << ','
+    csv << learning::toString(r.stage) << ',' << r.request << ',' << r.where.at.name << ',' << r.where.set << ','
         << r.where.at.x << ',' << r.where.at.y << ',' << (r.record.success ? 1 : 0) << ','
         << r.record.outcome << ',' << (r.record.failed ? "integrator" : "") << ','
         << r.record.score;
@@ -172,11 +175,11 @@ std::string evaluationCsv(const std::vector<Row>& rows) {
 
 }  // namespace
 
-std::vector<std::string> trainedStages(const learning::ModelFile& model) {
-  std::vector<std::string> s;
-  if (model.reach) s.push_back("reach");
-  if (model.reach && model.simple) s.push_back("simple");
-  if (model.reach && model.causative) s.push_back("causative");
+std::vector<learning::Stage> trainedStages(const learning::ModelFile& model) {
+  std::vector<learning::Stage> s;
+  if (model.reach) s.push_back(learning::Stage::Reach);
+  if (model.reach && model.simple) s.push_back(learning::Stage::Simple);
+  if (model.reach && model.causative) s.push_back(learning::Stage::Causative);
   return s;
 }
 
@@ -191,28 +194,26 @@ void requireEvaluable(const std::vector<NamedLocation>& locations, const Evaluat
 
 }  // namespace
 
-EvaluationRun::EvaluationRun(std::vector<std::string> stages,
+EvaluationRun::EvaluationRun(std::vector<learning::Stage> stages,
                              const std::vector<NamedLocation>& locations,
                              EvaluationOptions options)
     : stages_(std::move(stages)), options_(std::move(options)) {
   requireEvaluable(locations, options_);
-  for (const std::string& s : stages_)
-    if (std::find(stageNames().begin(), stageNames().end(), s) == stageNames().end())
-      throw BadInput("--stages: unknown stage '" + s + "' (reach, simple, causative)");
   tasks_ = planTasks(stages_, locations, options_);
   rows_.resize(tasks_.size());
 }
 
-double EvaluationRun::runStage(const std::string& stage, const learning::ModelFile& model) {
+double EvaluationRun::runStage(learning::Stage stage, const learning::ModelFile& model) {
+  const std::string name = learning::toString(stage);
   {
     std::lock_guard<std::mutex> hold(lock_);
     if (std::find(stages_.begin(), stages_.end(), stage) == stages_.end())
-      throw BadInput("evaluation: stage '" + stage + "' was not planned");
+      throw BadInput("evaluation: stage '" + name + "' was not planned");
     if (std::find(ran_.begin(), ran_.end(), stage) != ran_.end())
-      throw BadInput("evaluation: stage '" + stage + "' already ran");
-    const std::vector<std::string> available = trainedStages(model);
+      throw BadInput("evaluation: stage '" + name + "' already ran");
+    const std::vector<learning::Stage> available = trainedStages(model);
     if (std::find(available.begin(), available.end(), stage) == available.end())
-      throw BadInput("--stages: the model holds no trained '" + stage + "' network");
+      throw BadInput("--stages: the model holds no trained '" + name + "' network");
     ran_.push_back(stage);
   }
   // this stage's planned trials, run on `threads` workers, each with its own world; each
@@ -252,12 +253,13 @@ double EvaluationRun::runStage(const std::string& stage, const learning::ModelFi
 
 Evaluation EvaluationRun::finish() const {
   std::lock_guard<std::mutex> hold(lock_);
-  for (const std::string& stage : stages_)
+  for (learning::Stage stage : stages_)
     if (std::find(ran_.begin(), ran_.end(), stage) == ran_.end())
-      throw std::logic_error("evaluation: stage '" + stage + "' has not run");
+      throw std::logic_error(std::string("evaluation: stage '") + learning::toString(stage) +
+                             "' has not run");
   const std::vector<Row>& rows = rows_;
   const EvaluationOptions& o = options_;
-  const std::vector<std::string>& stages = stages_;
+  const std::vector<learning::Stage>& stages = stages_;
   Evaluation out;
   out.wallSeconds = wallSeconds_;
   out.csv = evaluationCsv(rows);
@@ -273,31 +275,36 @@ Evaluation EvaluationRun::finish() const {
                   {"simple_seen_gt_unseen", nullptr},
                   {"causative_seen_gt_unseen", nullptr},
                   {"simple_vs_causative", nullptr}};
-  std::map<std::string, SetRates> all;
-  for (const std::string& stage : stages) {
+  std::map<learning::Stage, SetRates> all;
+  for (learning::Stage stage : stages) {
     all[stage] = calcRates(rows, stage, "");
     json s = ratesJson(all[stage]);
-    if (stage == "reach") {
+    if (stage == learning::Stage::Reach) {
       s["touch_score"] = ratesJson(calcTouchScores(rows));
       s["plain_reach_rich"] = calcPlainReachRichRates(rows);
     }
-    if (stage == "simple") {
+    if (stage == learning::Stage::Simple) {
       json per = json::object();
-      for (const char* p : {"grasp", "slap", "punch"}) per[p] = ratesJson(calcRates(rows, stage, p));
+      for (auto p : {learning::SimpleProgram::Grasp, learning::SimpleProgram::Slap,
+                     learning::SimpleProgram::Punch})
+        per[learning::getName(p)] = ratesJson(calcRates(rows, stage, learning::getName(p)));
       s["per_program"] = per;
     }
-    if (stage == "causative") {
+    if (stage == learning::Stage::Causative) {
       json per = json::object();
       for (const auto& obj : o.causativeObjects)
         per[obj.name] = ratesJson(calcRates(rows, stage, obj.name));
       s["per_object"] = per;
     }
-    summary[stage] = s;
-    pValues[stage + "_seen_gt_unseen"] = pSeenOverUnseen(all[stage]);
+    summary[learning::toString(stage)] = s;
+    pValues[std::string(learning::toString(stage)) + "_seen_gt_unseen"] =
+        pSeenOverUnseen(all[stage]);
   }
-  if (all.count("simple") && all.count("causative"))
+  using learning::Stage;
+  if (all.count(Stage::Simple) && all.count(Stage::Causative))
     pValues["simple_vs_causative"] =
-        calcUnpairedTTest(all["simple"].allLocations, all["causative"].allLocations).pTwoSided;
+        calcUnpairedTTest(all[Stage::Simple].allLocations, all[Stage::Causative].allLocations)
+            .pTwoSided;
   summary["p_values"] = pValues;
   return out;
 }
@@ -305,15 +312,16 @@ Evaluation EvaluationRun::finish() const {
 Evaluation evaluateModel(const learning::ModelFile& model,
                          const std::vector<NamedLocation>& locations,
                          const EvaluationOptions& o) {
-  const std::vector<std::string> available = trainedStages(model);
-  const std::vector<std::string> stages = o.stages.empty() ? available : o.stages;
+  const std::vector<learning::Stage> available = trainedStages(model);
+  const std::vector<learning::Stage> stages = o.stages.empty() ? available : o.stages;
   EvaluationRun run(stages, locations, o);  // checks the options, locations and stage names
   // every stage is checked before any runs (runStage would refuse it only when its turn came)
-  for (const std::string& s : stages)
+  for (learning::Stage s : stages)
     if (std::find(available.begin(), available.end(), s) == available.end())
-      throw BadInput("--stages: the model holds no trained '" + s + "' network");
+      throw BadInput(std::string("--stages: the model holds no trained '") +
+                     learning::toString(s) + "' network");
   if (stages.empty()) throw BadInput("--models: the model holds no trained network");
-  for (const std::string& s : run.stages()) run.runStage(s, model);
+  for (learning::Stage s : run.stages()) run.runStage(s, model);
   return run.finish();
 }
 

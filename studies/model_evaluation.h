@@ -12,6 +12,7 @@
 
 #include "learning/learner_config.h"
 #include "learning/model_file.h"
+#include "learning/stage.h"
 #include "learning/stage_world.h"
 #include "learning/trial_record.h"
 #include "studies/locations.h"
@@ -24,7 +25,7 @@ struct EvaluationOptions {
   int trials = 1;                   ///< trials per (stage, request, location) cell
   std::uint64_t seed = 1;           ///< location jitter of repeated trials
   int threads = 1;                  ///< parallel workers; results do not depend on it
-  std::vector<std::string> stages;  ///< subset of reach, simple, causative; empty: all trained
+  std::vector<learning::Stage> stages;  ///< stages to evaluate; empty: all trained
   /// The objects each stage is evaluated on, as the models were trained (LearnerConfig's
   /// reach.object, simple.object and causative.objects with the events they afford).
   std::string reachObject = learning::ReachConfig{}.object;
@@ -52,7 +53,7 @@ struct Evaluation {
 };
 
 /// The stages `model` holds, in curriculum order.
-std::vector<std::string> trainedStages(const learning::ModelFile& model);
+std::vector<learning::Stage> trainedStages(const learning::ModelFile& model);
 
 /// An evaluation planned in full up front and run one stage at a time, so that a stage can be
 /// evaluated as soon as it is trained (`causact curriculum` evaluates reach and simple while
@@ -65,41 +66,43 @@ class EvaluationRun {
  public:
   /// Plans the trials of `stages`, in that order (evaluateModel: as the user named them, or
   /// trainedStages).
-  /// @throws BadInput if a stage is unknown, options are out of range or `locations` is empty.
-  EvaluationRun(std::vector<std::string> stages, const std::vector<NamedLocation>& locations,
+  /// @throws BadInput if options are out of range or `locations` is empty.
+  EvaluationRun(std::vector<learning::Stage> stages, const std::vector<NamedLocation>& locations,
                 EvaluationOptions options);
 
   /// Runs the planned trials of `stage` with `model`'s networks on options.threads worlds;
   /// returns its wall time [s]. Calls for distinct stages may run at once on several threads.
   /// @throws BadInput if the stage was not planned, already ran or is not in `model`.
-  double runStage(const std::string& stage, const learning::ModelFile& model);
+  double runStage(learning::Stage stage, const learning::ModelFile& model);
 
   /// The evaluation of every planned stage; wallSeconds is the sum of the stages' wall times.
   /// @throws std::logic_error if a planned stage has not run.
   Evaluation finish() const;
 
-  const std::vector<std::string>& stages() const { return stages_; }
+  const std::vector<learning::Stage>& stages() const { return stages_; }
 
   /// One planned trial; program set for simple, object for causative, neither for reach.
   struct Task {
-    std::string stage, request;
+    learning::Stage stage;
+    std::string request;
     NamedLocation where;
     std::optional<learning::SimpleProgram> program;
     std::optional<learning::CausativeObject> object;
   };
   struct Row {
-    std::string stage, request;
+    learning::Stage stage = learning::Stage::Reach;
+    std::string request;
     NamedLocation where;
     learning::TrialRecord record;
   };
 
  private:
-  std::vector<std::string> stages_;
+  std::vector<learning::Stage> stages_;
   EvaluationOptions options_;
   std::vector<Task> tasks_;
   std::vector<Row> rows_;
   mutable std::mutex lock_;  ///< guards the fields below
-  std::vector<std::string> ran_;
+  std::vector<learning::Stage> ran_;
   double wallSeconds_ = 0;
   int simulatedTrials_ = 0, failedTrials_ = 0, fallbackTrials_ = 0;
 };

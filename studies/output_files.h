@@ -1,4 +1,4 @@
-// Writing results without clobbering anything (DESIGN.md: outputs never overwritten).
+// Writing results without clobbering anything (docs/cli.md: outputs are never overwritten).
 #pragma once
 
 #include <string>

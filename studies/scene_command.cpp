@@ -1,5 +1,14 @@
 #include "studies/scene_command.h"
 
+#include <iostream>
+#include <memory>
+
+#include <CLI/CLI.hpp>
+
+#include "studies/cli_errors.h"
+#include "studies/cli_options.h"
+#include "studies/output_files.h"
+
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
@@ -134,6 +143,45 @@ void runScene(const SceneRequest& request) {
   }
   writeFileAtomically(r.out + ".json", sidecar.dump(2) + "\n");
   fs::rename(tmpPng, r.out);
+}
+
+void addSceneCommand(CLI::App& app) {
+  auto r = std::make_shared<SceneRequest>();
+  auto at = std::make_shared<std::vector<double>>();
+  auto arm = std::make_shared<std::vector<double>>();
+  auto size = std::make_shared<std::vector<int>>();
+  CLI::App* cmd =
+      app.add_subcommand("scene", "Render a lit, shaded picture of the arm, hand and object to PNG");
+  cmd->add_option("--out", r->out, "PNG file to write (a .json sidecar is written beside it)")
+      ->required();
+  addObjectChoice(*cmd, "--object", r->object);
+  addNumberList(*cmd, "--at", *at, 2, "Object location X,Y on the table [m] (default 0.35,0)");
+  cmd->add_option("--view", r->view, "eye (the retina's viewpoint), side, or top (above the object)")
+      ->check(CLI::IsMember({"eye", "side", "top"}))
+      ->capture_default_str();
+  addNumberList(*cmd, "--arm", *arm, 3, "Arm angles Q1,Q2,Q3 [rad] (default: rest posture)");
+  cmd->add_option("--size", *size, "Image size W,H [px] (default 800,600)")
+      ->delimiter(',')
+      ->expected(2);
+  cmd->add_option("--trial", r->trial,
+                  "Directory written by `causact trial`: draw its object, arm and hand as recorded");
+  cmd->add_option("--time", r->time, "With --trial: time of the sample to draw [s] (default: the last)");
+  cmd->add_flag("--overwrite", r->overwrite, "Replace an existing output file");
+  cmd->callback([cmd, r, at, arm, size] {
+    if (!r->trial.empty() && (cmd->count("--object") > 0 || !at->empty()))
+      throw BadInput("--trial: the object and its placement come from the record; drop --object and --at");
+    if (!at->empty()) {
+      r->x = (*at)[0];
+      r->y = (*at)[1];
+    }
+    if (!arm->empty()) r->arm = ArmAngles{(*arm)[0], (*arm)[1], (*arm)[2]};
+    if (!size->empty()) {
+      r->width = (*size)[0];
+      r->height = (*size)[1];
+    }
+    runScene(*r);
+    std::cout << "wrote " << r->out << "\n";
+  });
 }
 
 }  // namespace causact

@@ -6,6 +6,10 @@
 
 #include "biomech/arm_parameters.h"
 
+namespace CLI {
+class App;
+}
+
 namespace causact {
 
 /// What to draw and where to write it.
@@ -31,5 +35,8 @@ struct SceneRequest {
 /// says so and gives the displacement.
 /// @throws BadInput naming the offending argument; nothing is written then.
 void runScene(const SceneRequest& request);
+
+/// Registers `scene` on `app`: its options, and a callback that runs it.
+void addSceneCommand(CLI::App& app);
 
 }  // namespace causact

@@ -16,9 +16,8 @@ SimulatedStageWorld::SimulatedStageWorld(TrialSpec trial, StageTrials stages, Ca
 
 learning::Location SimulatedStageWorld::randomReachableLocation(std::mt19937_64& rng) {
   // uniform in radius and azimuth (not by area): the nearer arcs, where the touching postures
-  // are narrowest, get proportionally more trials (r < 0.31 m: 14 % instead of 8.5 %); touch
-  // rate at 80 random validation locations after training, seeds 1 and 2: 96 % and 94 % by
-  // area, 99 % and 96 % so
+  // are narrowest, get proportionally more trials (choice measured: docs/experiments.md,
+  // "Reach stage: sampling the workspace")
   std::uniform_real_distribution<double> ur(workspace_.minRadius, workspace_.maxRadius);
   std::uniform_real_distribution<double> ua(workspace_.minAzimuth, workspace_.maxAzimuth);
   const double r = ur(rng), a = ua(rng);

@@ -34,7 +34,7 @@ namespace {
 /// split the trial loop; one report serves one call (it counts the call's records).
 class ProgressReport {
  public:
-  ProgressReport(std::string stage, int trials) : stage_(std::move(stage)), trials_(trials) {}
+  ProgressReport(learning::Stage stage, int trials) : stage_(learning::toString(stage)), trials_(trials) {}
 
   void operator()(const std::vector<learning::TrialRecord>& records) {
     for (std::size_t i = counted_; i < records.size(); ++i) explored_ += records[i].probe ? 0 : 1;
@@ -69,21 +69,22 @@ class ProgressReport {
 
 }  // namespace
 
-void requireStagePlacementsInside(const std::string& stage, const learning::LearnerConfig& config,
+void requireStagePlacementsInside(learning::Stage stage, const learning::LearnerConfig& config,
                                   const std::vector<learning::Location>& seen) {
-  if (stage == "simple")
+  if (stage == learning::Stage::Simple)
     requireJitteredPlacementsInside(seen, config.simple.placementJitter, "simple.placement_jitter_m");
-  if (stage == "causative")
+  if (stage == learning::Stage::Causative)
     requireJitteredPlacementsInside(seen, config.causative.placementJitter,
                                     "causative.placement_jitter_m");
 }
 
-StageRun trainStage(const std::string& stage, const learning::LearnerConfig& config,
+StageRun trainStage(learning::Stage stage, const learning::LearnerConfig& config,
                     std::uint64_t seed, const std::vector<learning::Location>& seen,
                     learning::ModelFile& model, int threads) {
-  if (stage != "reach" && !model.reach)
-    throw BadInput("--models: stage '" + stage + "' needs a trained reach network");
-  if (stage != "reach" && seen.empty())
+  const std::string name = learning::toString(stage);
+  if (stage != learning::Stage::Reach && !model.reach)
+    throw BadInput("--models: stage '" + name + "' needs a trained reach network");
+  if (stage != learning::Stage::Reach && seen.empty())
     throw BadInput("--locations: no location in set 'seen' to train on");
   if (threads < 1 || threads > 64) throw BadInput("--threads: must lie in [1, 64]");
   const SimulatedWorlds simulated(threads, stageTrials(config));
@@ -91,25 +92,23 @@ StageRun trainStage(const std::string& stage, const learning::LearnerConfig& con
   StageRun run;
   run.stage = stage;
   const auto t0 = std::chrono::steady_clock::now();
-  if (stage == "reach") {
+  if (stage == learning::Stage::Reach) {
     learning::ReachTrainerState s = learning::makeReachTrainerState(config.reach, seed);
     run.curve = learning::trainReach(config.reach, s, worlds, config.reach.trials,
                                      ProgressReport(stage, config.reach.trials));
     model.reach = s;
-  } else if (stage == "simple") {
+  } else if (stage == learning::Stage::Simple) {
     learning::SimpleTrainerState s = learning::makeSimpleTrainerState(config.simple, seed);
     run.curve = learning::trainSimple(config.simple, s, model.reach->network, worlds, seen,
                                       config.simple.trials,
                                       ProgressReport(stage, config.simple.trials));
     model.simple = s;
-  } else if (stage == "causative") {
+  } else {
     learning::CausativeTrainerState s = learning::makeCausativeTrainerState(config.causative, seed);
     run.curve = learning::trainCausative(config.causative, s, model.reach->network, worlds, seen,
                                          config.causative.trials,
                                          ProgressReport(stage, config.causative.trials));
     model.causative = s;
-  } else {
-    throw BadInput("unknown stage '" + stage + "' (expected reach, simple or causative)");
   }
   run.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   run.simulatedTrials = simulated.trialCount();
@@ -131,18 +130,15 @@ void lowerThisThreadsPriority(int niceness) {
 
 }  // namespace
 
-bool readsOnlyTheReachNetwork(const std::string& stage) {
-  return stage == "simple" || stage == "causative";
-}
-
-void trainStagesSideBySide(const std::vector<std::string>& stages,
+void trainStagesSideBySide(const std::vector<learning::Stage>& stages,
                            const learning::LearnerConfig& config, std::uint64_t seed,
                            const std::vector<learning::Location>& seen,
                            learning::ModelFile& model, int threads, const StageDone& done,
                            const StageTrained& then) {
-  for (const std::string& stage : stages)
-    if (!readsOnlyTheReachNetwork(stage))
-      throw BadInput("stage '" + stage + "' cannot train side by side with others");
+  for (learning::Stage stage : stages)
+    if (!learning::readsOnlyTheReachNetwork(stage))
+      throw BadInput(std::string("stage '") + learning::toString(stage) +
+                     "' cannot train side by side with others");
   if (!model.reach) throw BadInput("--models: side-by-side stages need a trained reach network");
   // each stage trains into its own model holding the reach network only
   std::vector<learning::ModelFile> own(stages.size());
@@ -156,18 +152,19 @@ void trainStagesSideBySide(const std::vector<std::string>& stages,
   try {
     for (std::size_t i = 0; i < stages.size(); ++i)
       workers.emplace_back([&, i] {
-        const std::string& stage = stages[i];
+        const learning::Stage stage = stages[i];
         // the causative stage takes longest: the others yield to it, taking the cores it
         // leaves idle while each of its batches waits for its slower trial
-        const bool lead = stage == "causative" ||
-                          std::find(stages.begin(), stages.end(), "causative") == stages.end();
+        const bool lead = stage == learning::Stage::Causative ||
+                          std::find(stages.begin(), stages.end(), learning::Stage::Causative) ==
+                              stages.end();
         if (!lead) lowerThisThreadsPriority(10);
         try {
           StageRun run = trainStage(stage, config, seed, seen, own[i], threads);
           {
             std::lock_guard<std::mutex> hold(lock);
-            if (stage == "simple") model.simple = own[i].simple;
-            if (stage == "causative") model.causative = own[i].causative;
+            if (stage == learning::Stage::Simple) model.simple = own[i].simple;
+            if (stage == learning::Stage::Causative) model.causative = own[i].causative;
             if (done) done(run, model);
           }
           if (then) then(stage, own[i]);

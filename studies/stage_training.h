@@ -9,20 +9,15 @@
 
 #include "learning/learner_config.h"
 #include "learning/model_file.h"
+#include "learning/stage.h"
 #include "learning/stage_world.h"
 #include "learning/trial_record.h"
 
 namespace causact {
 
-/// The stages in curriculum order.
-inline const std::vector<std::string>& stageNames() {
-  static const std::vector<std::string> names{"reach", "simple", "causative"};
-  return names;
-}
-
 /// What one stage's training produced.
 struct StageRun {
-  std::string stage;
+  learning::Stage stage = learning::Stage::Reach;
   std::vector<learning::TrialRecord> curve;  ///< one record per training trial
   double wallSeconds = 0;
   int simulatedTrials = 0;
@@ -34,22 +29,18 @@ struct StageRun {
 /// (requireJitteredPlacementsInside with the stage's placementJitter; reach has none).
 /// Commands call it before writing anything.
 /// @throws BadInput naming the location and the config key.
-void requireStagePlacementsInside(const std::string& stage, const learning::LearnerConfig& config,
+void requireStagePlacementsInside(learning::Stage stage, const learning::LearnerConfig& config,
                                   const std::vector<learning::Location>& seen);
 
-/// Trains `stage` ("reach", "simple" or "causative") with `config` and `seed`, reading the
+/// Trains `stage` with `config` and `seed`, reading the
 /// earlier stages from `model` and storing the new trainer state into it. Simple and
 /// causative train at `seen`. `threads` worlds run each batch of trials side by side (the
 /// records do not depend on it). One training call; prints progress to stderr after every
 /// 100 exploration trials.
 /// @throws BadInput if an earlier stage is missing from `model` or `seen` is empty.
-StageRun trainStage(const std::string& stage, const learning::LearnerConfig& config,
+StageRun trainStage(learning::Stage stage, const learning::LearnerConfig& config,
                     std::uint64_t seed, const std::vector<learning::Location>& seen,
                     learning::ModelFile& model, int threads = 1);
-
-/// Whether `stage` reads only the reach network of the earlier stages (simple, causative), so
-/// that it can train side by side with another such stage.
-bool readsOnlyTheReachNetwork(const std::string& stage);
 
 /// Called as each stage of trainStagesSideBySide ends, one call at a time, with its run and
 /// the model holding every stage stored so far.
@@ -58,7 +49,7 @@ using StageDone = std::function<void(const StageRun& run, const learning::ModelF
 /// Called on a side-by-side stage's thread once it is stored, with the stage and a model
 /// holding the reach network and that stage.
 using StageTrained =
-    std::function<void(const std::string& stage, const learning::ModelFile& stageModel)>;
+    std::function<void(learning::Stage stage, const learning::ModelFile& stageModel)>;
 
 /// Trains `stages` (each readsOnlyTheReachNetwork) at once, one thread per stage, each with
 /// `threads` worlds, as trainStage would one after another: each trainer starts from `seed`
@@ -72,7 +63,7 @@ using StageTrained =
 /// stage (`causact curriculum` evaluates it there). If a stage or its `then` throws, the
 /// others run to their end first; then the first error is rethrown.
 /// @throws BadInput as trainStage, or if a stage does not read only the reach network.
-void trainStagesSideBySide(const std::vector<std::string>& stages,
+void trainStagesSideBySide(const std::vector<learning::Stage>& stages,
                            const learning::LearnerConfig& config, std::uint64_t seed,
                            const std::vector<learning::Location>& seen,
                            learning::ModelFile& model, int threads, const StageDone& done,

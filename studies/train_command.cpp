@@ -1,5 +1,14 @@
 #include "studies/train_command.h"
 
+#include <iostream>
+#include <memory>
+
+#include <CLI/CLI.hpp>
+
+#include "studies/cli_errors.h"
+#include "studies/cli_options.h"
+#include "studies/output_files.h"
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -85,17 +94,15 @@ std::string modelFileText(const learning::ModelFile& model) {
 }
 
 void runTrain(const TrainRequest& r) {
-  const auto& names = stageNames();
-  if (std::find(names.begin(), names.end(), r.stage) == names.end())
-    throw BadInput("train: unknown stage '" + r.stage + "' (expected reach, simple or causative)");
   const learning::LearnerConfig config = resolveLearnerConfig(r.config);
   const std::vector<NamedLocation> locations =
       r.locations.empty() ? defaultLocations() : readLocationsCsv(r.locations);
   const std::vector<learning::Location> seen = locationsInSet(locations, "seen");
   learning::ModelFile model;
-  if (r.stage != "reach") {
+  const std::string stage = learning::toString(r.stage);
+  if (r.stage != learning::Stage::Reach) {
     if (r.models.empty())
-      throw BadInput("--models: train " + r.stage + " needs the directory of the earlier stages");
+      throw BadInput("--models: train " + stage + " needs the directory of the earlier stages");
     model = loadModelDirectory(r.models);
     if (!model.reach) throw BadInput("--models: '" + r.models + "' holds no reach network");
   }
@@ -111,22 +118,47 @@ void runTrain(const TrainRequest& r) {
   };
   put("model.causact", modelFileText(model));
   put("world.json", worldRecordText());
-  put("learning_" + r.stage + ".csv", learningCurveCsv(run));
+  put("learning_" + stage + ".csv", learningCurveCsv(run));
   put("locations.csv", locationsCsv(locations));
   put("config.json", learnerConfigJson(config).dump(2) + "\n");
   json info = stageRunJson(run);
   info.update({{"version", kVersion},
                {"command", "train"},
-               {"stage", r.stage},
+               {"stage", stage},
                {"seed", r.seed},
                {"threads", r.threads},
                {"config", r.config},
                {"models_from", r.models.empty() ? json(nullptr) : json(r.models)}});
   put("run.json", info.dump(2) + "\n");
-  std::cout << "trained " << r.stage << ": " << run.curve.size() << " trials in "
+  std::cout << "trained " << stage << ": " << run.curve.size() << " trials in "
             << run.wallSeconds << " s, success " << info["success_rate_last_quarter"].get<double>()
             << " over the last quarter\n"
             << "wrote " << r.out << "\n";
+}
+
+void addTrainCommand(CLI::App& app) {
+  auto r = std::make_shared<TrainRequest>();
+  CLI::App* cmd = app.add_subcommand(
+      "train", "Train a developmental stage: reach, simple or causative (Algorithms 1-3)");
+  std::vector<std::string> stageNames;
+  for (learning::Stage s : learning::kStages) stageNames.push_back(learning::toString(s));
+  cmd->add_option_function<std::string>(
+         "stage", [r](const std::string& s) { r->stage = *learning::parseStage(s); },
+         "reach, simple or causative")
+      ->required()
+      ->check(CLI::IsMember(stageNames));
+  cmd->add_option("--out", r->out, "Directory to create for the model and learning curve")
+      ->required();
+  cmd->add_option("--models", r->models,
+                  "Directory with the earlier stages' model (for simple and causative)");
+  cmd->add_option("--config", r->config, "default, smoke, or a JSON file {\"preset\": ..., overrides}")
+      ->capture_default_str();
+  cmd->add_option("--locations", r->locations, "Locations CSV name,x,y,set (default: built-in)");
+  cmd->add_option("--seed", r->seed, "Random seed")->capture_default_str();
+  cmd->add_option("--threads", r->threads,
+                  "Worlds running each batch of trials (results do not depend on it)")
+      ->capture_default_str();
+  cmd->callback([r] { runTrain(*r); });
 }
 
 }  // namespace causact

@@ -9,11 +9,15 @@
 #include "learning/model_file.h"
 #include "studies/stage_training.h"
 
+namespace CLI {
+class App;
+}
+
 namespace causact {
 
 /// What to train and where to write it.
 struct TrainRequest {
-  std::string stage;          ///< "reach", "simple" or "causative"
+  learning::Stage stage = learning::Stage::Reach;
   std::string out;            ///< directory to create (must not hold files)
   std::string models;         ///< for simple and causative: directory of the earlier stages
   std::string config = "default";  ///< "default", "smoke", or a JSON file (learner_config_json.h)
@@ -43,5 +47,8 @@ nlohmann::json stageRunJson(const StageRun& run);
 std::string learningCurveCsv(const StageRun& run);
 /// The causact-model text of `model`.
 std::string modelFileText(const learning::ModelFile& model);
+
+/// Registers `train` on `app`: its options, and a callback that runs it.
+void addTrainCommand(CLI::App& app);
 
 }  // namespace causact

@@ -22,12 +22,12 @@ json runTrainingBench(int trials, const std::optional<learning::ModelFile>& mode
   config.reach.trials = config.simple.trials = trials;
   json out = json::object();
   learning::ModelFile fresh;
-  out["reach"] = stageRunJson(trainStage("reach", config, 1, {}, fresh, 1));
+  out["reach"] = stageRunJson(trainStage(learning::Stage::Reach, config, 1, {}, fresh, 1));
   if (models) {
     learning::ModelFile m;  // the loaded reach only, so the run above does not replace it
     m.reach = models->reach;
     out["simple"] = stageRunJson(
-        trainStage("simple", config, 1, locationsInSet(defaultLocations(), "seen"), m, 1));
+        trainStage(learning::Stage::Simple, config, 1, locationsInSet(defaultLocations(), "seen"), m, 1));
   }
   return out;
 }

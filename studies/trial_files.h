@@ -1,4 +1,4 @@
-// Writing a trial: the time-series CSV and the outcome JSON (DESIGN.md contract).
+// Writing a trial: the time-series CSV and the outcome JSON (docs/outputs.md, `trial`).
 #pragma once
 
 #include <iosfwd>

@@ -18,3 +18,4 @@ causact_add_test(learning_causative_trainer_test SOURCES causative_trainer_test.
                  LIBS causact_learning)
 causact_add_test(learning_model_file_test SOURCES model_file_test.cpp LIBS causact_learning)
 causact_add_test(learning_trial_record_test SOURCES trial_record_test.cpp LIBS causact_learning)
+causact_add_test(learning_stage_test SOURCES stage_test.cpp LIBS causact_learning)

@@ -76,39 +76,6 @@ std::string dropLineEnds(const std::string& text, const std::string& linePrefix,
 /// token, which must be 0: no confirmation waits).
 std::string toVersionFive(const std::string& v6) { return dropLineEnds(v6, "  probe ", " 0", 6); }
 
-/// A version-6 text as version 4 wrote it: as version 5, and without each replay item's
-/// coverage and weight (its last two tokens, which must be 0 1: no sweep weighed it).
-std::string toVersionFour(const std::string& v6) {
-  return dropLineEnds(toVersionFive(v6), "  item ", " 0 1", 5);
-}
-
-/// A version-6 text as version 3 wrote it: as version 4, and without each probe's sweep flag
-/// and count (its last two tokens, which must be 0 0: a chained probe).
-std::string toVersionThree(const std::string& v6) {
-  return dropLineEnds(toVersionFour(v6), "  probe ", " 0 0", 4);
-}
-
-/// A version-6 text as version 2 wrote it: as version 3, and without each store's balance
-/// flag and each item's group (their last tokens, which must be 0: a plain store, group 0).
-std::string toVersionTwo(const std::string& v6) {
-  std::istringstream lines(toVersionThree(v6));
-  std::string v2;
-  int dropped = 0;
-  for (std::string line; std::getline(lines, line);) {
-    const std::size_t start = line.find_first_not_of(' ');
-    const std::string head = line.substr(start, line.find(' ', start) - start);
-    if (head == "replay-store" || head == "item") {
-      EXPECT_EQ(line.substr(line.size() - 2), " 0") << line;
-      line.erase(line.size() - 2);
-      ++dropped;
-    }
-    v2 += line + '\n';
-  }
-  EXPECT_GT(dropped, 3);
-  EXPECT_EQ(v2.rfind("causact-model 3\n", 0), 0u);
-  return v2.replace(0, std::string("causact-model 3").size(), "causact-model 2");
-}
-
 std::string errorOf(const std::string& text) {
   try {
     fromText(text);
@@ -147,9 +114,6 @@ TEST(ModelFile, RoundTripIsExact) {
   ModelFile partial;
   partial.reach = m.reach;
   EXPECT_TRUE(fromText(toText(partial)) == partial);
-  // version 5 held no pending goals, version 4 no coverage weights either
-  EXPECT_TRUE(fromText(toVersionFive(text)) == m);
-  EXPECT_TRUE(fromText(toVersionFour(text)) == m);
 }
 
 TEST(ModelFile, ItemsASweepWeighedKeepTheirCoverageAndWeight) {
@@ -223,8 +187,6 @@ TEST(ModelFile, SimpleProbesRoundTripAndResumeWithIdenticalResults) {
   EXPECT_EQ(trainSimple(c, s, m.reach->network, w1, seenLocations(), 30),
             trainSimple(c, resumed, m.reach->network, w2, seenLocations(), 30));
   EXPECT_EQ(resumed, s);
-  // version 3 held no sweeps: its probes read as chained ones
-  EXPECT_TRUE(fromText(toVersionThree(text)) == m);
   // a waiting sweep probe (ProbeParams::sweep) keeps its flag and count
   ModelFile swept = m;
   LocationProbe& first = swept.simple->probes.front();
@@ -269,32 +231,25 @@ TEST(ModelFile, SimpleProbesRoundTripAndResumeWithIdenticalResults) {
   EXPECT_NE(errorOf(bad).find("is not among its tried flags"), std::string::npos) << errorOf(bad);
 }
 
-TEST(ModelFile, VersionTwoAndOneFilesReadAsPlainStoresWithoutProbes) {
-  ModelFile m = trainedModel();
-  // a version-2 file holds plain stores whose items have no groups
-  for (auto* store : {&m.reach->store, &m.simple->store, &m.causative->store}) {
-    ReplayStore plain(store->capacity());
-    for (ReplayItem it : *store) {
-      it.group = 0;
-      plain.add(std::move(it));
-    }
-    *store = plain;
+// Every model of this world is in format 6 (its world revision came after it); a file in an
+// older format, as that version wrote it, is refused naming the version and what to do.
+TEST(ModelFile, OlderFormatVersionsAreRefusedClearly) {
+  const std::string v6 = toText(trainedModel());
+  ASSERT_EQ(kModelFileVersion, 6);
+  const std::string v5 = toVersionFive(v6);
+  ASSERT_EQ(v5.rfind("causact-model 5\n", 0), 0u);
+  ASSERT_NE(v5, v6);
+  std::vector<std::string> older{v5};
+  for (int v = 1; v <= 4; ++v)
+    older.push_back(std::string(v5).replace(0, 15, "causact-model " + std::to_string(v)));
+  for (const std::string& text : older) {
+    const std::string version = text.substr(14, 1);
+    const std::string e = errorOf(text);
+    EXPECT_NE(e.find("format version '" + version + "' is not this build's 6"), std::string::npos)
+        << e;
+    EXPECT_NE(e.find("retrain"), std::string::npos) << e;
   }
-  EXPECT_TRUE(fromText(toVersionTwo(toText(m))) == m);
-  for (auto* probes : {&m.simple->probes, &m.causative->probes}) probes->clear();
-  m.simple->probeTrials = 0;  // a version-1 file can hold no probes
-  m.causative->probeTrials = 0;
-  std::string text = toVersionTwo(toText(m));
-  const std::string probes = " probes 0 0\n";
-  int erased = 0;
-  for (std::size_t at; (at = text.find(probes)) != std::string::npos; ++erased)
-    text.erase(at, probes.size());
-  EXPECT_EQ(erased, 2);  // the simple and the causative trainer
-  text.replace(0, std::string("causact-model 2").size(), "causact-model 1");
-  EXPECT_TRUE(fromText(text) == m);
-  // a version-2 file must have the line
-  text.replace(0, std::string("causact-model 1").size(), "causact-model 2");
-  EXPECT_NE(errorOf(text).find("expected 'probes'"), std::string::npos) << errorOf(text);
+  EXPECT_EQ(errorOf(v6), "");
 }
 
 TEST(ModelFile, TruncatedFileThrowsWithAClearMessage) {
@@ -321,7 +276,7 @@ TEST(ModelFile, CorruptFileThrowsNamingTheProblem) {
     const std::string e = errorOf(flag);
     EXPECT_NE(e.find("balance flag"), std::string::npos) << e;
   }
-  EXPECT_NE(errorOf("causact-model 7\nend-model\n").find("unsupported format version"),
+  EXPECT_NE(errorOf("causact-model 7\nend-model\n").find("format version '7' is not this build's 6"),
             std::string::npos);
   // a number replaced by garbage
   std::string bad = text;

@@ -209,7 +209,8 @@ TEST(Cli, BadInputExitsTwoAndWritesNothing) {
   }
   const auto fallback =
       causact("trial --goal 0,1,1 --fallback euler --out " + (dir / "t3").string(), true);
-  EXPECT_NE(fallback.out.find("--fallback: unknown integrator 'euler'"), std::string::npos)
+  EXPECT_NE(fallback.out.find("--fallback: euler not in {cvode,cpodes,rkmerson,none}"),
+            std::string::npos)
       << fallback.out;
   EXPECT_TRUE(fs::is_empty(dir));
 }

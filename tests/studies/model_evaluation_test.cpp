@@ -55,10 +55,12 @@ TEST(EvaluationRun, StagesRunInAnyOrderGiveTheWholeModelsEvaluation) {
   const Evaluation whole = evaluateModel(model, locations, o);
 
   o.threads = 2;
-  EvaluationRun run({"reach", "simple", "causative"}, locations, o);
+  using learning::Stage;
+  EvaluationRun run({Stage::Reach, Stage::Simple, Stage::Causative}, locations, o);
   EXPECT_THROW(run.finish(), std::logic_error);  // nothing has run yet
-  for (const char* stage : {"causative", "reach", "simple"}) EXPECT_GT(run.runStage(stage, model), 0);
-  EXPECT_THROW(run.runStage("reach", model), BadInput);  // already ran
+  for (Stage stage : {Stage::Causative, Stage::Reach, Stage::Simple})
+    EXPECT_GT(run.runStage(stage, model), 0);
+  EXPECT_THROW(run.runStage(Stage::Reach, model), BadInput);  // already ran
   const Evaluation staged = run.finish();
   EXPECT_EQ(staged.csv, whole.csv);
   EXPECT_EQ(staged.summary, whole.summary);
@@ -87,8 +89,9 @@ TEST(EvaluationRun, AStageEvaluatedAloneGivesItsRowsOfTheWholeEvaluation) {
   o.setFromConfig(config);
   const std::vector<NamedLocation> locations = twoLocations();
   const Evaluation whole = evaluateModel(model, locations, o);
-  for (const char* stage : {"simple", "causative"}) {
-    o.stages = {stage};
+  for (learning::Stage s : {learning::Stage::Simple, learning::Stage::Causative}) {
+    const std::string stage = learning::toString(s);
+    o.stages = {s};
     const Evaluation alone = evaluateModel(model, locations, o);
     EXPECT_EQ(alone.csv, rowsOfStage(whole.csv, stage)) << stage;
     EXPECT_EQ(alone.summary[stage], whole.summary[stage]) << stage;
@@ -117,12 +120,12 @@ TEST(EvaluationRun, RefusesStagesNotPlannedOrNotInTheModel) {
   learning::ModelFile model = makeUntrainedModel(config);
   EvaluationOptions o;
   o.setFromConfig(config);
-  EvaluationRun run({"reach", "simple"}, twoLocations(), o);
-  EXPECT_THROW(run.runStage("causative", model), BadInput);  // not planned
+  using learning::Stage;
+  EvaluationRun run({Stage::Reach, Stage::Simple}, twoLocations(), o);
+  EXPECT_THROW(run.runStage(Stage::Causative, model), BadInput);  // not planned
   model.simple.reset();
-  EXPECT_THROW(run.runStage("simple", model), BadInput);  // not in the model
-  EXPECT_THROW(EvaluationRun({"grasping"}, twoLocations(), o), BadInput);
-  EXPECT_THROW(EvaluationRun({"reach"}, {}, o), BadInput);
+  EXPECT_THROW(run.runStage(Stage::Simple, model), BadInput);  // not in the model
+  EXPECT_THROW(EvaluationRun({Stage::Reach}, {}, o), BadInput);
 }
 
 }  // namespace

@@ -1,0 +1,67 @@
+#include "studies/cli_options.h"
+
+#include <cmath>
+#include <cstdlib>
+
+#include <CLI/CLI.hpp>
+
+#include "objects/object_catalog.h"
+
+namespace causact {
+
+namespace {
+
+/// Refuses text that is not one finite number (CLI11 itself accepts "nan" and "inf").
+const CLI::Validator kFiniteNumber(
+    [](std::string& text) -> std::string {
+      char* end = nullptr;
+      const double v = std::strtod(text.c_str(), &end);
+      if (text.empty() || *end != '\0' || !std::isfinite(v))
+        return "'" + text + "' is not a finite number";
+      return "";
+    },
+    "NUMBER");
+
+std::vector<std::string> names(const decltype(learning::kStages)& stages) {
+  std::vector<std::string> out;
+  for (learning::Stage s : stages) out.push_back(learning::toString(s));
+  return out;
+}
+
+}  // namespace
+
+CLI::Option* addNumberList(CLI::App& command, const std::string& name, std::vector<double>& values,
+                           int count, const std::string& description) {
+  CLI::Option* o = command.add_option(name, values, description)->delimiter(',')->check(kFiniteNumber);
+  if (count > 0)
+    o->expected(count);
+  else
+    o->expected(1, CLI::detail::expected_max_vector_size);
+  return o;
+}
+
+CLI::Option* addStageList(CLI::App& command, const std::string& name,
+                          std::vector<learning::Stage>& stages, const std::string& description) {
+  return command
+      .add_option_function<std::vector<std::string>>(
+          name,
+          [&stages](const std::vector<std::string>& given) {
+            stages.clear();
+            for (const std::string& s : given) stages.push_back(*learning::parseStage(s));
+          },
+          description)
+      ->delimiter(',')
+      ->check(CLI::IsMember(names(learning::kStages)));
+}
+
+CLI::Option* addObjectChoice(CLI::App& command, const std::string& name, std::string& object) {
+  std::vector<std::string> choices = objectNames();
+  choices.push_back("none");
+  std::string text;
+  for (const std::string& c : choices) text += (text.empty() ? "" : ", ") + c;
+  return command.add_option(name, object, "Object: " + text)
+      ->check(CLI::IsMember(choices))
+      ->capture_default_str();
+}
+
+}  // namespace causact

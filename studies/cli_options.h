@@ -1,0 +1,31 @@
+// Option helpers shared by the subcommands: comma lists of finite numbers, the stage list,
+// and the choice of object, each parsed and checked by CLI11 so that a bad value is refused
+// with a message naming the option (exit code 2) before anything runs.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "learning/stage.h"
+
+namespace CLI {
+class App;
+class Option;
+}  // namespace CLI
+
+namespace causact {
+
+/// `name` takes exactly `count` finite numbers separated by commas ("0.35,0"); with count 0,
+/// one or more.
+CLI::Option* addNumberList(CLI::App& command, const std::string& name, std::vector<double>& values,
+                           int count, const std::string& description);
+
+/// `name` takes a comma-separated subset of reach, simple, causative (in any order; unknown
+/// names are refused).
+CLI::Option* addStageList(CLI::App& command, const std::string& name,
+                          std::vector<learning::Stage>& stages, const std::string& description);
+
+/// `name` takes one object of the catalog (objectNames()) or "none".
+CLI::Option* addObjectChoice(CLI::App& command, const std::string& name, std::string& object);
+
+}  // namespace causact
