@@ -1,4 +1,14 @@
 # biomech/retina: targets are listed explicitly (no file(GLOB)).
+# causact_tessellation: decorative geometry as triangle, line and point lists (Simbody only).
+add_library(causact_tessellation
+  tessellator.cpp
+)
+target_include_directories(causact_tessellation PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(causact_tessellation
+  PUBLIC causact_simbody
+  PRIVATE causact_warnings
+)
+
 # causact_retina: the simulated retina and off-screen pictures. OSMesa and libpng are
 # visible in this target only (linked PRIVATE; no GL in the public headers).
 add_library(causact_retina
@@ -10,5 +20,5 @@ add_library(causact::retina ALIAS causact_retina)
 target_include_directories(causact_retina PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(causact_retina
   PUBLIC causact_simbody
-  PRIVATE PkgConfig::OSMESA PNG::PNG causact_warnings
+  PRIVATE causact_tessellation PkgConfig::OSMESA PNG::PNG causact_warnings
 )

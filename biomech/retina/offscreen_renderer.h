@@ -40,7 +40,8 @@ struct RenderStyle {
 /// and Stage::Position, each item posed in Ground by its body's transform (X_GB * X_BD),
 /// with its scale factors, colour, opacity and representation. Supported: brick, cylinder
 /// (axis = local y), sphere, ellipsoid, mesh, mesh file, torus, cone, arrow, circle, line,
-/// point, frame (optional); text is skipped.
+/// point, frame (optional); text is skipped. The triangle lists come from tessellateSystem()
+/// (biomech/retina/tessellator.h).
 ///
 /// Threads: each renderer owns one OSMesa context, made current on the calling thread for
 /// the duration of each call. Use a renderer from one thread at a time; give each thread its
