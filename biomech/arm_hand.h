@@ -40,7 +40,7 @@ struct BodySurface {
   SimTK::ContactMaterial material;
 };
 
-/// The arm and hand (paper §2.1; DESIGN.md "The world").
+/// The arm and hand (paper §2.1; docs/architecture.md, "The world").
 ///
 /// Shoulder: MobilizedBody::Universal (azimuth about W z, then pitch); elbow:
 /// MobilizedBody::Pin; both actuated only by applied joint torques and the

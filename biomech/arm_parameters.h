@@ -56,9 +56,9 @@ struct ArmParameters {
   SegmentParameters forearm{0.146 * 1.75, 0.016 * 70.0, 0.430, 0.303, 0.035};
 
   /// Joint ranges [rad]: azimuth, pitch, elbow. Pitch reaches 2.0 rad, the upper arm
-  /// 25° behind the vertical (shoulder extension is ~50° in adults): with 1.5 the touch
-  /// postures at the near seen locations had pitch 1.41, so every perturbation that lowers
-  /// the arm further was clamped away, and with it every punch there.
+  /// 25° behind the vertical (shoulder extension is ~50° in adults), so perturbations that
+  /// lower the arm at the near locations stay in range
+  /// (choice measured: docs/experiments.md, "shoulder pitch range").
   std::array<JointRange, 3> range{{{-1.05, 1.40}, {-0.50, 2.00}, {0.0, 2.50}}};
   double stopStiffness = 200.0;   ///< joint-limit stop stiffness [N·m/rad]
   double stopDissipation = 1.0;   ///< Hunt-Crossley-like stop dissipation [s/rad]

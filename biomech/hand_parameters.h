@@ -63,10 +63,7 @@ struct HandParameters {
       // The relaxed hand is an open C: thumb pad and finger pads face each
       // other across a gap (4.4 cm between pad surfaces) a little narrower than
       // the cylinder (6 cm), so a grasp has to push the digits apart and their
-      // springs then squeeze.
-      // Rest angles that open the C by up to 1.6 cm or close it by up to 1.8 cm,
-      // and a 5-cm cylinder, grasp no more often (README, "Why slaps and grasps
-      // carry over ...": `causact map` around the seed-1 reach goals).
+      // springs then squeeze (choice measured: docs/experiments.md, "relaxed hand aperture").
       {"thumb", 0.055, 0.012, 0.030, 1.908, -1.0, 0.040, 0.035, 0.0095, 0.018, 0.012, 0.25, 0.17,
        0.30, 0.15},
       {"index", 0.095, 0.0, 0.026, 0.0, 1.0, 0.045, 0.045, 0.0085, 0.018, 0.012, 1.00, 0.75, 0.30,
@@ -96,17 +93,8 @@ struct HandParameters {
   double skinDissipation = 2.0;      ///< [s/m]
   /// Skin friction (against object surfaces of 0.6 / 0.5 it combines to 0.48 / 0.375,
   /// WorldParameters; skin friction varies widely with moisture and surface, and these are
-  /// not measured values). 0.4 / 0.3 since world revision 5, 1.0 / 0.8 before: with the
-  /// higher friction the cylinder caught on the fingertips instead of sliding along the pads
-  /// into the C, and grasp was a needle in the space of perturbations. `causact map`
-  /// (Δ −0.6 … 0.6 rad in steps of 0.3, 125 cells at each seen location, seed-1 goals):
-  /// 8 grasps in 750 cells with 1.0 / 0.8, 13 with 0.4 / 0.3. Reach and simple stage,
-  /// seeds 1–3, seen (5 trials per cell) / 40 validation locations (3 per cell), grasp
-  /// rate in brackets [%]: 78.9 (40.0) / 61.1 (19.2), 61.1 (3.3) / 58.6 (9.2), 63.3 (13.3)
-  /// / 49.2 (5.8) with 1.0 / 0.8 (means 67.8 / 56.3, grasp 18.9 / 11.4); 83.3 (83.3) / 81.1
-  /// (85.0), 78.9 (46.7) / 64.7 (33.3), 85.6 (56.7) / 58.9 (36.7) with 0.4 / 0.3 (means
-  /// 82.6 / 68.2, grasp 62.2 / 51.7). Plain reaches to the new reach goals still only
-  /// touch (40 of 40 validation locations, seeds 1–3).
+  /// not measured values); low enough that the cylinder slides along the pads into the C
+  /// (docs/world-revisions.md, "skin friction").
   double skinStaticFriction = 0.4;   ///< [-]
   double skinDynamicFriction = 0.3;  ///< [-]
 

@@ -103,8 +103,8 @@ TaxelLayout makeTaxelLayout(const HandParameters& hand) {
 
   // The backs of the digits. The knuckle taxels cover the fingers' base and middle joints
   // only, and the thumb has none, so without these an object pressing a digit from behind
-  // passes through the phalanx until it meets the pad spheres from inside (the cylinder
-  // rested 1.8 cm inside the thumb, pushing its pad toward the fingers). Spheres offset to
+  // passes through the phalanx until it meets the pad spheres from inside
+  // (choice measured: docs/experiments.md, "digit-back taxels"). Spheres offset to
   // the dorsal side, so that the pads still stand 7 mm clear of them, make the digits solid:
   // two on each thumb phalanx, one near the end of each finger's distal phalanx.
   const int digitBacks = addRegion(layout, "digit_backs", SkinClass::Back, -1);

@@ -10,10 +10,9 @@ namespace causact {
 /// An annular sector of the table centred below the shoulder: the locations
 /// where an object can be placed and still be touched by the hand.
 struct TableWorkspace {
-  /// Horizontal distance from below the shoulder [m]. Nearer than 0.28 m no
-  /// posture with the shoulder pitch up to 1.5 rad brings the palm to the
-  /// cylinder. The pitch range (to 2.0 rad) reaches a little nearer; the region
-  /// is kept so that the seen and unseen locations stay inside it.
+  /// Horizontal distance from below the shoulder [m], about the nearest the palm reaches
+  /// the cylinder; the seen and unseen locations lie inside the region
+  /// (choice measured: docs/experiments.md, "workspace inner radius").
   double minRadius = 0.28;
   double maxRadius = 0.50;    ///< [m]
   double minAzimuth = -0.75;  ///< from W x toward W y (left positive) [rad]
