@@ -2,12 +2,14 @@
 # explicitly (no file(GLOB)).
 add_library(causact_objects
   action_recognition.cpp
+  box_body.cpp
   contact_mesh.cpp
   cylinder.cpp
   door.cpp
   lever.cpp
   object_catalog.cpp
   object_event.cpp
+  one_coordinate_object.cpp
   primitive_contact.cpp
   solid_mass_properties.cpp
   squash_plates.cpp

@@ -3,8 +3,7 @@
 #pragma once
 
 #include "objects/contact_mesh.h"
-#include "objects/object_description.h"
-#include "objects/scene_object.h"
+#include "objects/one_coordinate_object.h"
 
 namespace causact {
 
@@ -38,37 +37,23 @@ struct DoorParams {
 /// angle φ turns about +z: φ > 0 swings the free edge forward (+x), so pushing
 /// the panel forward opens it. displacement() = φ [rad]: ≥ 0 but for the compliant
 /// closed stop's give while something pulls the panel toward the agent.
-class Door : public SceneObject {
+class Door : public OneCoordinateObject {
  public:
   explicit Door(const DoorParams& params = {});
 
   std::string name() const override { return "door"; }
   std::optional<ObjectEvent> affordedEvent() const override { return ObjectEvent::Open; }
+  /// Adds the frame (base) and the panel (moving body, q = φ) with the spring, the damper
+  /// and the stops at 0 (closed, no preload) and openStop. referencePoint() is the centre
+  /// of the closed panel, (x, y, gap + h/2) in Ground [m].
   void addTo(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
              const TablePlacement& at, const ObjectContext& ctx) override;
-  /// φ = 0 (closed, on the stop without preload), φ̇ = 0.
-  void resetState(SimTK::State& state) const override;
-  /// Opening angle φ [rad].
-  double displacement(const SimTK::State& state) const override;
-  /// φ̇ [rad/s].
-  double displacementRate(const SimTK::State& state) const override;
-  /// Hinge angle [rad] (= displacement()).
-  double coordinate(const SimTK::State& state) const override;
-  void setCoordinate(SimTK::State& state, double q) const override;
-  std::vector<SimTK::MobilizedBodyIndex> bodies() const override;
-  /// Centre of the closed panel, (x, y, gap + h/2) in Ground [m].
-  SimTK::Vec3 referencePoint(const SimTK::State& state) const override;
-  /// The panel.
-  SimTK::MobilizedBodyIndex movingBody() const override;
 
   const DoorParams& params() const { return params_; }
-  ObjectDescription describe() const;
 
  private:
-  void requireAdded() const;
+  std::vector<ObjectParameter> describeParameters() const override;
   DoorParams params_;
-  SimTK::MobilizedBody::Weld frame_;
-  SimTK::MobilizedBody::Pin panel_;
 };
 
 }  // namespace causact

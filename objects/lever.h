@@ -3,8 +3,7 @@
 #pragma once
 
 #include "objects/contact_mesh.h"
-#include "objects/object_description.h"
-#include "objects/scene_object.h"
+#include "objects/one_coordinate_object.h"
 
 namespace causact {
 
@@ -34,39 +33,25 @@ struct LeverParams {
 /// B aligned with A at rest, the bar along B's +z. The pin angle θ is a rotation
 /// about W +y: θ > 0 moves the tip forward (+x). displacement() = |θ| [rad]:
 /// bending either way is the event.
-class Lever : public SceneObject {
+class Lever : public OneCoordinateObject {
  public:
   explicit Lever(const LeverParams& params = {});
 
   std::string name() const override { return "lever"; }
   std::optional<ObjectEvent> affordedEvent() const override { return ObjectEvent::Bend; }
+  /// Adds the base block (base) and the bar (moving body, q = θ) with the spring, the
+  /// damper and the stops at ±stopAngle. referencePoint() is the centre of the bounding
+  /// box of base and bar at rest, (x, y, (baseHeight + barLength)/2) in Ground [m].
   void addTo(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
              const TablePlacement& at, const ObjectContext& ctx) override;
-  /// θ = 0, θ̇ = 0.
-  void resetState(SimTK::State& state) const override;
-  /// |θ| [rad].
-  double displacement(const SimTK::State& state) const override;
-  /// d|θ|/dt [rad/s].
-  double displacementRate(const SimTK::State& state) const override;
-  /// Signed pin angle θ [rad].
-  double coordinate(const SimTK::State& state) const override;
-  void setCoordinate(SimTK::State& state, double q) const override;
-  std::vector<SimTK::MobilizedBodyIndex> bodies() const override;
-  /// Centre of the bounding box of base and bar at rest, (x, y, (baseHeight+barLength)/2) [m].
-  SimTK::Vec3 referencePoint(const SimTK::State& state) const override;
-  /// The bar.
-  SimTK::MobilizedBodyIndex movingBody() const override;
 
   /// Signed pin angle θ [rad] (positive: tip forward, +x).
-  double calcAngle(const SimTK::State& state) const;
+  double calcAngle(const SimTK::State& state) const { return coordinate(state); }
   const LeverParams& params() const { return params_; }
-  ObjectDescription describe() const;
 
  private:
-  void requireAdded() const;
+  std::vector<ObjectParameter> describeParameters() const override;
   LeverParams params_;
-  SimTK::MobilizedBody::Weld base_;
-  SimTK::MobilizedBody::Pin bar_;
 };
 
 }  // namespace causact

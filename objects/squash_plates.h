@@ -3,8 +3,7 @@
 #pragma once
 
 #include "objects/contact_mesh.h"
-#include "objects/object_description.h"
-#include "objects/scene_object.h"
+#include "objects/one_coordinate_object.h"
 
 namespace causact {
 
@@ -33,39 +32,25 @@ struct SquashPlatesParams {
 /// The slider coordinate s is T's height above rest [m] (its F/M x axes are turned
 /// onto W z). The spring's natural length restGap + m·g/k makes s = 0 the
 /// equilibrium with the top plate's weight. displacement() = compression −s [m].
-class SquashPlates : public SceneObject {
+class SquashPlates : public OneCoordinateObject {
  public:
   explicit SquashPlates(const SquashPlatesParams& params = {});
 
   std::string name() const override { return "plates"; }
   std::optional<ObjectEvent> affordedEvent() const override { return ObjectEvent::Squash; }
+  /// Adds the bottom plate (base) and the top plate (moving body, q = s) with the spring,
+  /// the damper and the stops at −maxCompression and +maxLift. referencePoint() is the
+  /// centre of the pair at rest, (x, y, (2·thickness + restGap)/2) in Ground [m].
   void addTo(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
              const TablePlacement& at, const ObjectContext& ctx) override;
-  /// s = 0, ṡ = 0.
-  void resetState(SimTK::State& state) const override;
-  /// Compression from rest, −s [m].
-  double displacement(const SimTK::State& state) const override;
-  /// −ṡ [m/s].
-  double displacementRate(const SimTK::State& state) const override;
-  /// Slider length [m] (= −displacement()).
-  double coordinate(const SimTK::State& state) const override;
-  void setCoordinate(SimTK::State& state, double q) const override;
-  std::vector<SimTK::MobilizedBodyIndex> bodies() const override;
-  /// Centre of the pair at rest, (x, y, (2·thickness + restGap)/2) in Ground [m].
-  SimTK::Vec3 referencePoint(const SimTK::State& state) const override;
-  /// The top plate.
-  SimTK::MobilizedBodyIndex movingBody() const override;
 
   /// Mass of the top plate [kg].
   double calcTopPlateMass() const;
   const SquashPlatesParams& params() const { return params_; }
-  ObjectDescription describe() const;
 
  private:
-  void requireAdded() const;
+  std::vector<ObjectParameter> describeParameters() const override;
   SquashPlatesParams params_;
-  SimTK::MobilizedBody::Weld bottom_;
-  SimTK::MobilizedBody::Slider top_;
 };
 
 }  // namespace causact

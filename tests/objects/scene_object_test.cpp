@@ -1,10 +1,12 @@
-// One typed suite over the articulated objects (SceneObject interface): rest is
-// an equilibrium, an external push with no hand in the world is recognised as
-// the afforded event, a light push is not, and the spring brings it back.
+// One typed suite over the articulated objects (SceneObject interface): reset
+// brings the object to rest, rest is an equilibrium with no event, an external push
+// with no hand in the world is recognised as the afforded event, a light push is
+// not, and the spring brings it back.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "objects/action_recognition.h"
 #include "objects/door.h"
@@ -115,6 +117,61 @@ TYPED_TEST(ArticulatedObjectTest, CoordinatePosesTheObjectAndKeepsItsSign) {
   object.setCoordinate(state, -q);
   world.system.realize(state, SimTK::Stage::Position);
   EXPECT_EQ(object.coordinate(state), -q);
+}
+
+// Reset returns a posed, moving object to rest: q = 0, q̇ = 0, no displacement.
+TYPED_TEST(ArticulatedObjectTest, ResetReturnsToRest) {
+  TypeParam object;
+  ObjectTestWorld world(&object);
+  SimTK::State state = world.makeRestState();
+  const SimTK::MobilizedBody& body = world.matter.getMobilizedBody(object.movingBody());
+  object.setCoordinate(state, PushSpec<TypeParam>::kPose);
+  body.setOneU(state, 0, 0.7);
+  world.system.realize(state, SimTK::Stage::Velocity);
+  ASSERT_NE(object.displacement(state), 0.0);
+  ASSERT_NE(object.displacementRate(state), 0.0);
+  object.resetState(state);
+  world.system.realize(state, SimTK::Stage::Velocity);
+  EXPECT_EQ(object.coordinate(state), 0.0);
+  EXPECT_EQ(body.getOneU(state, 0), 0.0);
+  EXPECT_EQ(object.displacement(state), 0.0);
+  EXPECT_EQ(object.displacementRate(state), 0.0);
+}
+
+// displacementRate() is the time derivative of displacement(): against a central
+// difference along q̇ on both sides of rest (the lever's |θ| flips the rate's sign).
+TYPED_TEST(ArticulatedObjectTest, DisplacementRateIsTheDerivativeOfDisplacement) {
+  TypeParam object;
+  ObjectTestWorld world(&object);
+  SimTK::State state = world.makeRestState();
+  const SimTK::MobilizedBody& body = world.matter.getMobilizedBody(object.movingBody());
+  const double u = 0.7, h = 1e-6;  // q̇ [rad/s] or [m/s], step [s]
+  for (double q : {PushSpec<TypeParam>::kPose, -PushSpec<TypeParam>::kPose}) {
+    auto displacementAt = [&](double qAt) {
+      object.setCoordinate(state, qAt);
+      world.system.realize(state, SimTK::Stage::Position);
+      return object.displacement(state);
+    };
+    const double expected = (displacementAt(q + u * h) - displacementAt(q - u * h)) / (2 * h);
+    object.setCoordinate(state, q);
+    body.setOneU(state, 0, u);
+    world.system.realize(state, SimTK::Stage::Velocity);
+    EXPECT_NEAR(object.displacementRate(state), expected, 1e-6) << q;
+    EXPECT_EQ(std::abs(object.displacementRate(state)), u) << q;
+  }
+}
+
+// The object refuses to be read before it is added, and to be added twice.
+TYPED_TEST(ArticulatedObjectTest, MustBeAddedOnceBeforeUse) {
+  TypeParam object;
+  SimTK::State unadded;
+  EXPECT_THROW(object.coordinate(unadded), std::logic_error);
+  EXPECT_THROW(object.resetState(unadded), std::logic_error);
+  EXPECT_FALSE(object.movingBody().isValid());
+  ObjectTestWorld world(&object);
+  EXPECT_THROW(object.addTo(world.matter, world.forces, {0.35, 0.1},
+                            ObjectContext{world.worldClique, test::testMaterial()}),
+               std::logic_error);
 }
 
 TYPED_TEST(ArticulatedObjectTest, RestIsAnEquilibriumAndNoEvent) {
