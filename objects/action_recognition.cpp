@@ -5,28 +5,10 @@
 
 namespace causact {
 
-double ActionRecognitionParams::threshold(ObjectEvent e) const {
-  switch (e) {
-    case ObjectEvent::Bend:
-      return bendThreshold;
-    case ObjectEvent::Open:
-      return openThreshold;
-    case ObjectEvent::Squash:
-      return squashThreshold;
-  }
-  throw std::invalid_argument("ActionRecognitionParams::threshold: unknown event");
-}
-
-double ActionRecognitionParams::fullScale(ObjectEvent e) const {
-  switch (e) {
-    case ObjectEvent::Bend:
-      return bendFullScale;
-    case ObjectEvent::Open:
-      return openFullScale;
-    case ObjectEvent::Squash:
-      return squashFullScale;
-  }
-  throw std::invalid_argument("ActionRecognitionParams::fullScale: unknown event");
+const EventCriterion& ActionRecognitionParams::criterion(ObjectEvent e) const {
+  for (const EventCriterion& c : criteria)
+    if (c.event == e) return c;
+  throw std::invalid_argument("ActionRecognitionParams: no criterion for '" + toString(e) + "'");
 }
 
 EventMonitor::EventMonitor(std::optional<ObjectEvent> afforded,

@@ -8,38 +8,48 @@
 // independence is what makes bend, open and squash causative.
 #pragma once
 
+#include <array>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "objects/object_event.h"
 
 namespace causact {
 
-/// Thresholds and full scales of the action-recognition module.
+/// How one event is recognised in the displacement of the object that affords it.
 ///
-/// An event is recognised when the displacement reaches its threshold; a light
-/// touch that moves an object a couple of degrees or millimetres stays below it.
-/// score = min(1, peak / fullScale), so an event scores in [threshold/fullScale, 1].
-///
-/// The door's events score lower than the others: in the revision-6 seed-1 causative stage
-/// the door's events scored 0.42 / 0.49 / 0.59 (quartiles), the plates' 0.98 / 1 / 1, and
-/// its 200-item store ended with 33 opens against 99 squashes. Full scales that even this
-/// out were measured and not taken (causative stage from the revision-6 curricula's simple
-/// models, seeds 1–3, 40 validation locations, 1 trial per cell): open 40° with squash 6 cm
-/// gave 84.2, 74.2, 85.0 % against 83.3, 78.3, 82.5 % (door 77.5, 45.0, 70.0 against 67.5,
-/// 50.0, 75.0 %; the store ended with 54 opens); open 40° alone, seed 1, 74.2 %.
-struct ActionRecognitionParams {
-  double bendThreshold = 15.0 * 3.14159265358979323846 / 180.0;  ///< lever |θ| [rad]
-  double bendFullScale = 45.0 * 3.14159265358979323846 / 180.0;  ///< score 1 at [rad]
-  double openThreshold = 20.0 * 3.14159265358979323846 / 180.0;  ///< door φ [rad]
-  double openFullScale = 60.0 * 3.14159265358979323846 / 180.0;  ///< score 1 at [rad]
-  double squashThreshold = 0.02;  ///< plate compression [m]
-  double squashFullScale = 0.05;  ///< score 1 at [m]
+/// An event is recognised when the displacement reaches `threshold`; a light touch that
+/// moves an object a couple of degrees or millimetres stays below it. Its magnitude is
+/// normalised by `fullScale`: score = min(1, peak / fullScale), in [threshold/fullScale, 1].
+struct EventCriterion {
+  ObjectEvent event;   ///< the event this row recognises
+  std::string object;  ///< SceneObject::name() of the object that affords it
+  double threshold;    ///< displacement that is the event [`unit`]
+  double fullScale;    ///< displacement that scores 1 [`unit`]
+  std::string unit;    ///< unit of the object's displacement: "rad" or "m"
+};
 
+/// The action-recognition module's table: one row per event. The door's events score
+/// lower than the others' (choice measured: docs/experiments.md, "action-recognition full
+/// scales").
+struct ActionRecognitionParams {
+  /// Bend: lever |θ|; open: door φ; squash: plate compression.
+  std::array<EventCriterion, 3> criteria = {{
+      {ObjectEvent::Bend, "lever", 15.0 * 3.14159265358979323846 / 180.0,
+       45.0 * 3.14159265358979323846 / 180.0, "rad"},
+      {ObjectEvent::Open, "door", 20.0 * 3.14159265358979323846 / 180.0,
+       60.0 * 3.14159265358979323846 / 180.0, "rad"},
+      {ObjectEvent::Squash, "plates", 0.02, 0.05, "m"},
+  }};
+
+  /// The row of `e`.
+  /// @throws std::invalid_argument if the table has no row for `e`.
+  const EventCriterion& criterion(ObjectEvent e) const;
   /// Threshold of `e` in its displacement unit ([rad] or [m]).
-  double threshold(ObjectEvent e) const;
+  double threshold(ObjectEvent e) const { return criterion(e).threshold; }
   /// Full scale of `e` in its displacement unit ([rad] or [m]).
-  double fullScale(ObjectEvent e) const;
+  double fullScale(ObjectEvent e) const { return criterion(e).fullScale; }
 };
 
 /// One sample of an object's displacement (SceneObject::displacement).

@@ -2,8 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
+#include <stdexcept>
 
 #include "objects/action_recognition.h"
+#include "objects/object_catalog.h"
 
 namespace causact {
 namespace {
@@ -24,6 +27,25 @@ TEST(ActionRecognitionTest, ThresholdsAreDocumentedValues) {
     EXPECT_GT(p.fullScale(e), p.threshold(e));
 }
 
+// The table holds one row per event, each naming the object that affords that event.
+TEST(ActionRecognitionTest, TableHasOneRowPerEventOnItsObject) {
+  const ActionRecognitionParams p;
+  std::set<ObjectEvent> events;
+  for (const EventCriterion& c : p.criteria) {
+    events.insert(c.event);
+    EXPECT_EQ(&p.criterion(c.event), &c);
+    const auto object = makeObject(c.object);
+    ASSERT_TRUE(object->affordedEvent().has_value()) << c.object;
+    EXPECT_EQ(*object->affordedEvent(), c.event) << c.object;
+    EXPECT_EQ(c.unit, c.event == ObjectEvent::Squash ? "m" : "rad") << c.object;
+  }
+  EXPECT_EQ(events.size(), 3u);
+  ActionRecognitionParams missing;
+  missing.criteria[2].event = ObjectEvent::Open;  // no squash row left
+  EXPECT_THROW(missing.threshold(ObjectEvent::Squash), std::invalid_argument);
+  EXPECT_THROW((void)EventMonitor(ObjectEvent::Squash, missing), std::invalid_argument);
+}
+
 TEST(ActionRecognitionTest, AboveThresholdIsTheAffordedEvent) {
   const ActionRecognitionParams p;
   for (ObjectEvent e : {ObjectEvent::Bend, ObjectEvent::Open, ObjectEvent::Squash}) {
@@ -41,7 +63,7 @@ TEST(ActionRecognitionTest, AboveThresholdIsTheAffordedEvent) {
 TEST(ActionRecognitionTest, ScoreSaturatesAtFullScale) {
   const ActionRecognitionParams p;
   const EventReport r =
-      recognizeEvent(ObjectEvent::Squash, makeBump(3 * p.squashFullScale, 1.0, 0.01), p);
+      recognizeEvent(ObjectEvent::Squash, makeBump(3 * p.fullScale(ObjectEvent::Squash), 1.0, 0.01), p);
   ASSERT_TRUE(r.event.has_value());
   EXPECT_EQ(r.score, 1.0);
 }
