@@ -1,14 +1,16 @@
 // Fine, closed triangle meshes for the objects' contact surfaces.
 //
-// Simbody tracks Sphere–TriangleMesh pairs but silently ignores Sphere–Brick and
-// anything with ContactGeometry::Cylinder (PLATFORM_NOTES), so every surface the
-// hand may touch is a ContactGeometry::TriangleMesh. Its elastic-foundation
-// springs sit at triangle centroids: against taxel spheres of radius 5–8 mm the
-// grid spacing must be ≲ 5 mm. PolygonalMesh::createBrickMesh/createCylinderMesh
-// refine every face together (a 5 mm cylinder needs ~8000 triangles, half of them
-// in the caps), so these builders lay a uniform grid of quads whose sides are at
-// most `maxEdge` on each face instead (TriangleMesh splits each quad into two
-// triangles, so the longest triangle edge is the quad diagonal ≤ √2·maxEdge).
+// Simbody tracks Sphere–TriangleMesh pairs but, without the trackers of
+// primitive_contact.h, silently ignores Sphere–Brick and anything with
+// ContactGeometry::Cylinder (docs/platform.md), so under the elastic-foundation
+// contact model every surface the hand may touch is a ContactGeometry::TriangleMesh.
+// Its elastic-foundation springs sit at triangle centroids: against taxel spheres of
+// radius 5–8 mm the grid spacing must be ≲ 5 mm. PolygonalMesh::createBrickMesh and
+// createCylinderMesh refine every face together (a 5 mm cylinder needs ~8000
+// triangles, half of them in the caps), so these builders lay a uniform grid of quads
+// whose sides are at most `maxEdge` on each face instead (TriangleMesh splits each
+// quad into two triangles, so the longest triangle edge is the quad diagonal
+// ≤ √2·maxEdge).
 #pragma once
 
 #include <Simbody.h>

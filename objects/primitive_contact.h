@@ -36,10 +36,9 @@ struct PrimitiveContactGeometry {
 
 /// A fillet's curvature ramps in over the first part of its arc: from 0 where it meets a
 /// face (the normal's component across the fillet, sin of the arc angle, is 0) to 1/ρ
-/// where that component reaches kFilletBlend (30°), smoothly (quintic step). A Hertz patch
-/// near the tangent line bears on face and fillet at once; the exact rounded box steps its
-/// curvature there, which made the normal force of a 10-mm palm sphere jump by 36 % as it
-/// slid from a face onto a 2-mm edge, and CVODE stall on the jump.
+/// where that component reaches kFilletBlend (30°), smoothly (quintic step): a Hertz patch
+/// near the tangent line bears on face and fillet at once, and the force stays smooth as a
+/// sphere slides onto an edge (choice measured: docs/experiments.md, "fillet curvature blend").
 constexpr double kFilletBlend = 0.5;
 
 /// Sphere (centre c_S, radius r) against the rounded box of half-lengths h.

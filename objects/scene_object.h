@@ -1,4 +1,4 @@
-// The interface every target object implements (DESIGN.md, "The world").
+// The interface every target object implements (docs/architecture.md, "The world").
 #pragma once
 
 #include <optional>

@@ -8,7 +8,7 @@ namespace causact {
 /// Mass properties of a solid box of density `density` [kg/m³] with half
 /// dimensions `halfDims` [m], centred at `p_BC` in body frame B [m].
 /// The inertia is returned about B's origin (Simbody's convention, see
-/// PLATFORM_NOTES trap 3): I_B = m·(brick(halfDims) shifted from the centroid).
+/// docs/platform.md): I_B = m·(brick(halfDims) shifted from the centroid).
 SimTK::MassProperties calcBoxMassProperties(double density,
                                             const SimTK::Vec3& halfDims,
                                             const SimTK::Vec3& p_BC);
