@@ -1,10 +1,22 @@
+// The learner's configuration as JSON. Each parameter struct has one field table,
+// fields(v, s, ...): its JSON keys, the members they hold and their bounds. JsonWriter runs a
+// table to write a struct, JsonReader runs the same table to read a file's values onto a
+// struct and check them, so every key is spelled once.
 #include "studies/learner_config_json.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
+#include <set>
+#include <sstream>
+#include <type_traits>
+#include <utility>
 
 #include "control/trial.h"
+#include "learning/motor_programs.h"
 #include "studies/cli_errors.h"
 
 namespace causact {
@@ -14,318 +26,442 @@ using namespace learning;
 
 namespace {
 
-json scheduleJson(const ReplayParams& r) {
-  return {{"store_capacity", r.storeCapacity},
-          {"learning_rate", r.learningRate},
-          {"epochs_per_retrain", r.epochsPerRetrain},
-          {"trials_per_update", r.trialsPerUpdate},
-          {"fed_jitter", r.fedJitter},
-          {"balanced_store", r.balancedStore},
-          {"noise",
-           {{"initial", r.noise.initial},
-            {"anneal_steps", r.noise.annealSteps},
-            {"shape", r.noise.shape == AnnealShape::Linear ? "linear" : "exponential"},
-            {"sharpness", r.noise.sharpness},
-            {"clock", r.noise.clock == AnnealClock::Trial ? "trial" : "logged_item"}}},
-          {"threshold",
-           {{"initial", r.threshold.initial},
-            {"final", r.threshold.final},
-            {"rise_trials", r.threshold.riseTrials}}}};
+/// Whole-number bounds [lo, hi].
+struct Count {
+  long long lo, hi;
+};
+
+/// Real bounds [lo, hi], or (lo, hi] with `openLo`.
+struct Interval {
+  double lo, hi;
+  bool openLo = false;
+  const char* unit = "";  ///< named after the bounds in a message
+};
+Interval closed(double lo, double hi, const char* unit = "") { return {lo, hi, false, unit}; }
+Interval aboveTo(double lo, double hi, const char* unit = "") { return {lo, hi, true, unit}; }
+
+/// A store the model file loader (learning/model_file.cpp) reads back: at most 10^6 items.
+constexpr Count kStoreCapacity{1, 1000000};
+/// Hidden units: the loader reads networks of up to 10^6 weights per layer, and no network
+/// here has more than 1000 inputs or outputs.
+constexpr Count kHidden{1, 1000};
+constexpr Count kTrials{1, 1000000};
+constexpr Count kScheduleLength{0, 10000000};  ///< 0: no noise, or the final threshold at once
+const Interval kRangeEnd = closed(-10, 10);     ///< an end of a coded or scaled range
+
+/// Context of a stage's replay table: its network is a cascade (fed jitter allowed) or not.
+struct ReplayRules {
+  bool cascade;
+};
+
+/// Context of a stage's probe table: what `only`, `sweep` and `confirm` may name.
+struct ProbeRules {
+  std::vector<std::string> names;  ///< the stage's classes or objects
+  std::string noun;                ///< "classes" or "objects", for messages
+  bool sweeps;                     ///< sweeps and confirmations allowed (simple stage only)
+};
+
+template <class E>
+using Names = std::initializer_list<std::pair<E, const char*>>;
+
+// The field tables, defined below the visitors.
+template <class V> void fields(V& v, TrialParams& t);
+template <class V> void fields(V& v, NoiseSchedule& n);
+template <class V> void fields(V& v, ThresholdSchedule& t);
+template <class V> void fields(V& v, ReplayParams& r, const ReplayRules& rules);
+template <class V> void fields(V& v, JointRanges& r);
+template <class V> void fields(V& v, PerceptRanges& r);
+template <class V> void fields(V& v, PerturbationRanges& r);
+template <class V> void fields(V& v, CodeParams& c);
+template <class V> void fields(V& v, ProbeParams& p, const ProbeRules& rules);
+template <class V> void fields(V& v, ReachConfig& c);
+template <class V> void fields(V& v, SimpleConfig& c);
+template <class V> void fields(V& v, CausativeConfig& c);
+template <class V> void fields(V& v, LearnerConfig& c);
+
+/// Writes every field of a table into a JSON object; checks are not run.
+class JsonWriter {
+ public:
+  explicit JsonWriter(json& out) : out_(out) {}
+
+  template <class T, class Bounds>
+  void number(const char* key, T& value, const Bounds&) { out_[key] = value; }
+  void flag(const char* key, bool& value) { out_[key] = value; }
+  void text(const char* key, std::string& value) { out_[key] = value; }
+  void names(const char* key, std::vector<std::string>& value, const ProbeRules&) {
+    out_[key] = value;
+  }
+  void triple(const char* key, std::array<double, 3>& value, const Interval&) { out_[key] = value; }
+  template <class E>
+  void choice(const char* key, E& value, Names<E> names) {
+    for (const auto& [e, name] : names)
+      if (e == value) out_[key] = name;
+  }
+  template <class S, class... Context>
+  void section(const char* key, S& s, const Context&... context) {
+    json sub = json::object();
+    JsonWriter w(sub);
+    fields(w, s, context...);
+    out_[key] = std::move(sub);
+  }
+  void check(bool, const std::string&) {}
+  void checkSection(bool, const std::string&) {}
+
+ private:
+  json& out_;
+};
+
+std::string formatNumber(double x) {
+  std::ostringstream o;
+  o << x;
+  return o.str();
 }
 
-json trialJson(const TrialParams& t) {
-  return {{"duration_s", t.duration},
-          {"removal_distance_m", t.removalDistance},
-          {"reach_tolerance_rad", t.reachTolerance},
-          {"settle_speed_rad_s", t.settleSpeed},
-          {"settle_time_s", t.settleTime},
-          {"settle_ends_last", t.settleEndsLast}};
+std::string describe(const Interval& b) {
+  std::string s = std::string(b.openLo ? "(" : "[") + formatNumber(b.lo) + ", " +
+                  formatNumber(b.hi) + "]";
+  return *b.unit ? s + " " + b.unit : s;
 }
 
-/// Reads a stage's trial section; the bounds are those validateTrialSpec enforces.
-void readTrial(const json& j, TrialParams& t, const std::string& path) {
-  t.duration = j.at("duration_s").get<double>();
-  t.removalDistance = j.at("removal_distance_m").get<double>();
-  t.reachTolerance = j.at("reach_tolerance_rad").get<double>();
-  t.settleSpeed = j.at("settle_speed_rad_s").get<double>();
-  t.settleTime = j.at("settle_time_s").get<double>();
-  if (!j.at("settle_ends_last").is_boolean())
-    throw BadInput("--config: '" + path + ".settle_ends_last' must be true or false");
-  t.settleEndsLast = j.at("settle_ends_last").get<bool>();
-  if (!(t.duration > 0 && t.duration <= 60))
-    throw BadInput("--config: '" + path + ".duration_s' must lie in (0, 60] s");
-  if (!(t.removalDistance >= 0 && t.removalDistance <= 1))
-    throw BadInput("--config: '" + path + ".removal_distance_m' must lie in [0, 1] m");
-  if (!(t.reachTolerance > 0 && t.reachTolerance <= 1))
-    throw BadInput("--config: '" + path + ".reach_tolerance_rad' must lie in (0, 1] rad");
-  if (!(t.settleSpeed >= 0 && t.settleSpeed <= 10))
-    throw BadInput("--config: '" + path + ".settle_speed_rad_s' must lie in [0, 10] rad/s");
-  if (!(t.settleTime > 0 && t.settleTime <= 60))
-    throw BadInput("--config: '" + path + ".settle_time_s' must lie in (0, 60] s");
+std::string joinNames(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
 }
 
-json rangesJson(const std::array<double, 3>& lo, const std::array<double, 3>& hi) {
-  return {{"lo", lo}, {"hi", hi}};
-}
+/// Reads the fields a JSON object holds onto a struct, keeps the others, checks every
+/// field's value (read or kept), and refuses keys the table does not have. Messages name
+/// the field's full path, e.g. 'reach.replay.store_capacity'.
+class JsonReader {
+ public:
+  JsonReader(const json& in, std::string path, std::set<const void*>& assigned)
+      : in_(in), path_(std::move(path)), assigned_(assigned) {}
 
-/// Copies j's values onto `into` where the keys match; rejects unknown keys.
-void merge(json& into, const json& j, const std::string& path) {
-  if (!j.is_object()) throw BadInput("--config: '" + path + "' must be an object");
-  for (const auto& [key, value] : j.items()) {
-    const std::string at = path.empty() ? key : path + "." + key;
-    if (!into.contains(key)) throw BadInput("--config: unknown key '" + at + "'");
-    json& target = into[key];
-    if (target.is_object()) {
-      merge(target, value, at);
-    } else if (target.is_number() != value.is_number() || target.is_string() != value.is_string() ||
-               target.is_array() != value.is_array()) {
-      throw BadInput("--config: '" + at + "' has the wrong type (expected " +
-                     std::string(target.type_name()) + ")");
-    } else {
-      target = value;
+  template <class T>
+  void number(const char* key, T& value, const Count& b) {
+    static_assert(std::is_integral_v<T>);
+    const std::string must = " must be an integer in [" + std::to_string(b.lo) + ", " +
+                             std::to_string(b.hi) + "]";
+    if (const json* j = find(key)) {
+      long long v = 0;
+      if (j->is_number_unsigned()) {
+        const auto u = j->get<std::uint64_t>();
+        if (u > static_cast<std::uint64_t>(b.hi)) fail(key, must + ", not " + j->dump());
+        v = static_cast<long long>(u);
+      } else if (j->is_number_integer()) {
+        v = j->get<std::int64_t>();
+      } else {
+        fail(key, must + ", not " + j->dump());
+      }
+      if (v < b.lo || v > b.hi) fail(key, must + ", not " + j->dump());
+      value = static_cast<T>(v);
+      assigned_.insert(&value);
+    }
+    const auto v = static_cast<long long>(value);
+    if (v < b.lo || v > b.hi) fail(key, must + ", not " + std::to_string(v));
+  }
+  void number(const char* key, double& value, const Interval& b) {
+    if (const json* j = find(key)) {
+      if (!j->is_number()) fail(key, " must be a number in " + describe(b));
+      value = j->get<double>();
+      assigned_.insert(&value);
+    }
+    if (!within(value, b)) fail(key, " must lie in " + describe(b));
+  }
+  void flag(const char* key, bool& value) {
+    if (const json* j = find(key)) {
+      if (!j->is_boolean()) fail(key, " must be true or false");
+      value = j->get<bool>();
     }
   }
+  void text(const char* key, std::string& value) {
+    if (const json* j = find(key)) {
+      if (!j->is_string()) fail(key, " must be a string");
+      value = j->get<std::string>();
+    }
+  }
+  /// A list of names, each one of rules.names.
+  void names(const char* key, std::vector<std::string>& value, const ProbeRules& rules) {
+    const std::string known = "the stage's " + rules.noun + " (" + joinNames(rules.names) + ")";
+    if (const json* j = find(key)) {
+      if (!j->is_array() ||
+          !std::all_of(j->begin(), j->end(), [](const json& e) { return e.is_string(); }))
+        fail(key, " must be a list of " + known);
+      value = j->get<std::vector<std::string>>();
+    }
+    for (const std::string& n : value)
+      if (std::find(rules.names.begin(), rules.names.end(), n) == rules.names.end())
+        fail(key, " names '" + n + "', not one of " + known);
+  }
+  void triple(const char* key, std::array<double, 3>& value, const Interval& b) {
+    const std::string must = " must be a list of 3 numbers in " + describe(b);
+    if (const json* j = find(key)) {
+      if (!j->is_array() || j->size() != 3 ||
+          !std::all_of(j->begin(), j->end(), [](const json& e) { return e.is_number(); }))
+        fail(key, must);
+      value = j->get<std::array<double, 3>>();
+    }
+    for (double x : value)
+      if (!within(x, b)) fail(key, must);
+  }
+  template <class E>
+  void choice(const char* key, E& value, Names<E> names) {
+    if (const json* j = find(key)) {
+      bool named = false;
+      for (const auto& [e, name] : names)
+        if (j->is_string() && j->get<std::string>() == name) {
+          value = e;
+          named = true;
+        }
+      if (!named) {
+        std::string list;
+        std::size_t i = 0;
+        for (const auto& entry : names)
+          list += std::string(i++ == 0 ? "" : i == names.size() ? " or " : ", ") + "\"" +
+                  entry.second + "\"";
+        fail(key, " must be " + list);
+      }
+    }
+  }
+  template <class S, class... Context>
+  void section(const char* key, S& s, const Context&... context) {
+    static const json empty = json::object();
+    const json* j = find(key);
+    if (j && !j->is_object()) fail(key, " must be an object");
+    JsonReader r(j ? *j : empty, at(key), assigned_);
+    fields(r, s, context...);
+    r.refuseUnknownKeys();
+  }
+  /// `ok`, or refuse the field visited last: "'<its path>'" + what.
+  void check(bool ok, const std::string& what) const {
+    if (!ok) fail(last_, what);
+  }
+  /// `ok`, or refuse the section: "'<its path>'" + what.
+  void checkSection(bool ok, const std::string& what) const {
+    if (!ok) throw BadInput("--config: '" + path_ + "'" + what);
+  }
+  void refuseUnknownKeys() const {
+    for (const auto& item : in_.items())
+      if (!visited_.count(item.key()))
+        throw BadInput("--config: unknown key '" + at(item.key()) + "'");
+  }
+
+ private:
+  static bool within(double x, const Interval& b) {
+    return (b.openLo ? x > b.lo : x >= b.lo) && x <= b.hi;
+  }
+  const json* find(const char* key) {
+    last_ = key;
+    visited_.insert(key);
+    const auto it = in_.find(key);
+    return it == in_.end() ? nullptr : &*it;
+  }
+  std::string at(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    throw BadInput("--config: '" + at(key) + "'" + what);
+  }
+
+  const json& in_;
+  std::string path_;
+  std::set<const void*>& assigned_;  ///< the numbers the file set (their addresses)
+  std::set<std::string> visited_;
+  std::string last_;
+};
+
+// --- the tables ---
+
+template <class V>
+void fields(V& v, TrialParams& t) {
+  // the bounds are those validateTrialSpec enforces
+  v.number("duration_s", t.duration, aboveTo(0, 60, "s"));
+  v.number("removal_distance_m", t.removalDistance, closed(0, 1, "m"));
+  v.number("reach_tolerance_rad", t.reachTolerance, aboveTo(0, 1, "rad"));
+  v.number("settle_speed_rad_s", t.settleSpeed, closed(0, 10, "rad/s"));
+  v.number("settle_time_s", t.settleTime, aboveTo(0, 60, "s"));
+  v.flag("settle_ends_last", t.settleEndsLast);
 }
 
-void readSchedule(const json& j, ReplayParams& r, const std::string& path) {
-  r.storeCapacity = j.at("store_capacity").get<std::size_t>();
-  r.learningRate = j.at("learning_rate").get<double>();
-  r.epochsPerRetrain = j.at("epochs_per_retrain").get<int>();
-  r.trialsPerUpdate = j.at("trials_per_update").get<int>();
-  if (r.trialsPerUpdate < 1 || r.trialsPerUpdate > 64)
-    throw BadInput("--config: '" + path + ".trials_per_update' must lie in [1, 64]");
-  r.fedJitter = j.at("fed_jitter").get<double>();
-  if (!(r.fedJitter >= 0.0 && r.fedJitter <= 1.0))
-    throw BadInput("--config: '" + path + ".fed_jitter' must lie in [0, 1]");
-  r.balancedStore = j.at("balanced_store").get<bool>();
-  const json& n = j.at("noise");
-  r.noise.initial = n.at("initial").get<double>();
-  r.noise.annealSteps = n.at("anneal_steps").get<int>();
-  const std::string shape = n.at("shape").get<std::string>();
-  if (shape != "linear" && shape != "exponential")
-    throw BadInput("--config: '" + path + ".noise.shape' must be linear or exponential");
-  r.noise.shape = shape == "linear" ? AnnealShape::Linear : AnnealShape::Exponential;
-  r.noise.sharpness = n.at("sharpness").get<double>();
-  const std::string clock = n.at("clock").get<std::string>();
-  if (clock != "trial" && clock != "logged_item")
-    throw BadInput("--config: '" + path + ".noise.clock' must be trial or logged_item");
-  r.noise.clock = clock == "trial" ? AnnealClock::Trial : AnnealClock::LoggedItem;
-  const json& t = j.at("threshold");
-  r.threshold.initial = t.at("initial").get<double>();
-  r.threshold.final = t.at("final").get<double>();
-  r.threshold.riseTrials = t.at("rise_trials").get<int>();
+template <class V>
+void fields(V& v, NoiseSchedule& n) {
+  v.number("initial", n.initial, closed(0, 10));
+  v.number("anneal_steps", n.annealSteps, kScheduleLength);
+  v.choice("shape", n.shape,
+           {{AnnealShape::Linear, "linear"}, {AnnealShape::Exponential, "exponential"}});
+  v.number("sharpness", n.sharpness, aboveTo(0, 100));
+  v.choice("clock", n.clock, {{AnnealClock::Trial, "trial"}, {AnnealClock::LoggedItem, "logged_item"}});
 }
 
-/// Reads {"lo": [3], "hi": [3]}; every lo must be below its hi.
-void readRanges(const json& j, std::array<double, 3>& lo, std::array<double, 3>& hi,
-                const std::string& path) {
-  lo = j.at("lo").get<std::array<double, 3>>();
-  hi = j.at("hi").get<std::array<double, 3>>();
+template <class V>
+void fields(V& v, ThresholdSchedule& t) {
+  v.number("initial", t.initial, closed(0, 1));
+  v.number("final", t.final, closed(0, 1));
+  v.number("rise_trials", t.riseTrials, kScheduleLength);
+}
+
+template <class V>
+void fields(V& v, ReplayParams& r, const ReplayRules& rules) {
+  v.number("store_capacity", r.storeCapacity, kStoreCapacity);
+  v.number("learning_rate", r.learningRate, aboveTo(0, 10));
+  v.number("epochs_per_retrain", r.epochsPerRetrain, Count{0, 10000});
+  v.number("trials_per_update", r.trialsPerUpdate, Count{1, 64});
+  v.number("fed_jitter", r.fedJitter, closed(0, 1));
+  v.check(rules.cascade || r.fedJitter == 0.0, " must be 0 (the reach network is no cascade)");
+  v.flag("balanced_store", r.balancedStore);
+  v.section("noise", r.noise);
+  v.section("threshold", r.threshold);
+}
+
+/// {"lo": [3], "hi": [3]}, every lo below its hi.
+template <class V, class Ranges>
+void rangeFields(V& v, Ranges& r) {
+  v.triple("lo", r.lo, kRangeEnd);
+  v.triple("hi", r.hi, kRangeEnd);
   for (int k = 0; k < 3; ++k)
-    if (!(lo[k] < hi[k]))
-      throw BadInput("--config: '" + path + "': lo[" + std::to_string(k) + "] must be below hi[" +
-                     std::to_string(k) + "]");
+    v.checkSection(r.lo[k] < r.hi[k], ": lo[" + std::to_string(k) + "] must be below hi[" +
+                                          std::to_string(k) + "]");
+}
+template <class V> void fields(V& v, JointRanges& r) { rangeFields(v, r); }
+template <class V> void fields(V& v, PerceptRanges& r) { rangeFields(v, r); }
+template <class V> void fields(V& v, PerturbationRanges& r) { rangeFields(v, r); }
+
+template <class V>
+void fields(V& v, CodeParams& c) {
+  v.number("buckets", c.buckets, Count{3, 100});
+  v.number("peak", c.peak, aboveTo(0, 10));
+  v.number("flank", c.flank, closed(0, 10));
+  v.check(c.flank < c.peak, " must be below peak");
 }
 
-const char* sweepLoggingName(ProbeParams::SweepLogging l) {
-  switch (l) {
-    case ProbeParams::SweepLogging::All: return "all";
-    case ProbeParams::SweepLogging::SweptClass: return "swept_class";
-    case ProbeParams::SweepLogging::Nothing: return "nothing";
-  }
-  return "all";
-}
-
-json probesJson(const ProbeParams& p) {
-  return {{"chain", p.chain},
-          {"in_place", p.inPlace},
-          {"only", p.only},
-          {"sweep", p.sweep},
-          {"coverage_weight", p.coverageWeight},
-          {"sweep_logs", sweepLoggingName(p.sweepLogs)},
-          {"confirm", p.confirm}};
-}
-
-/// Reads {"chain": int in [0, 16], "in_place": bool, "only": [names], "sweep": [names],
-/// "coverage_weight": number in [0, 1], "sweep_logs": "all" | "swept_class" | "nothing",
-/// "confirm": [names]};
-/// `names`: what `only` and `sweep` may list, the
-/// stage's `noun` (classes or objects, listed in the message); `sweeps`: whether the stage
-/// has sweeps and confirmations (simple only; else `sweep` and `confirm` must be empty,
-/// `coverage_weight` 0 and `sweep_logs` "all"; a class is swept or confirmed, not both).
-void readProbes(const json& j, ProbeParams& p, const std::string& path,
-                const std::vector<std::string>& names, const std::string& noun, bool sweeps) {
-  p.chain = j.at("chain").get<int>();
-  p.inPlace = j.at("in_place").get<bool>();
-  if (p.chain < 0 || p.chain > 16)
-    throw BadInput("--config: '" + path + ".chain' must lie in [0, 16]");
-  std::string known;
-  for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
-  auto readNames = [&](const char* key) {
-    const json& list = j.at(key);
-    if (!list.is_array() ||
-        !std::all_of(list.begin(), list.end(), [](const json& e) { return e.is_string(); }))
-      throw BadInput("--config: '" + path + "." + key + "' must be a list of the stage's " + noun +
-                     " (" + known + ")");
-    const auto out = list.get<std::vector<std::string>>();
-    for (const std::string& n : out)
-      if (std::find(names.begin(), names.end(), n) == names.end())
-        throw BadInput("--config: '" + path + "." + key + "' names '" + n +
-                       "', not one of the stage's " + noun + " (" + known + ")");
-    return out;
-  };
-  p.only = readNames("only");
-  p.sweep = readNames("sweep");
-  if (!sweeps && !p.sweep.empty())
-    throw BadInput("--config: '" + path + ".sweep' must be empty (only the simple stage sweeps)");
-  const json& w = j.at("coverage_weight");
-  if (!w.is_number() || !(w.get<double>() >= 0.0 && w.get<double>() <= 1.0))
-    throw BadInput("--config: '" + path + ".coverage_weight' must be a number in [0, 1]");
-  p.coverageWeight = w.get<double>();
-  if (!sweeps && p.coverageWeight != 0.0)
-    throw BadInput("--config: '" + path + ".coverage_weight' must be 0 (only the simple stage sweeps)");
-  const json& logs = j.at("sweep_logs");
+template <class V>
+void fields(V& v, ProbeParams& p, const ProbeRules& rules) {
+  const std::string simpleOnly = " (only the simple stage sweeps)";
+  v.number("chain", p.chain, Count{0, 16});
+  v.flag("in_place", p.inPlace);
+  v.names("only", p.only, rules);
+  v.names("sweep", p.sweep, rules);
+  v.check(rules.sweeps || p.sweep.empty(), " must be empty" + simpleOnly);
+  v.number("coverage_weight", p.coverageWeight, closed(0, 1));
+  v.check(rules.sweeps || p.coverageWeight == 0.0, " must be 0" + simpleOnly);
   using SweepLogging = ProbeParams::SweepLogging;
-  bool named = false;
-  for (SweepLogging l : {SweepLogging::All, SweepLogging::SweptClass, SweepLogging::Nothing})
-    if (logs.is_string() && logs.get<std::string>() == sweepLoggingName(l)) {
-      p.sweepLogs = l;
-      named = true;
-    }
-  if (!named)
-    throw BadInput("--config: '" + path + ".sweep_logs' must be \"all\", \"swept_class\" or \"nothing\"");
-  if (!sweeps && p.sweepLogs != SweepLogging::All)
-    throw BadInput("--config: '" + path + ".sweep_logs' must be \"all\" (only the simple stage sweeps)");
-  p.confirm = readNames("confirm");
-  if (!sweeps && !p.confirm.empty())
-    throw BadInput("--config: '" + path + ".confirm' must be empty (only the simple stage confirms)");
+  v.choice("sweep_logs", p.sweepLogs,
+           {{SweepLogging::All, "all"}, {SweepLogging::SweptClass, "swept_class"},
+            {SweepLogging::Nothing, "nothing"}});
+  v.check(rules.sweeps || p.sweepLogs == SweepLogging::All, " must be \"all\"" + simpleOnly);
+  v.names("confirm", p.confirm, rules);
+  v.check(rules.sweeps || p.confirm.empty(), " must be empty (only the simple stage confirms)");
   for (const std::string& n : p.confirm)
-    if (p.sweeps(n))
-      throw BadInput("--config: '" + path + "' both sweeps and confirms '" + n + "'; choose one");
+    v.checkSection(!p.sweeps(n), " both sweeps and confirms '" + n + "'; choose one");
+}
+
+/// Why `object` cannot be a stage's target, or "" if it can.
+std::string findTargetProblem(const std::string& object) {
+  try {
+    if (object == "none") return "a stage needs a target object";
+    validateObjectName(object);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+template <class V>
+void fields(V& v, ReachConfig& c) {
+  v.number("trials", c.trials, kTrials);
+  v.text("object", c.object);
+  v.check(findTargetProblem(c.object).empty(), ": " + findTargetProblem(c.object));
+  v.section("trial", c.trial);
+  v.number("hidden", c.hidden, kHidden);
+  v.section("percept", c.percept);
+  v.section("goal_range_rad", c.joints);
+  v.number("init_range", c.initRange, closed(0, 10));
+  v.section("replay", c.replay, ReplayRules{false});
+  v.flag("check_touch_goal", c.checkTouchGoal);
+  v.flag("check_needs_touch", c.checkNeedsTouch);
+}
+
+template <class V>
+void fields(V& v, SimpleConfig& c) {
+  v.number("trials", c.trials, kTrials);
+  v.text("object", c.object);
+  v.check(findTargetProblem(c.object).empty(), ": " + findTargetProblem(c.object));
+  v.section("trial", c.trial);
+  v.number("hidden", c.hidden, kHidden);
+  v.section("goal_input_range_rad", c.goalRanges);
+  v.number("init_range", c.initRange, closed(0, 10));
+  v.section("code", c.code);
+  v.section("perturbation_rad", c.perturbation);
+  v.number("placement_jitter_m", c.placementJitter, closed(0, 0.05, "m"));
+  std::vector<std::string> classes;
+  for (SimpleProgram p : {SimpleProgram::Grasp, SimpleProgram::Slap, SimpleProgram::Punch})
+    classes.emplace_back(getName(p));
+  v.section("probes", c.probes, ProbeRules{classes, "classes", true});
+  v.section("replay", c.replay, ReplayRules{true});
+}
+
+template <class V>
+void fields(V& v, CausativeConfig& c) {
+  v.number("trials", c.trials, kTrials);
+  v.section("trial", c.trial);
+  v.number("hidden", c.hidden, kHidden);
+  v.section("goal_input_range_rad", c.goalRanges);
+  v.number("init_range", c.initRange, closed(0, 10));
+  v.section("code", c.code);
+  v.section("delta1_rad", c.delta1);
+  v.section("delta2_rad", c.delta2);
+  v.number("placement_jitter_m", c.placementJitter, closed(0, 0.05, "m"));
+  std::vector<std::string> objects;
+  for (const CausativeObject& o : c.objects) objects.push_back(o.name);
+  v.section("probes", c.probes, ProbeRules{objects, "objects", false});
+  v.number("plan_hidden", c.planHidden, kHidden);
+  v.number("plan_learning_rate", c.planLearningRate, aboveTo(0, 10));
+  v.number("plan_steps_per_event", c.planStepsPerEvent, Count{0, 10000});
+  v.section("replay", c.replay, ReplayRules{true});
+}
+
+template <class V>
+void fields(V& v, LearnerConfig& c) {
+  v.section("reach", c.reach);
+  v.section("simple", c.simple);
+  v.section("causative", c.causative);
+}
+
+/// The trial-count rule (learner_config_json.h): a schedule length the file left alone, in
+/// a stage whose trial count it set, keeps the preset's fraction of the trials.
+void followTrialCount(const std::set<const void*>& assigned, int presetTrials,
+                      const ReplayParams& preset, const int& trials, ReplayParams& r) {
+  if (!assigned.count(&trials)) return;
+  const auto scale = [&](int presetLength) {
+    return static_cast<int>(
+        std::lround(static_cast<double>(presetLength) * trials / presetTrials));
+  };
+  if (!assigned.count(&r.noise.annealSteps)) r.noise.annealSteps = scale(preset.noise.annealSteps);
+  if (!assigned.count(&r.threshold.riseTrials))
+    r.threshold.riseTrials = scale(preset.threshold.riseTrials);
 }
 
 }  // namespace
 
 json learnerConfigJson(const LearnerConfig& c) {
-  return {
-      {"reach",
-       {{"trials", c.reach.trials},
-        {"object", c.reach.object},
-        {"trial", trialJson(c.reach.trial)},
-        {"hidden", c.reach.hidden},
-        {"percept", rangesJson(c.reach.percept.lo, c.reach.percept.hi)},
-        {"goal_range_rad", rangesJson(c.reach.joints.lo, c.reach.joints.hi)},
-        {"init_range", c.reach.initRange},
-        {"replay", scheduleJson(c.reach.replay)},
-        {"check_touch_goal", c.reach.checkTouchGoal},
-        {"check_needs_touch", c.reach.checkNeedsTouch}}},
-      {"simple",
-       {{"trials", c.simple.trials},
-        {"object", c.simple.object},
-        {"trial", trialJson(c.simple.trial)},
-        {"hidden", c.simple.hidden},
-        {"goal_input_range_rad", rangesJson(c.simple.goalRanges.lo, c.simple.goalRanges.hi)},
-        {"init_range", c.simple.initRange},
-        {"code", {{"buckets", c.simple.code.buckets}, {"peak", c.simple.code.peak}, {"flank", c.simple.code.flank}}},
-        {"perturbation_rad", rangesJson(c.simple.perturbation.lo, c.simple.perturbation.hi)},
-        {"placement_jitter_m", c.simple.placementJitter},
-        {"probes", probesJson(c.simple.probes)},
-        {"replay", scheduleJson(c.simple.replay)}}},
-      {"causative",
-       {{"trials", c.causative.trials},
-        {"trial", trialJson(c.causative.trial)},
-        {"hidden", c.causative.hidden},
-        {"goal_input_range_rad", rangesJson(c.causative.goalRanges.lo, c.causative.goalRanges.hi)},
-        {"init_range", c.causative.initRange},
-        {"code", {{"buckets", c.causative.code.buckets}, {"peak", c.causative.code.peak}, {"flank", c.causative.code.flank}}},
-        {"delta1_rad", rangesJson(c.causative.delta1.lo, c.causative.delta1.hi)},
-        {"delta2_rad", rangesJson(c.causative.delta2.lo, c.causative.delta2.hi)},
-        {"placement_jitter_m", c.causative.placementJitter},
-        {"probes", probesJson(c.causative.probes)},
-        {"plan_hidden", c.causative.planHidden},
-        {"plan_learning_rate", c.causative.planLearningRate},
-        {"plan_steps_per_event", c.causative.planStepsPerEvent},
-        {"replay", scheduleJson(c.causative.replay)}}},
-  };
+  LearnerConfig copy = c;  // the tables take mutable structs; writing changes nothing
+  json j = json::object();
+  JsonWriter w(j);
+  fields(w, copy);
+  return j;
 }
 
-LearnerConfig applyLearnerConfigJson(LearnerConfig c, const json& overrides) {
-  json merged = learnerConfigJson(c);
-  merge(merged, overrides, "");
-  try {
-    const json& r = merged["reach"];
-    c.reach.trials = r.at("trials").get<int>();
-    c.reach.object = r.at("object").get<std::string>();
-    c.reach.hidden = r.at("hidden").get<int>();
-    readTrial(r.at("trial"), c.reach.trial, "reach.trial");
-    readRanges(r.at("percept"), c.reach.percept.lo, c.reach.percept.hi, "reach.percept");
-    readRanges(r.at("goal_range_rad"), c.reach.joints.lo, c.reach.joints.hi, "reach.goal_range_rad");
-    c.reach.initRange = r.at("init_range").get<double>();
-    readSchedule(r.at("replay"), c.reach.replay, "reach.replay");
-    c.reach.checkTouchGoal = r.at("check_touch_goal").get<bool>();
-    c.reach.checkNeedsTouch = r.at("check_needs_touch").get<bool>();
-    if (c.reach.replay.fedJitter != 0.0)
-      throw BadInput(
-          "--config: 'reach.replay.fed_jitter' must be 0 (the reach network is no cascade)");
-    const json& s = merged["simple"];
-    c.simple.trials = s.at("trials").get<int>();
-    c.simple.object = s.at("object").get<std::string>();
-    c.simple.hidden = s.at("hidden").get<int>();
-    readTrial(s.at("trial"), c.simple.trial, "simple.trial");
-    readRanges(s.at("goal_input_range_rad"), c.simple.goalRanges.lo, c.simple.goalRanges.hi,
-               "simple.goal_input_range_rad");
-    c.simple.initRange = s.at("init_range").get<double>();
-    c.simple.code = {s["code"]["buckets"].get<int>(), s["code"]["peak"].get<double>(),
-                     s["code"]["flank"].get<double>()};
-    readRanges(s.at("perturbation_rad"), c.simple.perturbation.lo, c.simple.perturbation.hi,
-               "simple.perturbation_rad");
-    c.simple.placementJitter = s.at("placement_jitter_m").get<double>();
-    readProbes(s.at("probes"), c.simple.probes, "simple.probes", {"grasp", "slap", "punch"},
-               "classes", true);
-    readSchedule(s.at("replay"), c.simple.replay, "simple.replay");
-    const json& k = merged["causative"];
-    c.causative.trials = k.at("trials").get<int>();
-    c.causative.hidden = k.at("hidden").get<int>();
-    readTrial(k.at("trial"), c.causative.trial, "causative.trial");
-    readRanges(k.at("goal_input_range_rad"), c.causative.goalRanges.lo, c.causative.goalRanges.hi,
-               "causative.goal_input_range_rad");
-    c.causative.initRange = k.at("init_range").get<double>();
-    c.causative.code = {k["code"]["buckets"].get<int>(), k["code"]["peak"].get<double>(),
-                        k["code"]["flank"].get<double>()};
-    readRanges(k.at("delta1_rad"), c.causative.delta1.lo, c.causative.delta1.hi,
-               "causative.delta1_rad");
-    readRanges(k.at("delta2_rad"), c.causative.delta2.lo, c.causative.delta2.hi,
-               "causative.delta2_rad");
-    c.causative.planHidden = k.at("plan_hidden").get<int>();
-    c.causative.planLearningRate = k.at("plan_learning_rate").get<double>();
-    c.causative.planStepsPerEvent = k.at("plan_steps_per_event").get<int>();
-    c.causative.placementJitter = k.at("placement_jitter_m").get<double>();
-    std::vector<std::string> objectNames;
-    for (const CausativeObject& o : c.causative.objects) objectNames.push_back(o.name);
-    readProbes(k.at("probes"), c.causative.probes, "causative.probes", objectNames, "objects",
-               false);
-    readSchedule(k.at("replay"), c.causative.replay, "causative.replay");
-  } catch (const json::exception& e) {
-    throw BadInput(std::string("--config: ") + e.what());
-  }
-  for (const auto& [key, jitter] : {std::pair{"simple.placement_jitter_m", c.simple.placementJitter},
-                                    std::pair{"causative.placement_jitter_m",
-                                              c.causative.placementJitter}})
-    if (!(jitter >= 0.0 && jitter <= 0.05))
-      throw BadInput(std::string("--config: '") + key + "' must lie in [0, 0.05] m");
-  for (const auto& [key, object] : {std::pair{"reach.object", c.reach.object},
-                                    std::pair{"simple.object", c.simple.object}}) {
-    try {
-      if (object == "none") throw std::invalid_argument("a stage needs a target object");
-      validateObjectName(object);
-    } catch (const std::invalid_argument& e) {
-      throw BadInput(std::string("--config: '") + key + "': " + e.what());
-    }
-  }
-  for (const auto* stage : {&c.reach.trials, &c.simple.trials, &c.causative.trials})
-    if (*stage < 1) throw BadInput("--config: every stage needs at least one trial");
-  if (c.reach.hidden < 1 || c.simple.hidden < 1 || c.causative.hidden < 1)
-    throw BadInput("--config: hidden layers need at least one unit");
+LearnerConfig applyLearnerConfigJson(LearnerConfig preset, const json& overrides) {
+  if (!overrides.is_object()) throw BadInput("--config: expected a JSON object");
+  LearnerConfig c = preset;
+  std::set<const void*> assigned;
+  JsonReader r(overrides, "", assigned);
+  fields(r, c);
+  r.refuseUnknownKeys();
+  followTrialCount(assigned, preset.reach.trials, preset.reach.replay, c.reach.trials,
+                   c.reach.replay);
+  followTrialCount(assigned, preset.simple.trials, preset.simple.replay, c.simple.trials,
+                   c.simple.replay);
+  followTrialCount(assigned, preset.causative.trials, preset.causative.replay,
+                   c.causative.trials, c.causative.replay);
   return c;
 }
 

@@ -16,8 +16,16 @@ namespace causact {
 nlohmann::json learnerConfigJson(const learning::LearnerConfig& config);
 
 /// `preset` ("default" or "smoke") with the values of `overrides` applied.
-/// Only keys that learnerConfigJson() writes are accepted.
-/// @throws BadInput naming the first unknown key or ill-typed value.
+/// Only keys that learnerConfigJson() writes are accepted; every value is checked
+/// against its bounds (whole numbers must be JSON integers).
+///
+/// Trial-count rule: where `overrides` sets a stage's `trials` but not its
+/// `replay.noise.anneal_steps` (or `replay.threshold.rise_trials`), that length keeps
+/// the preset's fraction of the trials: round(preset length × trials / preset trials).
+/// With the default preset the noise then reaches zero, and the threshold its final
+/// value, at the last trial; a length the file sets is taken as it is.
+/// @throws BadInput naming the full JSON path of the first unknown key, ill-typed or
+///         out-of-bounds value.
 learning::LearnerConfig applyLearnerConfigJson(learning::LearnerConfig preset,
                                                const nlohmann::json& overrides);
 
