@@ -33,11 +33,9 @@ struct CascadeSelection {
 /// Running: N_k's output is decoded (winner + flanks), and the winner's code (all
 /// other units zeroed, the winner and its flanks at the code's levels) is appended to
 /// the next network's input, so each network selects one of the alternatives the
-/// earlier selections allow. The raw winner-kept activations (e.g. 0.29, 0.70, 0.60)
-/// are not fed on: the next network was trained on codes (0.5, 1, 0.5) and chose
-/// differently on levels it had never seen (a simple-stage model whose last training
-/// trials punched at seen1 and seen6 every time slapped and touched there when
-/// evaluated).
+/// earlier selections allow; the raw winner-kept activations are not fed on, since the
+/// next network was trained on codes
+/// (choice measured: docs/experiments.md, "cascade feeds codes, not raw activations").
 /// Exploring adds uniform noise of half-width a·(hi − lo) to each selected value
 /// (reflected into the range) and feeds the code of the value actually chosen,
 /// so later components condition on what will be applied. Training on an item

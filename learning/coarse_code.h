@@ -25,16 +25,8 @@ struct CoarseCodeParams {
 /// encoded value at the winner's mid-point would give it — so that
 /// decode(encode(v)) is the mid-point of v's bucket everywhere (|error| ≤ w/2),
 /// while an asymmetric existing flank still shifts the value. The decoded value
-/// is clamped to [lo, hi].
-///
-/// Graded flanks, the one toward v stronger so that decode(encode(v)) = v and a learned
-/// Δ is its logged item's rather than its bucket's mid-point (up to 0.08 rad away for a
-/// ±0.8 rad range), with the next network fed the selected value's code, were measured
-/// and not taken. Simple stage from the revision-7 reach models, seeds 1–4, seen (5 trials
-/// per cell) / 40 validation locations (3 per cell) [%]: 75.6/78.3, 87.8/66.4, 77.8/69.2,
-/// 73.3/61.9 against 80.0/69.4, 86.7/82.2, 84.4/78.9, 90.0/83.3 (means 78.6/69.0 against
-/// 85.3/78.5). A likely reason, not tested: the mid-point code holds a learned Δ on a
-/// lattice that small changes of the weights do not move.
+/// is clamped to [lo, hi]. Graded flanks were not taken
+/// (choice measured: docs/experiments.md, "graded coarse-code flanks").
 class CoarseCode {
  public:
   CoarseCode() = default;

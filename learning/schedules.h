@@ -23,9 +23,8 @@ enum class AnnealClock {
 /// The noise is a uniform draw in [−a, a]·(range of the value), added to the network's
 /// output (goal joint angles or perturbation components) and reflected into the range.
 struct NoiseSchedule {
-  /// a0, as a fraction of the value's range [1]; 1 ≈ uniform over the range. 2.0 in the simple
-  /// stage (uniform for its first half), seeds 1–6, seen / far validation: 85.4/77.6 against
-  /// 90.7/76.1 (README), not taken.
+  /// a0, as a fraction of the value's range [1]; 1 ≈ uniform over the range
+  /// (choice measured: docs/experiments.md, "simple initial noise 2.0").
   double initial = 1.0;
   int annealSteps = 300;  ///< S: steps until the noise is zero
   AnnealShape shape = AnnealShape::Linear;
