@@ -62,7 +62,8 @@ install(FILES notebooks_data/figure7.py scripts/map-transfer.py scripts/draw-val
         DESTINATION ${CMAKE_INSTALL_DATADIR}/causact)
 install(DIRECTORY notebooks_data/configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/causact/configs)
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
-install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR} PATTERN "_incoming" EXCLUDE)
+install(DIRECTORY docs DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES notebooks_data/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR}/notebooks_data)
 
 if(CAUSACT_BUILD_TESTS)
   enable_testing()

@@ -17,4 +17,4 @@ add_library(causact_biomech
 )
 add_library(causact::biomech ALIAS causact_biomech)
 target_include_directories(causact_biomech PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(causact_biomech PUBLIC causact_tactile causact_simbody PRIVATE causact_warnings)
+target_link_libraries(causact_biomech PUBLIC causact::tactile causact_simbody PRIVATE causact_warnings)

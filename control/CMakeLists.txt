@@ -12,7 +12,7 @@ add_library(causact_control
 )
 add_library(causact::control ALIAS causact_control)
 target_include_directories(causact_control PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(causact_control PUBLIC causact_biomech causact_objects causact_simbody PRIVATE causact_warnings)
+target_link_libraries(causact_control PUBLIC causact::biomech causact::objects causact_simbody PRIVATE causact_warnings)
 
 # CVODE is linked statically, whole-archive, with its symbols hidden.
 # libSimTKmath exports CPodes' copies of the same C names (N_VNew_Serial, ...);

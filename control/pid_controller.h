@@ -38,7 +38,8 @@ struct PidGains {
   /// setGoal re-aims the filter from where it is; jumpToGoal moves s to the goal at once.
   /// The trial runner filters only a trial's first goal: each later goal (the return after
   /// a perturbation is removed, Δ2 of a causative pair) is jumped to, so corrections are
-  /// the PID's own fast movement (docs/world-revisions.md, revision 9).
+  /// the PID's own fast movement (docs/world-revisions.md, "Revision 9: the planned reach
+  /// out of rest is smooth").
   /// 95 % of a step is covered in 4.74/ω s.
   double setPointOmega = 8.0;
 };

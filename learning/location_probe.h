@@ -2,8 +2,9 @@
 // location (an extension of the paper's Algorithms 2 and 3; SimpleConfig::probeChain).
 //
 // A perturbation that produces its class at several seen locations tends to produce it at
-// the locations between them as well (README: the Δ-class maps), but exploration at one
-// location at a time rarely finds the same perturbation twice. A probe asks the world
+// the locations between them as well (docs/experiments.md, "Transfer of a Δ's class between
+// locations"), but exploration at one location at a time rarely finds the same perturbation
+// twice. A probe asks the world
 // whether the perturbation just logged at one seen location also works at another, so
 // that such perturbations are logged at each location where they work.
 #pragma once

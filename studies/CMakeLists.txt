@@ -28,7 +28,7 @@ add_library(causact_studies
 add_library(causact::studies ALIAS causact_studies)
 target_include_directories(causact_studies PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(causact_studies
-  PUBLIC causact_control causact_objects causact_retina causact_learning nlohmann_json::nlohmann_json
+  PUBLIC causact::control causact::objects causact::retina causact::learning nlohmann_json::nlohmann_json
   PRIVATE CLI11::CLI11 causact_warnings)
 
 find_package(Threads REQUIRED)
@@ -37,9 +37,9 @@ find_package(Boost 1.74 REQUIRED)
 target_link_libraries(causact_studies PRIVATE Boost::headers)
 
 add_executable(causact main.cpp)
-target_link_libraries(causact PRIVATE causact_studies CLI11::CLI11 causact_warnings)
+target_link_libraries(causact PRIVATE causact::studies CLI11::CLI11 causact_warnings)
 
 # Google Benchmark micro-benchmarks (run by hand; never part of the tests).
 find_package(benchmark REQUIRED)
 add_executable(causact_benchmarks benchmarks.cpp)
-target_link_libraries(causact_benchmarks PRIVATE causact_studies benchmark::benchmark causact_warnings)
+target_link_libraries(causact_benchmarks PRIVATE causact::studies benchmark::benchmark causact_warnings)

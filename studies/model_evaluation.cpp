@@ -88,7 +88,8 @@ json ratesJson(const SetRates& r) {
 }
 
 /// Reach: the fraction of plain reaches whose outcome was each rich class, and any of them,
-/// averaged as the rates are (a plain reach should almost never give one: docs/architecture.md).
+/// averaged as the rates are (a plain reach should almost never give one: docs/architecture.md, "Perception of
+/// effects, and what the learner keeps of the paper").
 json calcPlainReachRichRates(const std::vector<Row>& rows) {
   std::vector<std::string> rich;
   for (TactileClass c : {TactileClass::Grasp, TactileClass::Slap, TactileClass::Punch})

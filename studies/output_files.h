@@ -1,4 +1,5 @@
-// Writing results without clobbering anything (docs/cli.md: outputs are never overwritten).
+// Writing results without clobbering anything (docs/cli.md, "Exit codes, and outputs
+// never overwritten").
 #pragma once
 
 #include <string>

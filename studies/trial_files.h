@@ -1,4 +1,4 @@
-// Writing a trial: the time-series CSV and the outcome JSON (docs/outputs.md, `trial`).
+// Writing a trial: the time-series CSV and the outcome JSON (docs/outputs.md, "trial --out DIR").
 #pragma once
 
 #include <iosfwd>

@@ -1,3 +1,3 @@
-causact_add_test(biomech_arm_hand_test SOURCES arm_hand_test.cpp LIBS causact_control)
-causact_add_test(biomech_tactile_classifier_test SOURCES tactile_classifier_test.cpp LIBS causact_tactile)
-causact_add_test(biomech_joint_passive_forces_test SOURCES joint_passive_forces_test.cpp LIBS causact_biomech)
+causact_add_test(biomech_arm_hand_test SOURCES arm_hand_test.cpp LIBS causact::control)
+causact_add_test(biomech_tactile_classifier_test SOURCES tactile_classifier_test.cpp LIBS causact::tactile)
+causact_add_test(biomech_joint_passive_forces_test SOURCES joint_passive_forces_test.cpp LIBS causact::biomech)

@@ -192,7 +192,8 @@ TEST(TactileClassifierTest, TouchScoreIsTheForceShareWeightedSkinClass) {
   EXPECT_DOUBLE_EQ(touchScore(regions(), light, P), P.padWeight * 0.6);
 
   // a firm pad press beside a harder press of the finger backs is mostly a back touch
-  // (the reach posture of README's "Which touch the reach stage learns from": 3.3 and 13.9 N)
+  // (3.3 and 13.9 N: the reach posture of docs/world-revisions.md, "Revision 10: which touch
+  // the reach stage learns from")
   TactileFrame mixed = emptyFrame(0.0);
   press(mixed, "index_pad", 3.3 * P.touchForceScale);
   press(mixed, "digit_backs", 13.9 * P.touchForceScale);

@@ -7,3 +7,6 @@ add_test(NAME scripts_draw_validation
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/draw_validation_test.sh
                  ${PROJECT_SOURCE_DIR}/scripts/draw-validation-locations.py)
 set_tests_properties(scripts_draw_validation PROPERTIES TIMEOUT 60)
+add_test(NAME install_and_run_from_prefix
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(install_and_run_from_prefix PROPERTIES TIMEOUT 300)

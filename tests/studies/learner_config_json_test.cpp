@@ -531,3 +531,26 @@ TEST(LearnerConfigJson, RangesAndObjectsAreConfigurable) {
 
 }  // namespace
 }  // namespace causact
+
+namespace causact {
+namespace {
+
+// The example configurations shipped in notebooks_data/configs/ (and installed beside the
+// binary) load, and each changes what it says it changes from the default.
+TEST(LearnerConfigJson, ShippedExampleConfigurationsLoad) {
+  const std::string dir = std::string(CAUSACT_SOURCE_DIR) + "/notebooks_data/configs/";
+  const learning::LearnerConfig def = learning::makeDefaultLearnerConfig();
+  const learning::LearnerConfig quick = resolveLearnerConfig(dir + "quick.json");
+  EXPECT_EQ(quick.reach.trials, 500);
+  EXPECT_EQ(quick.simple.trials, 375);
+  EXPECT_EQ(quick.causative.trials, 375);
+  // the schedules follow the shorter stages at the default's fraction of their length
+  EXPECT_LT(quick.reach.replay.noise.annealSteps, def.reach.replay.noise.annealSteps);
+  EXPECT_EQ(quick.reach.hidden, def.reach.hidden);
+  const learning::LearnerConfig six = resolveLearnerConfig(dir + "reach_six_hidden.json");
+  EXPECT_EQ(six.reach.hidden, 6);
+  EXPECT_EQ(learnerConfigJson(six)["simple"], learnerConfigJson(def)["simple"]);
+}
+
+}  // namespace
+}  // namespace causact
