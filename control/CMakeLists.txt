@@ -2,6 +2,7 @@
 
 add_library(causact_control
   cvode_integrator.cpp
+  feedforward.cpp
   hand_contact_force.cpp
   joint_torques.cpp
   loop_integrator.cpp

@@ -79,6 +79,15 @@ void PidController::command(const State& state, ArmAngles& raw, ArmAngles& appli
   }
 }
 
+ArmAngles PidController::calcSetPointAcceleration(const State& state) const {
+  if (!filtered()) return {0, 0, 0};
+  const ArmAngles g = getGoal(state), s = getSetPoint(state), sd = getSetPointRate(state);
+  const double w = gains_.setPointOmega;
+  ArmAngles a;
+  for (int j = 0; j < 3; ++j) a[j] = w * w * (g[j] - s[j]) - 2.0 * w * sd[j];
+  return a;
+}
+
 ArmAngles PidController::calcTorque(const State& state) const {
   ArmAngles raw, applied;
   command(state, raw, applied);
@@ -95,14 +104,14 @@ void PidController::calcForce(const State& state, Vector_<SpatialVec>&, Vector_<
 void PidController::realizeAcceleration(const State& state) const {
   ArmAngles raw, applied;
   command(state, raw, applied);
-  const ArmAngles g = getGoal(state), s = getSetPoint(state), sd = getSetPointRate(state);
+  const ArmAngles s = getSetPoint(state), sd = getSetPointRate(state);
+  const ArmAngles sdd = calcSetPointAcceleration(state);
   const ArmAngles q = body_.armAngles(state);
   Vector& zdot = matter_.updZDot(state);
-  const double w = gains_.setPointOmega;
   for (int j = 0; j < 3; ++j) {
     if (filtered()) {
       zdot[zIx_ + 3 + j] = sd[j];
-      zdot[zIx_ + 6 + j] = w * w * (g[j] - s[j]) - 2.0 * w * sd[j];
+      zdot[zIx_ + 6 + j] = sdd[j];
     }
     const double e = s[j] - q[j];
     const bool saturated = raw[j] != applied[j];

@@ -82,6 +82,8 @@ class PidController : public SimTK::Force::Custom::Implementation {
   /// Sets the active goal and the set-point to it at rest: from here the PID tracks the goal
   /// as an unfiltered one would (ṡ = 0, s = g). Same as setGoal without a filter.
   void jumpToGoal(SimTK::State& state, const ArmAngles& goal) const;
+  /// The set-point's acceleration s̈ [rad/s²]: ω²(g − s) − 2ω·ṡ with a filter, 0 without.
+  ArmAngles calcSetPointAcceleration(const SimTK::State& state) const;
   /// Torque the controller applies at `state` (after saturation) [N·m]. Stage::Velocity.
   ArmAngles calcTorque(const SimTK::State& state) const;
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "biomech/tactile_classifier.h"
+#include "control/feedforward.h"
 #include "control/joint_torques.h"
 #include "control/loop_integrator.h"
 #include "control/perturbation_schedule.h"
@@ -32,6 +33,9 @@ struct TrialSpec {
   bool stopAtFullTouch = false;
   IntegratorSettings integrator;
   PidGains pid;
+  /// Model-based torque added to the PID's command (feedforward.h): none for the learner's
+  /// trials; the failure study re-runs failed trials with each of the others.
+  FeedforwardKind feedforward = FeedforwardKind::None;
   WorldParameters world;
   TactileParameters tactile;
   ActionRecognitionParams recognition;

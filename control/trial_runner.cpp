@@ -81,12 +81,16 @@ TrialRecord runTrialOnce(const TrialSpec& spec) {
   const PerturbationSchedule& schedule = spec.schedule;
   auto slot = std::make_shared<WitnessSlot>();
   PidController* pid = nullptr;  // owned by its Force::Custom
+  const Force::Gravity* gravity = nullptr;  // set once the world is built; read in the trial
   World world(spec.world, spec.object == "none" ? nullptr : makeObject(spec.object), spec.at,
               [&](MultibodySystem& system, GeneralForceSubsystem& forces, const ArmHand& body) {
-                pid = new PidController(system.getMatterSubsystem(), body, spec.pid);
+                pid = new PidController(
+                    system.getMatterSubsystem(), body, spec.pid,
+                    makeFeedforward(spec.feedforward, system.getMatterSubsystem(), gravity, body, pid));
                 Force::Custom(forces, pid);
                 addWitnessTrigger(system, slot);
               });
+  gravity = world.gravity();
   const ArmHand& body = world.body();
   const SceneObject* object = world.object();
   const MultibodySystem& system = world.system();

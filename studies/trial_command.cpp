@@ -10,6 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "control/feedforward.h"
 #include "control/loop_integrator.h"
 #include "control/trial.h"
 #include "studies/cli_errors.h"
@@ -29,6 +30,8 @@ struct TrialArguments {
   std::vector<std::string> perturbations;  ///< "D1,D2,D3" each
   std::string integrator = "cvode";
   std::string fallback = "rkmerson";
+  std::string feedforward = "none";
+  double gainScale = 1.0;  ///< multiplies the PID's kp, ki and kd
   std::string out;
 };
 
@@ -55,6 +58,12 @@ void runTrialCommand(TrialArguments& a) {
     trial.schedule.perturbations.push_back({d[0], d[1], d[2]});
   }
   trial.integrator.kind = parseIntegratorKind(a.integrator);  // checked by CLI11
+  trial.feedforward = *parseFeedforwardKind(a.feedforward);  // checked by CLI11
+  for (int j = 0; j < 3; ++j) {
+    trial.pid.kp[j] *= a.gainScale;
+    trial.pid.ki[j] *= a.gainScale;
+    trial.pid.kd[j] *= a.gainScale;
+  }
   trial.integrator.fallback = a.fallback == "none"
                                   ? std::nullopt
                                   : std::optional<IntegratorKind>(parseIntegratorKind(a.fallback));
@@ -94,6 +103,16 @@ void addTrialCommand(CLI::App& app) {
                   "Integrator that runs the trial again if the first fails: cvode, cpodes, "
                   "rkmerson or none")
       ->check(CLI::IsMember(fallbacks))
+      ->capture_default_str();
+  std::vector<std::string> feedforwards;
+  for (FeedforwardKind k : kFeedforwardKinds) feedforwards.push_back(toString(k));
+  cmd->add_option("--feedforward", a->feedforward,
+                  "Model-based torque added to the PID: none, gravity, velocity (Coriolis and "
+                  "centrifugal), gravity+velocity, or computed-torque")
+      ->check(CLI::IsMember(feedforwards))
+      ->capture_default_str();
+  cmd->add_option("--gain-scale", a->gainScale, "Factor on the PID's kp, ki and kd")
+      ->check(CLI::Range(0.1, 10.0))
       ->capture_default_str();
   cmd->add_option("--duration", trial.duration, "Trial length [s]")->capture_default_str();
   cmd->add_option("--accuracy", trial.integrator.accuracy, "Relative tolerance")

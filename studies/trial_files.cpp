@@ -48,7 +48,8 @@ json trialSpecJson(const TrialSpec& s) {
       {"pid",
        {{"kp", g.kp}, {"ki", g.ki}, {"kd", g.kd}, {"torque_limit", g.torqueLimit},
         {"integral_band_rad", g.integralBand},
-        {"set_point_omega_rad_per_s", g.setPointOmega}}},
+        {"set_point_omega_rad_per_s", g.setPointOmega},
+        {"feedforward", toString(s.feedforward)}}},
   };
 }
 

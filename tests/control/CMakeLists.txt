@@ -12,3 +12,5 @@ causact_add_test(control_hand_contact_force_test SOURCES hand_contact_force_test
   LIBS causact::control causact::objects)
 causact_add_test(control_perturbation_schedule_test SOURCES perturbation_schedule_test.cpp
   LIBS causact::control)
+causact_add_test(control_feedforward_test SOURCES feedforward_test.cpp
+  LIBS causact::control causact::objects)
