@@ -8,6 +8,7 @@ add_library(causact_studies
   curriculum_command.cpp
   describe_command.cpp
   evaluate_command.cpp
+  failure_mechanism.cpp
   learner_config_json.cpp
   locations.cpp
   map_command.cpp
@@ -20,6 +21,7 @@ add_library(causact_studies
   simulated_stage_world.cpp
   stage_training.cpp
   statistics.cpp
+  torque_share.cpp
   train_command.cpp
   training_bench.cpp
   trial_files.cpp

@@ -9,3 +9,5 @@ causact_add_test(studies_simulated_stage_world_test SOURCES simulated_stage_worl
 causact_add_test(studies_locations_test SOURCES locations_test.cpp LIBS causact::studies)
 causact_add_test(studies_trial_frame_test SOURCES trial_frame_test.cpp LIBS causact::studies)
 causact_add_test(studies_model_evaluation_test SOURCES model_evaluation_test.cpp LIBS causact::studies)
+causact_add_test(studies_failure_mechanism_test SOURCES failure_mechanism_test.cpp LIBS causact::studies)
+causact_add_test(studies_torque_share_test SOURCES torque_share_test.cpp LIBS causact::studies)
