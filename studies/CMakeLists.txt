@@ -9,6 +9,7 @@ add_library(causact_studies
   describe_command.cpp
   evaluate_command.cpp
   failure_mechanism.cpp
+  failure_study.cpp
   learner_config_json.cpp
   locations.cpp
   map_command.cpp
@@ -16,11 +17,13 @@ add_library(causact_studies
   model_evaluation.cpp
   output_files.cpp
   perturbation_map.cpp
+  plot_scripts.cpp
   scene_command.cpp
   trial_frame.cpp
   simulated_stage_world.cpp
   stage_training.cpp
   statistics.cpp
+  study_command.cpp
   torque_share.cpp
   train_command.cpp
   training_bench.cpp

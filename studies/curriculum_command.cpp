@@ -8,6 +8,7 @@
 #include "studies/cli_errors.h"
 #include "studies/cli_options.h"
 #include "studies/output_files.h"
+#include "studies/plot_scripts.h"
 
 #include <algorithm>
 #include <chrono>
@@ -90,27 +91,9 @@ std::string resultsTable(const json& summary) {
   return t.str();
 }
 
-/// A plot script: in share/causact/ beside the binary's bin/ once installed, else in the
-/// source tree's notebooks_data/.
-fs::path findPlotScript(const std::string& name) {
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const fs::path installed = exe.parent_path().parent_path() / "share" / "causact" / name;
-    if (fs::exists(installed, ec)) return installed;
-  }
-  return fs::path(kPlotScriptDir) / name;
-}
-
 /// Draws figure7.png from summary.json with the plotting script; "" on success, else why not.
 std::string drawFigure(const fs::path& summary, const fs::path& png) {
-  const fs::path script = findPlotScript("figure7.py");
-  if (!fs::exists(script)) return "plot script " + script.string() + " not found";
-  const std::string cmd = "/usr/bin/python3 '" + script.string() + "' '" + summary.string() +
-                          "' '" + png.string() + "' 2>&1";
-  const int rc = std::system(cmd.c_str());
-  if (rc != 0) return "the plot script exited with status " + std::to_string(rc);
-  return "";
+  return runPlotScript("figure7.py", {summary.string(), png.string()});
 }
 
 }  // namespace

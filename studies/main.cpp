@@ -13,6 +13,7 @@
 #include "studies/evaluate_command.h"
 #include "studies/map_command.h"
 #include "studies/scene_command.h"
+#include "studies/study_command.h"
 #include "studies/train_command.h"
 #include "studies/trial_command.h"
 
@@ -33,6 +34,7 @@ int run(int argc, char** argv) {
   addTrainCommand(app);
   addEvaluateCommand(app);
   addCurriculumCommand(app);
+  addStudyCommand(app);
   try {
     app.parse(argc, argv);  // the chosen subcommand runs in its callback
   } catch (const CLI::Success& e) {  // --help, --version

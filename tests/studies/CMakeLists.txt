@@ -11,3 +11,4 @@ causact_add_test(studies_trial_frame_test SOURCES trial_frame_test.cpp LIBS caus
 causact_add_test(studies_model_evaluation_test SOURCES model_evaluation_test.cpp LIBS causact::studies)
 causact_add_test(studies_failure_mechanism_test SOURCES failure_mechanism_test.cpp LIBS causact::studies)
 causact_add_test(studies_torque_share_test SOURCES torque_share_test.cpp LIBS causact::studies)
+causact_add_test(studies_failure_study_test SOURCES failure_study_test.cpp LIBS causact::studies)

@@ -493,6 +493,22 @@ TEST(Cli, SmokeCurriculumWritesEveryFileOfTheContract) {
   EXPECT_EQ(causact("curriculum --config smoke --out " + out.string()).code, 2);
 }
 
+TEST(Cli, StudyFailuresRejectsBadInputWithoutWriting) {
+  const fs::path dir = freshDir("study_bad");
+  const std::string out = (dir / "s").string();
+  const fs::path notEval = dir / "not_eval";
+  fs::create_directories(notEval / "models");
+  std::ofstream(notEval / "evaluation.csv") << "stage,x\n";
+  for (const std::string& args : std::vector<std::string>{
+           "study", "study failures --out " + out,
+           "study failures --from " + (dir / "nowhere").string() + " --out " + out,
+           "study failures --models " + (dir / "nowhere").string() + " --out " + out,
+           "study failures --from " + notEval.string() + " --out " + out,
+           "study failures --models " + (dir / "nowhere").string() + " --threads 0 --out " + out})
+    EXPECT_EQ(causact(args).code, 2) << args;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(Cli, TrainRejectsBadInputWithoutWriting) {
   const fs::path dir = freshDir("train_bad");
   const std::string out = (dir / "m").string();

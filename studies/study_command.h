@@ -1,0 +1,13 @@
+// `causact study failures`: the failure study (failure_study.h) from the command line.
+#pragma once
+
+namespace CLI {
+class App;
+}
+
+namespace causact {
+
+/// Registers `study` and its studies on `app`.
+void addStudyCommand(CLI::App& app);
+
+}  // namespace causact
