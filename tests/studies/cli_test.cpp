@@ -509,6 +509,27 @@ TEST(Cli, StudyFailuresRejectsBadInputWithoutWriting) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// The whole study on a smoke reach model at two locations: every file, one row per failure,
+// and the re-runs reproduce the evaluation it ran first.
+TEST(Cli, StudyFailuresWritesItsFilesOnASmokeModel) {
+  const fs::path dir = freshDir("study");
+  ASSERT_EQ(causact("train reach --config smoke --out " + (dir / "m").string()).code, 0);
+  std::ofstream(dir / "two.csv") << "name,x,y,set\nnear,0.32,0.05,seen\nfar,0.42,-0.1,unseen\n";
+  const std::string out = (dir / "s").string();
+  ASSERT_EQ(causact("study failures --models " + (dir / "m").string() + " --locations " +
+                    (dir / "two.csv").string() + " --trials 2 --threads 2 --out " + out)
+                .code,
+            0);
+  for (const char* f : {"evaluation.csv", "failures.csv", "trials.csv", "summary.json", "attribution.png"})
+    EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f;
+  const auto s = nlohmann::json::parse(slurpFile(fs::path(out) / "summary.json"));
+  EXPECT_EQ(s["trials"], 4);
+  EXPECT_EQ(s["reproduced"], 4);
+  const int failures = s["stages"]["reach"]["failures"].get<int>();
+  EXPECT_EQ(readCsvRows(fs::path(out) / "failures.csv").size(), 1u + failures);
+  EXPECT_EQ(readCsvRows(fs::path(out) / "trials.csv").size(), 1u + 4u);
+}
+
 TEST(Cli, TrainRejectsBadInputWithoutWriting) {
   const fs::path dir = freshDir("train_bad");
   const std::string out = (dir / "m").string();
