@@ -17,6 +17,7 @@ add_library(causact_studies
   model_evaluation.cpp
   output_files.cpp
   perturbation_map.cpp
+  plot_command.cpp
   plot_scripts.cpp
   scene_command.cpp
   trial_frame.cpp

@@ -12,6 +12,7 @@
 
 #include "learning/motor_programs.h"
 #include "studies/cli_errors.h"
+#include "studies/simulated_stage_world.h"
 #include "studies/statistics.h"
 #include "studies/torque_share.h"
 
@@ -106,12 +107,7 @@ TrialSpec makeRowSpec(const EvaluationRow& row, const learning::LearnerConfig& c
   const learning::TrialParams& stage = row.stage == Stage::Reach    ? config.reach.trial
                                        : row.stage == Stage::Simple ? config.simple.trial
                                                                     : config.causative.trial;
-  spec.duration = stage.duration;
-  spec.schedule.removalDistance = stage.removalDistance;
-  spec.schedule.reachTolerance = stage.reachTolerance;
-  spec.schedule.settleSpeed = stage.settleSpeed;
-  spec.schedule.settleTime = stage.settleTime;
-  spec.schedule.settleEndsLast = stage.settleEndsLast;
+  applyStageTrialParams(spec, stage);
   spec.stopAtFullTouch = row.stage == Stage::Reach;  // as the reach evaluation trial
   spec.object = row.stage == Stage::Reach    ? config.reach.object
                 : row.stage == Stage::Simple ? config.simple.object

@@ -12,6 +12,7 @@
 #include "studies/describe_command.h"
 #include "studies/evaluate_command.h"
 #include "studies/map_command.h"
+#include "studies/plot_command.h"
 #include "studies/scene_command.h"
 #include "studies/study_command.h"
 #include "studies/train_command.h"
@@ -35,6 +36,7 @@ int run(int argc, char** argv) {
   addEvaluateCommand(app);
   addCurriculumCommand(app);
   addStudyCommand(app);
+  addPlotCommand(app);
   try {
     app.parse(argc, argv);  // the chosen subcommand runs in its callback
   } catch (const CLI::Success& e) {  // --help, --version

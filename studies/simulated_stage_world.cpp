@@ -33,6 +33,15 @@ learning::Percept SimulatedStageWorld::perceive(const learning::Location& at,
   return {p.centroidX, p.centroidY, p.depth};
 }
 
+void applyStageTrialParams(TrialSpec& spec, const learning::TrialParams& stage) {
+  spec.duration = stage.duration;
+  spec.schedule.removalDistance = stage.removalDistance;
+  spec.schedule.reachTolerance = stage.reachTolerance;
+  spec.schedule.settleSpeed = stage.settleSpeed;
+  spec.schedule.settleTime = stage.settleTime;
+  spec.schedule.settleEndsLast = stage.settleEndsLast;
+}
+
 ArmAngles SimulatedStageWorld::clampGoal(const std::array<double, 3>& goal) const {
   ArmAngles g;
   for (int j = 0; j < 3; ++j)
@@ -46,12 +55,7 @@ TrialRecord SimulatedStageWorld::run(const learning::TrialParams& stage, const s
                                      std::vector<ArmAngles> perturbations,
                                      bool stopAtFullTouch) {
   TrialSpec spec = trial_;
-  spec.duration = stage.duration;
-  spec.schedule.removalDistance = stage.removalDistance;
-  spec.schedule.reachTolerance = stage.reachTolerance;
-  spec.schedule.settleSpeed = stage.settleSpeed;
-  spec.schedule.settleTime = stage.settleTime;
-  spec.schedule.settleEndsLast = stage.settleEndsLast;
+  applyStageTrialParams(spec, stage);
   spec.stopAtFullTouch = stopAtFullTouch;
   spec.object = object;
   spec.at = {at.x, at.y};

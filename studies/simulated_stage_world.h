@@ -22,6 +22,10 @@ inline StageTrials stageTrials(const learning::LearnerConfig& config) {
   return {config.reach.trial, config.simple.trial, config.causative.trial};
 }
 
+/// Sets a stage's trial length, d, reach tolerance and settle rule (`stage`) on `spec`: how
+/// every stage trial, and the failure study's re-run of one, is specified.
+void applyStageTrialParams(TrialSpec& spec, const learning::TrialParams& stage);
+
 /// Runs the trainers' trials in the full world: the retina for percepts,
 /// runTrial() for reaches, with every physical setting taken from `trial`.
 class SimulatedStageWorld : public learning::StageWorld {

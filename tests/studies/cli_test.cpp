@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -113,6 +114,42 @@ TEST(Cli, SceneWritesAPictureAndSidecar) {
   // never clobbered without --overwrite
   EXPECT_EQ(causact("scene --out " + png.string()).code, 2);
   EXPECT_EQ(causact("scene --out " + png.string() + " --overwrite --size 64,48").code, 0);
+}
+
+// The dynamics figure of a perturbed door trial: a large picture in many colours, never
+// clobbered; a missing or malformed trial directory is refused before anything is written.
+TEST(Cli, PlotTrialDrawsTheDynamicsFigureAndRefusesBadDirectories) {
+  const fs::path dir = freshDir("plot");
+  const fs::path trial = dir / "t";
+  ASSERT_EQ(causact("trial --object door --at 0.4,0.05 --goal 0.1,1.2,1.3 --duration 0.6 "
+                    "--perturb '0.3,0,0;0,0.3,0' --out " + trial.string())
+                .code,
+            0);
+  const fs::path png = dir / "t.png";
+  ASSERT_EQ(causact("plot trial " + trial.string() + " --out " + png.string()).code, 0);
+  const causact::RgbImage img = causact::readPng(png.string());
+  EXPECT_GT(img.width, 1000);
+  EXPECT_GT(img.height, 1000);
+  std::set<std::uint32_t> colours;
+  for (std::size_t i = 0; i + 2 < img.rgb.size(); i += 3)
+    colours.insert(img.rgb[i] << 16 | img.rgb[i + 1] << 8 | img.rgb[i + 2]);
+  EXPECT_GT(colours.size(), 200u);
+  EXPECT_FALSE(fs::exists(dir / "t.partial.png"));
+  EXPECT_EQ(causact("plot trial " + trial.string() + " --out " + png.string()).code, 2);
+  // a malformed copy: the time series cut inside its header
+  const fs::path bad = dir / "bad";
+  fs::create_directories(bad);
+  fs::copy_file(trial / "trial.json", bad / "trial.json");
+  std::ofstream(bad / "timeseries.csv") << "t,phase,q1\n0,0\n";
+  const fs::path out = dir / "none.png";
+  for (const std::string& args : std::vector<std::string>{
+           "plot trial " + (dir / "nowhere").string() + " --out " + out.string(),
+           "plot trial " + bad.string() + " --out " + out.string(),
+           "plot trial " + trial.string() + " --out " + (dir / "no" / "x.png").string(),
+           "plot trial " + trial.string() + " --out " + (dir / "x.jpg").string(), "plot"})
+    EXPECT_EQ(causact(args).code, 2) << args;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(dir / "x.jpg"));
 }
 
 TEST(Cli, SceneDrawsARecordedTrialAtTheSampleAsked) {

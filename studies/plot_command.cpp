@@ -1,0 +1,81 @@
+#include "studies/plot_command.h"
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "biomech/hand_parameters.h"
+#include "studies/cli_errors.h"
+#include "studies/plot_scripts.h"
+#include "studies/trial_frame.h"
+
+namespace causact {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct PlotTrialRequest {
+  std::string trial;  ///< a `causact trial` directory
+  std::string out;    ///< PNG to write
+  bool overwrite = false;
+};
+
+/// Refuses a trial directory the figure cannot be drawn from, before anything is written.
+void requirePlottableTrial(const std::string& dir) {
+  readTrialFrame(dir, std::nullopt, HandParameters{});  // files, columns, numbers
+  const fs::path json = fs::path(dir) / "trial.json";
+  nlohmann::json t;
+  try {
+    std::ifstream(json) >> t;
+  } catch (const std::exception& e) {
+    throw BadInput("--trial: " + json.string() + ": " + e.what());
+  }
+  for (const char* key : {"spec", "outcome", "model"})
+    if (!t.contains(key) || !t[key].is_object())
+      throw BadInput("--trial: " + json.string() + " has no '" + key + "' record");
+  if (!t["spec"].contains("perturbations_rad") || !t["model"].contains("objects"))
+    throw BadInput("--trial: " + json.string() + " lacks spec.perturbations_rad or model.objects");
+}
+
+void runPlotTrial(const PlotTrialRequest& r) {
+  requirePlottableTrial(r.trial);
+  const fs::path out(r.out);
+  if (out.extension() != ".png") throw BadInput("--out: '" + r.out + "' must end in .png");
+  const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
+  if (!fs::is_directory(dir)) throw BadInput("--out: directory '" + dir.string() + "' does not exist");
+  if (fs::exists(out) && !r.overwrite)
+    throw BadInput("--out: '" + r.out + "' exists; pass --overwrite to replace it");
+  // drawn beside it and renamed when complete
+  const fs::path partial = dir / (out.stem().string() + ".partial.png");
+  const std::string problem = runPlotScript("plot_trial.py", {r.trial, partial.string()});
+  if (!problem.empty() || !fs::exists(partial)) {
+    std::error_code ignored;
+    fs::remove(partial, ignored);
+    throw std::runtime_error("plot trial: " + (problem.empty() ? "no figure written" : problem));
+  }
+  fs::rename(partial, out);
+  std::cout << "wrote " << r.out << "\n";
+}
+
+}  // namespace
+
+void addPlotCommand(CLI::App& app) {
+  CLI::App* plot = app.add_subcommand("plot", "Figures of recorded runs: trial");
+  plot->require_subcommand(1);
+  auto r = std::make_shared<PlotTrialRequest>();
+  CLI::App* cmd = plot->add_subcommand(
+      "trial",
+      "Dynamics figure of a recorded trial: angles vs goal and set-point, velocities, torque "
+      "terms, hand path and speed, skin forces, the object's coordinate");
+  cmd->add_option("trial", r->trial, "Directory written by `causact trial`")->required();
+  cmd->add_option("--out", r->out, "PNG file to write")->required();
+  cmd->add_flag("--overwrite", r->overwrite, "Replace an existing output file");
+  cmd->callback([r] { runPlotTrial(*r); });
+}
+
+}  // namespace causact
