@@ -59,7 +59,7 @@ add_subdirectory(studies)
 include(GNUInstallDirs)
 install(TARGETS causact RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES notebooks_data/figure7.py notebooks_data/failure_attribution.py
-        notebooks_data/plot_trial.py scripts/map-transfer.py scripts/draw-validation-locations.py
+        notebooks_data/plot_trial.py notebooks_data/filmstrip.py scripts/map-transfer.py scripts/draw-validation-locations.py
         DESTINATION ${CMAKE_INSTALL_DATADIR}/causact)
 install(DIRECTORY notebooks_data/configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/causact/configs)
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})

@@ -9,6 +9,7 @@ add_library(causact_studies
   describe_command.cpp
   evaluate_command.cpp
   failure_mechanism.cpp
+  filmstrip_command.cpp
   failure_study.cpp
   learner_config_json.cpp
   locations.cpp

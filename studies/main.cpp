@@ -11,6 +11,7 @@
 #include "studies/curriculum_command.h"
 #include "studies/describe_command.h"
 #include "studies/evaluate_command.h"
+#include "studies/filmstrip_command.h"
 #include "studies/map_command.h"
 #include "studies/plot_command.h"
 #include "studies/scene_command.h"
@@ -37,6 +38,7 @@ int run(int argc, char** argv) {
   addCurriculumCommand(app);
   addStudyCommand(app);
   addPlotCommand(app);
+  addFilmstripCommand(app);
   try {
     app.parse(argc, argv);  // the chosen subcommand runs in its callback
   } catch (const CLI::Success& e) {  // --help, --version

@@ -150,6 +150,30 @@ TEST(Cli, PlotTrialDrawsTheDynamicsFigureAndRefusesBadDirectories) {
     EXPECT_EQ(causact(args).code, 2) << args;
   EXPECT_FALSE(fs::exists(out));
   EXPECT_FALSE(fs::exists(dir / "x.jpg"));
+
+  // the filmstrip of the same trial: frames tiled, no scratch left behind
+  const fs::path film = dir / "film.png";
+  ASSERT_EQ(causact("filmstrip --trial " + trial.string() + " --frames 4 --size 160,120 --out " +
+                    film.string())
+                .code,
+            0);
+  const causact::RgbImage strip = causact::readPng(film.string());
+  EXPECT_GE(strip.width, 4 * 160);
+  std::set<std::uint32_t> stripColours;
+  for (std::size_t i = 0; i + 2 < strip.rgb.size(); i += 3)
+    stripColours.insert(strip.rgb[i] << 16 | strip.rgb[i + 1] << 8 | strip.rgb[i + 2]);
+  EXPECT_GT(stripColours.size(), 200u);
+  EXPECT_FALSE(fs::exists(dir / "film.frames.partial"));
+  EXPECT_FALSE(fs::exists(dir / "film.partial.png"));
+  const fs::path noFilm = dir / "nofilm.png";
+  for (const std::string& args : std::vector<std::string>{
+           "filmstrip --trial " + (dir / "nowhere").string() + " --out " + noFilm.string(),
+           "filmstrip --trial " + bad.string() + " --out " + noFilm.string(),
+           "filmstrip --trial " + trial.string() + " --frames 1 --out " + noFilm.string(),
+           "filmstrip --trial " + trial.string() + " --view under --out " + noFilm.string(),
+           "filmstrip --trial " + trial.string() + " --out " + film.string()})
+    EXPECT_EQ(causact(args).code, 2) << args;
+  EXPECT_FALSE(fs::exists(noFilm));
 }
 
 TEST(Cli, SceneDrawsARecordedTrialAtTheSampleAsked) {
