@@ -22,6 +22,14 @@ struct PidGains {
   std::array<double, 3> ki{100.0, 100.0, 50.0};       ///< [N·m/(rad·s)]
   std::array<double, 3> kd{8.0, 8.0, 3.0};            ///< [N·m·s/rad]
   std::array<double, 3> torqueLimit{25.0, 25.0, 12.0};///< |τ| ≤ limit [N·m]
+  /// Multiplies kp, ki and kd by `k` (the torque limit stays): stiffer or softer feedback.
+  void scaleFeedback(double k) {
+    for (int j = 0; j < 3; ++j) {
+      kp[j] *= k;
+      ki[j] *= k;
+      kd[j] *= k;
+    }
+  }
   /// The integral accumulates only while |s − q| is below this band [rad]
   /// (integral separation: no wind-up during the large-error transport phase,
   /// nor while the hand is blocked far from its goal). kp·band exceeds the

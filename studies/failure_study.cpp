@@ -113,16 +113,10 @@ TrialSpec makeRowSpec(const EvaluationRow& row, const learning::LearnerConfig& c
                 : row.stage == Stage::Simple ? config.simple.object
                                              : row.request;
   spec.at = {row.x, row.y};
-  for (int j = 0; j < 3; ++j)
-    spec.schedule.goal[j] =
-        std::clamp(row.goal[j], spec.world.arm.range[j].low, spec.world.arm.range[j].high);
+  spec.schedule.goal = clampToJointRanges(row.goal, spec.world.arm);
   spec.schedule.perturbations = row.perturbations;
   spec.feedforward = c.feedforward;
-  for (int j = 0; j < 3; ++j) {
-    spec.pid.kp[j] *= c.gainScale;
-    spec.pid.ki[j] *= c.gainScale;
-    spec.pid.kd[j] *= c.gainScale;
-  }
+  spec.pid.scaleFeedback(c.gainScale);
   return spec;
 }
 

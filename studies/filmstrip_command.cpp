@@ -12,6 +12,7 @@
 #include "biomech/hand_parameters.h"
 #include "studies/cli_errors.h"
 #include "studies/cli_options.h"
+#include "studies/output_files.h"
 #include "studies/plot_scripts.h"
 #include "studies/scene_command.h"
 #include "studies/trial_frame.h"
@@ -35,12 +36,9 @@ void runFilmstrip(const FilmstripRequest& r) {
   const TrialFrame last = readTrialFrame(r.trial, std::nullopt, HandParameters{});  // checks
   nlohmann::json record;
   std::ifstream(fs::path(r.trial) / "trial.json") >> record;
+  requireNewFile(r.out, ".png", r.overwrite);
   const fs::path out(r.out);
-  if (out.extension() != ".png") throw BadInput("--out: '" + r.out + "' must end in .png");
   const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
-  if (!fs::is_directory(dir)) throw BadInput("--out: directory '" + dir.string() + "' does not exist");
-  if (fs::exists(out) && !r.overwrite)
-    throw BadInput("--out: '" + r.out + "' exists; pass --overwrite to replace it");
   // frames rendered into a scratch folder beside the output, removed at the end
   const fs::path scratch = dir / (out.stem().string() + ".frames.partial");
   std::error_code ignored;
@@ -69,11 +67,7 @@ void runFilmstrip(const FilmstripRequest& r) {
                   : std::string("none"));
     const fs::path list = scratch / "frames.json";
     std::ofstream(list) << nlohmann::json{{"title", title.str()}, {"frames", frames}}.dump(2);
-    const fs::path partial = dir / (out.stem().string() + ".partial.png");
-    const std::string problem = runPlotScript("filmstrip.py", {list.string(), partial.string()});
-    if (!problem.empty() || !fs::exists(partial))
-      throw std::runtime_error("filmstrip: " + (problem.empty() ? "no image written" : problem));
-    fs::rename(partial, out);
+    drawFigureAtomically("filmstrip.py", {list.string()}, out);
   } catch (...) {
     fs::remove_all(scratch, ignored);
     throw;

@@ -15,6 +15,18 @@ void requireFreshDirectory(const std::string& dir, const std::string& option) {
     throw BadInput(option + ": '" + dir + "' exists and is not an empty directory");
 }
 
+void requireNewFile(const std::string& path, const std::string& extension, bool overwrite,
+                    const std::string& option) {
+  const fs::path p(path);
+  if (p.extension() != extension)
+    throw BadInput(option + ": '" + path + "' must end in " + extension);
+  const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  if (!fs::is_directory(dir))
+    throw BadInput(option + ": directory '" + dir.string() + "' does not exist");
+  if (fs::exists(p) && !overwrite)
+    throw BadInput(option + ": '" + path + "' exists; pass --overwrite to replace it");
+}
+
 void writeFileAtomically(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".partial";
   {

@@ -10,6 +10,7 @@
 
 #include "biomech/hand_parameters.h"
 #include "studies/cli_errors.h"
+#include "studies/output_files.h"
 #include "studies/plot_scripts.h"
 #include "studies/trial_frame.h"
 
@@ -44,21 +45,8 @@ void requirePlottableTrial(const std::string& dir) {
 
 void runPlotTrial(const PlotTrialRequest& r) {
   requirePlottableTrial(r.trial);
-  const fs::path out(r.out);
-  if (out.extension() != ".png") throw BadInput("--out: '" + r.out + "' must end in .png");
-  const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
-  if (!fs::is_directory(dir)) throw BadInput("--out: directory '" + dir.string() + "' does not exist");
-  if (fs::exists(out) && !r.overwrite)
-    throw BadInput("--out: '" + r.out + "' exists; pass --overwrite to replace it");
-  // drawn beside it and renamed when complete
-  const fs::path partial = dir / (out.stem().string() + ".partial.png");
-  const std::string problem = runPlotScript("plot_trial.py", {r.trial, partial.string()});
-  if (!problem.empty() || !fs::exists(partial)) {
-    std::error_code ignored;
-    fs::remove(partial, ignored);
-    throw std::runtime_error("plot trial: " + (problem.empty() ? "no figure written" : problem));
-  }
-  fs::rename(partial, out);
+  requireNewFile(r.out, ".png", r.overwrite);
+  drawFigureAtomically("plot_trial.py", {r.trial}, r.out);
   std::cout << "wrote " << r.out << "\n";
 }
 

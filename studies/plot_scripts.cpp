@@ -40,4 +40,18 @@ std::string runPlotScript(const std::string& name, const std::vector<std::string
   return "";
 }
 
+void drawFigureAtomically(const std::string& name, std::vector<std::string> inputs,
+                          const fs::path& png) {
+  const fs::path dir = png.has_parent_path() ? png.parent_path() : fs::path(".");
+  const fs::path partial = dir / (png.stem().string() + ".partial.png");
+  inputs.push_back(partial.string());
+  const std::string problem = runPlotScript(name, inputs);
+  if (!problem.empty() || !fs::exists(partial)) {
+    std::error_code ignored;
+    fs::remove(partial, ignored);
+    throw std::runtime_error(name + ": " + (problem.empty() ? "no figure written" : problem));
+  }
+  fs::rename(partial, png);
+}
+
 }  // namespace causact

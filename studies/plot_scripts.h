@@ -16,4 +16,11 @@ std::filesystem::path findPlotScript(const std::string& name);
 /// or its exit status).
 std::string runPlotScript(const std::string& name, const std::vector<std::string>& args);
 
+/// Runs plot script `name` with `inputs` and the path of `png`'s partial file
+/// (<stem>.partial.png beside it), then renames that to `png`: the figure appears only when
+/// complete, and a failed script leaves nothing behind.
+/// @throws std::runtime_error naming the script and why it failed.
+void drawFigureAtomically(const std::string& name, std::vector<std::string> inputs,
+                          const std::filesystem::path& png);
+
 }  // namespace causact

@@ -42,10 +42,9 @@ void applyStageTrialParams(TrialSpec& spec, const learning::TrialParams& stage) 
   spec.schedule.settleEndsLast = stage.settleEndsLast;
 }
 
-ArmAngles SimulatedStageWorld::clampGoal(const std::array<double, 3>& goal) const {
+ArmAngles clampToJointRanges(const std::array<double, 3>& goal, const ArmParameters& arm) {
   ArmAngles g;
-  for (int j = 0; j < 3; ++j)
-    g[j] = std::clamp(goal[j], trial_.world.arm.range[j].low, trial_.world.arm.range[j].high);
+  for (int j = 0; j < 3; ++j) g[j] = std::clamp(goal[j], arm.range[j].low, arm.range[j].high);
   return g;
 }
 
@@ -59,7 +58,7 @@ TrialRecord SimulatedStageWorld::run(const learning::TrialParams& stage, const s
   spec.stopAtFullTouch = stopAtFullTouch;
   spec.object = object;
   spec.at = {at.x, at.y};
-  spec.schedule.goal = clampGoal(goal);
+  spec.schedule.goal = clampToJointRanges(goal, spec.world.arm);
   spec.schedule.perturbations = std::move(perturbations);
   TrialRecord record = runTrial(spec);
   ++trials_;

@@ -26,6 +26,9 @@ inline StageTrials stageTrials(const learning::LearnerConfig& config) {
 /// every stage trial, and the failure study's re-run of one, is specified.
 void applyStageTrialParams(TrialSpec& spec, const learning::TrialParams& stage);
 
+/// `goal` clamped into `arm`'s joint ranges (network outputs may stray) [rad].
+ArmAngles clampToJointRanges(const std::array<double, 3>& goal, const ArmParameters& arm);
+
 /// Runs the trainers' trials in the full world: the retina for percepts,
 /// runTrial() for reaches, with every physical setting taken from `trial`.
 class SimulatedStageWorld : public learning::StageWorld {
@@ -59,8 +62,6 @@ class SimulatedStageWorld : public learning::StageWorld {
   int fallbackCount() const { return fallbacks_; }
 
  private:
-  /// The goal clamped into the joint ranges (network outputs may stray).
-  ArmAngles clampGoal(const std::array<double, 3>& goal) const;
   TrialRecord run(const learning::TrialParams& stage, const std::string& object,
                   const learning::Location& at, const std::array<double, 3>& goal,
                   std::vector<ArmAngles> perturbations, bool stopAtFullTouch = false);

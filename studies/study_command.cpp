@@ -126,10 +126,12 @@ void runFailureStudyCommand(FailureStudyRequest r) {
   put("failures.csv", failuresCsv(trials));
   put("trials.csv", studiedTrialsCsv(trials));
   put("summary.json", summary.dump(2) + "\n");
-  const std::string problem =
-      runPlotScript("failure_attribution.py", {(fs::path(r.out) / "summary.json").string(),
-                                               (fs::path(r.out) / "attribution.png").string()});
-  if (!problem.empty()) std::cerr << "warning: attribution.png not drawn: " << problem << "\n";
+  try {
+    drawFigureAtomically("failure_attribution.py", {(fs::path(r.out) / "summary.json").string()},
+                         fs::path(r.out) / "attribution.png");
+  } catch (const std::runtime_error& e) {
+    std::cerr << "warning: attribution.png not drawn: " << e.what() << "\n";
+  }
   std::cout << attributionTable(summary) << "re-runs reproduced " << summary["reproduced"].get<int>()
             << " of " << trials.size() << " evaluation outcomes; " << std::fixed
             << std::setprecision(1) << wall << " s\nwrote " << r.out << "\n";

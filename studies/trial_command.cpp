@@ -59,11 +59,7 @@ void runTrialCommand(TrialArguments& a) {
   }
   trial.integrator.kind = parseIntegratorKind(a.integrator);  // checked by CLI11
   trial.feedforward = *parseFeedforwardKind(a.feedforward);  // checked by CLI11
-  for (int j = 0; j < 3; ++j) {
-    trial.pid.kp[j] *= a.gainScale;
-    trial.pid.ki[j] *= a.gainScale;
-    trial.pid.kd[j] *= a.gainScale;
-  }
+  trial.pid.scaleFeedback(a.gainScale);
   trial.integrator.fallback = a.fallback == "none"
                                   ? std::nullopt
                                   : std::optional<IntegratorKind>(parseIntegratorKind(a.fallback));
