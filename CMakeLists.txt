@@ -43,7 +43,12 @@ if(GIT_FOUND AND EXISTS "${PROJECT_SOURCE_DIR}/.git")
   endif()
 endif()
 message(STATUS "causact ${PROJECT_VERSION}+${CAUSACT_COMMIT}")
-set(CAUSACT_PLOT_SCRIPT_DIR "${PROJECT_SOURCE_DIR}/notebooks_data")
+# The plot scripts, installed to share/causact and compiled into the binary as text.
+set(CAUSACT_PLOT_SCRIPTS notebooks_data/figure7.py notebooks_data/failure_attribution.py
+    notebooks_data/plot_trial.py notebooks_data/filmstrip.py)
+include(cmake/EmbedPlotScripts.cmake)
+causact_embed_plot_scripts(${CMAKE_BINARY_DIR}/generated/causact/embedded_plot_scripts.cpp
+                           ${PROJECT_SOURCE_DIR} ${CAUSACT_PLOT_SCRIPTS})
 configure_file(studies/version.h.in ${CMAKE_BINARY_DIR}/generated/causact/version.h @ONLY)
 
 add_subdirectory(biomech)
@@ -54,14 +59,15 @@ add_subdirectory(control)
 add_subdirectory(studies)
 
 # cmake --install build --prefix P: P/bin/causact, the plot scripts and example configs in
-# P/share/causact (the binary looks there first, beside its own bin/), the guide in
+# P/share/causact (the binary runs those, beside its own bin/, before its compiled-in copies), the guide in
 # P/share/doc/causact.
 include(GNUInstallDirs)
 install(TARGETS causact RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES notebooks_data/figure7.py notebooks_data/failure_attribution.py
-        notebooks_data/plot_trial.py notebooks_data/filmstrip.py scripts/map-transfer.py scripts/draw-validation-locations.py
+install(FILES ${CAUSACT_PLOT_SCRIPTS} scripts/map-transfer.py scripts/draw-validation-locations.py
         DESTINATION ${CMAKE_INSTALL_DATADIR}/causact)
 install(DIRECTORY notebooks_data/configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/causact/configs)
+install(FILES notebooks_data/curriculum.ipynb notebooks_data/failure_study.ipynb
+        notebooks_data/dynamics_study.ipynb DESTINATION ${CMAKE_INSTALL_DATADIR}/causact/notebooks)
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY docs DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(FILES notebooks_data/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR}/notebooks_data)

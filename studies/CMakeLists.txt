@@ -7,6 +7,7 @@ add_library(causact_studies
   cli_options.cpp
   curriculum_command.cpp
   describe_command.cpp
+  dynamics_study.cpp
   evaluate_command.cpp
   failure_mechanism.cpp
   filmstrip_command.cpp
@@ -20,6 +21,7 @@ add_library(causact_studies
   perturbation_map.cpp
   plot_command.cpp
   plot_scripts.cpp
+  ${CMAKE_BINARY_DIR}/generated/causact/embedded_plot_scripts.cpp
   scene_command.cpp
   trial_frame.cpp
   simulated_stage_world.cpp

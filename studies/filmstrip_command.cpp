@@ -21,18 +21,11 @@ namespace causact {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-struct FilmstripRequest {
-  std::string trial;
-  int frames = 6;
-  std::string out;
-  std::string view = "side";
-  std::vector<int> size{400, 300};  ///< each frame [px]
-  bool overwrite = false;
-};
-
 void runFilmstrip(const FilmstripRequest& r) {
+  if (r.frames < 2 || r.frames > 24) throw BadInput("--frames: must lie in [2, 24]");
+  if (r.size.size() != 2 || r.size[0] < 16 || r.size[1] < 16 || r.size[0] > 2048 ||
+      r.size[1] > 2048)
+    throw BadInput("--size: W,H each in [16, 2048] px");
   const TrialFrame last = readTrialFrame(r.trial, std::nullopt, HandParameters{});  // checks
   nlohmann::json record;
   std::ifstream(fs::path(r.trial) / "trial.json") >> record;
@@ -73,10 +66,7 @@ void runFilmstrip(const FilmstripRequest& r) {
     throw;
   }
   fs::remove_all(scratch, ignored);
-  std::cout << "wrote " << r.out << " (" << r.frames << " frames, 0 to " << last.t << " s)\n";
 }
-
-}  // namespace
 
 void addFilmstripCommand(CLI::App& app) {
   auto r = std::make_shared<FilmstripRequest>();
@@ -95,7 +85,10 @@ void addFilmstripCommand(CLI::App& app) {
       ->expected(2)
       ->check(CLI::Range(16, 2048));
   cmd->add_flag("--overwrite", r->overwrite, "Replace an existing output file");
-  cmd->callback([r] { runFilmstrip(*r); });
+  cmd->callback([r] {
+    runFilmstrip(*r);
+    std::cout << "wrote " << r->out << " (" << r->frames << " frames)\n";
+  });
 }
 
 }  // namespace causact

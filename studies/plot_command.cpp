@@ -43,14 +43,13 @@ void requirePlottableTrial(const std::string& dir) {
     throw BadInput("--trial: " + json.string() + " lacks spec.perturbations_rad or model.objects");
 }
 
-void runPlotTrial(const PlotTrialRequest& r) {
-  requirePlottableTrial(r.trial);
-  requireNewFile(r.out, ".png", r.overwrite);
-  drawFigureAtomically("plot_trial.py", {r.trial}, r.out);
-  std::cout << "wrote " << r.out << "\n";
-}
-
 }  // namespace
+
+void plotTrial(const std::string& trial, const std::string& png, bool overwrite) {
+  requirePlottableTrial(trial);
+  requireNewFile(png, ".png", overwrite);
+  drawFigureAtomically("plot_trial.py", {trial}, png);
+}
 
 void addPlotCommand(CLI::App& app) {
   CLI::App* plot = app.add_subcommand("plot", "Figures of recorded runs: trial");
@@ -63,7 +62,10 @@ void addPlotCommand(CLI::App& app) {
   cmd->add_option("trial", r->trial, "Directory written by `causact trial`")->required();
   cmd->add_option("--out", r->out, "PNG file to write")->required();
   cmd->add_flag("--overwrite", r->overwrite, "Replace an existing output file");
-  cmd->callback([r] { runPlotTrial(*r); });
+  cmd->callback([r] {
+    plotTrial(r->trial, r->out, r->overwrite);
+    std::cout << "wrote " << r->out << "\n";
+  });
 }
 
 }  // namespace causact

@@ -1,21 +1,18 @@
 #include "studies/plot_scripts.h"
 
 #include <cstdlib>
-
-#include "causact/version.h"
+#include <fstream>
 
 namespace causact {
 
 namespace fs = std::filesystem;
 
-fs::path findPlotScript(const std::string& name) {
+fs::path findInstalledPlotScript(const std::string& name) {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const fs::path installed = exe.parent_path().parent_path() / "share" / "causact" / name;
-    if (fs::exists(installed, ec)) return installed;
-  }
-  return fs::path(kPlotScriptDir) / name;
+  if (ec) return {};
+  const fs::path installed = exe.parent_path().parent_path() / "share" / "causact" / name;
+  return fs::exists(installed, ec) ? installed : fs::path();
 }
 
 namespace {
@@ -29,9 +26,40 @@ std::string quoted(const std::string& text) {
 
 }  // namespace
 
+/// A private folder under the temporary directory, removed with everything in it on scope exit.
+class ScratchFolder {
+ public:
+  ScratchFolder() {
+    std::string pattern = (fs::temp_directory_path() / "causact-plot-XXXXXX").string();
+    if (mkdtemp(pattern.data())) path_ = pattern;
+  }
+  ~ScratchFolder() {
+    std::error_code ignored;
+    if (!path_.empty()) fs::remove_all(path_, ignored);
+  }
+  ScratchFolder(const ScratchFolder&) = delete;
+  ScratchFolder& operator=(const ScratchFolder&) = delete;
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
 std::string runPlotScript(const std::string& name, const std::vector<std::string>& args) {
-  const fs::path script = findPlotScript(name);
-  if (!fs::exists(script)) return "plot script " + script.string() + " not found";
+  fs::path script = findInstalledPlotScript(name);
+  ScratchFolder scratch;
+  if (script.empty()) {
+    const EmbeddedPlotScript* embedded = nullptr;
+    for (const EmbeddedPlotScript& e : embeddedPlotScripts())
+      if (name == e.name) embedded = &e;
+    if (!embedded) return "no plot script " + name + " in this binary";
+    if (scratch.path().empty()) return "cannot create a temporary folder for " + name;
+    script = scratch.path() / name;
+    std::ofstream file(script);
+    file << embedded->text;
+    file.close();
+    if (!file) return "cannot write " + script.string();
+  }
   std::string cmd = "/usr/bin/python3 " + quoted(script.string());
   for (const std::string& a : args) cmd += " " + quoted(a);
   cmd += " 2>&1";

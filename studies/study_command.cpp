@@ -11,6 +11,8 @@
 
 #include "causact/version.h"
 #include "studies/cli_errors.h"
+#include "studies/cli_options.h"
+#include "studies/dynamics_study.h"
 #include "studies/failure_study.h"
 #include "studies/learner_config_json.h"
 #include "studies/locations.h"
@@ -137,10 +139,58 @@ void runFailureStudyCommand(FailureStudyRequest r) {
             << std::setprecision(1) << wall << " s\nwrote " << r.out << "\n";
 }
 
+struct DynamicsStudyRequest {
+  std::string models, out;
+  DynamicsStudyOptions options;
+};
+
+void runDynamicsStudyCommand(const DynamicsStudyRequest& r) {
+  const json study = runDynamicsStudy(r.models, r.out, r.options);
+  for (const json& a : study["actions"]) {
+    std::cout << std::left << std::setw(18) << a["action"].get<std::string>() << std::right
+              << a["successes"].get<int>() << "/" << a["trials"].get<int>() << " succeeded; shown:";
+    for (const json& p : a["picked"])
+      std::cout << " " << p["dir"].get<std::string>()
+                << (p["success"].get<bool>() ? "" : " (" + p["mechanism"].get<std::string>() + ")");
+    std::cout << "\n";
+  }
+  std::cout << std::fixed << std::setprecision(1) << study["wall_s"].get<double>() << " s\nwrote "
+            << (fs::path(r.out) / "index.html").string() << "\n";
+}
+
+void addDynamicsStudy(CLI::App* study) {
+  auto r = std::make_shared<DynamicsStudyRequest>();
+  CLI::App* cmd = study->add_subcommand(
+      "dynamics",
+      "For every learned action at one location, a successful and a failed trial with their "
+      "dynamics figures and filmstrips, on one HTML page");
+  cmd->add_option("--models", r->models, "Model directory")->required();
+  cmd->add_option("--out", r->out, "Directory to create")->required();
+  cmd->add_option("--location", r->options.location,
+                  "Location name in the models' locations.csv (default: the first seen one)");
+  addStageList(*cmd, "--stages", r->options.stages,
+               "Stages whose actions to show, comma-separated (default: every trained stage)");
+  cmd->add_option("--trials", r->options.trials, "Evaluation trials per action")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--seed", r->options.seed, "Seed of the evaluation's placement jitter")
+      ->capture_default_str();
+  cmd->add_option("--threads", r->options.threads, "Evaluation trials run at once")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
+  cmd->add_option("--frames", r->options.frames, "Frames per filmstrip")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 24));
+  cmd->add_option("--view", r->options.view, "Filmstrip view: side, top or eye")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"side", "top", "eye"}));
+  cmd->callback([r] { runDynamicsStudyCommand(*r); });
+}
+
 }  // namespace
 
 void addStudyCommand(CLI::App& app) {
-  CLI::App* study = app.add_subcommand("study", "Studies of trained models: failures");
+  CLI::App* study = app.add_subcommand("study", "Studies of trained models: failures, dynamics");
   study->require_subcommand(1);
   auto r = std::make_shared<FailureStudyRequest>();
   CLI::App* cmd = study->add_subcommand(
@@ -162,6 +212,7 @@ void addStudyCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
   cmd->callback([r] { runFailureStudyCommand(*r); });
+  addDynamicsStudy(study);
 }
 
 }  // namespace causact

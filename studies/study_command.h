@@ -1,4 +1,5 @@
-// `causact study failures`: the failure study (failure_study.h) from the command line.
+// `causact study failures|dynamics`: the failure study (failure_study.h) and the dynamics study
+// (dynamics_study.h) from the command line.
 #pragma once
 
 namespace CLI {

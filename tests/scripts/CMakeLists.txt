@@ -10,3 +10,7 @@ set_tests_properties(scripts_draw_validation PROPERTIES TIMEOUT 60)
 add_test(NAME install_and_run_from_prefix
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(install_and_run_from_prefix PROPERTIES TIMEOUT 300)
+add_test(NAME notebooks_execute
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/notebooks_test.sh $<TARGET_FILE:causact>
+                 ${PROJECT_SOURCE_DIR}/notebooks_data)
+set_tests_properties(notebooks_execute PROPERTIES TIMEOUT 300)

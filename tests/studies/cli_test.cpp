@@ -118,6 +118,15 @@ TEST(Cli, SceneWritesAPictureAndSidecar) {
 
 // The dynamics figure of a perturbed door trial: a large picture in many colours, never
 // clobbered; a missing or malformed trial directory is refused before anything is written.
+/// Distinct colours of a PNG.
+std::size_t countColours(const fs::path& png) {
+  const causact::RgbImage img = causact::readPng(png.string());
+  std::set<std::uint32_t> colours;
+  for (std::size_t i = 0; i + 2 < img.rgb.size(); i += 3)
+    colours.insert(img.rgb[i] << 16 | img.rgb[i + 1] << 8 | img.rgb[i + 2]);
+  return colours.size();
+}
+
 TEST(Cli, PlotTrialDrawsTheDynamicsFigureAndRefusesBadDirectories) {
   const fs::path dir = freshDir("plot");
   const fs::path trial = dir / "t";
@@ -130,10 +139,7 @@ TEST(Cli, PlotTrialDrawsTheDynamicsFigureAndRefusesBadDirectories) {
   const causact::RgbImage img = causact::readPng(png.string());
   EXPECT_GT(img.width, 1000);
   EXPECT_GT(img.height, 1000);
-  std::set<std::uint32_t> colours;
-  for (std::size_t i = 0; i + 2 < img.rgb.size(); i += 3)
-    colours.insert(img.rgb[i] << 16 | img.rgb[i + 1] << 8 | img.rgb[i + 2]);
-  EXPECT_GT(colours.size(), 200u);
+  EXPECT_GT(countColours(png), 200u);
   EXPECT_FALSE(fs::exists(dir / "t.partial.png"));
   EXPECT_EQ(causact("plot trial " + trial.string() + " --out " + png.string()).code, 2);
   // a malformed copy: the time series cut inside its header
@@ -159,10 +165,7 @@ TEST(Cli, PlotTrialDrawsTheDynamicsFigureAndRefusesBadDirectories) {
             0);
   const causact::RgbImage strip = causact::readPng(film.string());
   EXPECT_GE(strip.width, 4 * 160);
-  std::set<std::uint32_t> stripColours;
-  for (std::size_t i = 0; i + 2 < strip.rgb.size(); i += 3)
-    stripColours.insert(strip.rgb[i] << 16 | strip.rgb[i + 1] << 8 | strip.rgb[i + 2]);
-  EXPECT_GT(stripColours.size(), 200u);
+  EXPECT_GT(countColours(film), 200u);
   EXPECT_FALSE(fs::exists(dir / "film.frames.partial"));
   EXPECT_FALSE(fs::exists(dir / "film.partial.png"));
   const fs::path noFilm = dir / "nofilm.png";
@@ -589,6 +592,50 @@ TEST(Cli, StudyFailuresWritesItsFilesOnASmokeModel) {
   const int failures = s["stages"]["reach"]["failures"].get<int>();
   EXPECT_EQ(readCsvRows(fs::path(out) / "failures.csv").size(), 1u + failures);
   EXPECT_EQ(readCsvRows(fs::path(out) / "trials.csv").size(), 1u + 4u);
+}
+
+// The dynamics study on a smoke reach model at one location given by name: the evaluation, a
+// folder per picked trial with its record and both figures, and a page that links them all.
+TEST(Cli, StudyDynamicsShowsEachActionsTrialsOnOnePage) {
+  const fs::path dir = freshDir("dynamics");
+  const fs::path models = dir / "m";
+  ASSERT_EQ(causact("train reach --config smoke --out " + models.string()).code, 0);
+  const fs::path out = dir / "d";
+  const auto r = causact("study dynamics --models " + models.string() +
+                         " --location seen2 --trials 3 --frames 2 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(readCsvRows(out / "evaluation.csv").size(), 1u + 3u);  // header + 3 reach trials
+  const auto study = nlohmann::json::parse(slurpFile(out / "study.json"));
+  EXPECT_EQ(study["location"]["name"], "seen2");
+  ASSERT_EQ(study["actions"].size(), 1u);
+  const auto& touch = study["actions"][0];
+  EXPECT_EQ(touch["action"], "touch");
+  EXPECT_EQ(touch["trials"], 3);
+  const int successes = touch["successes"].get<int>();
+  // a success is shown if any trial succeeded, a failure if any failed
+  EXPECT_EQ(touch["picked"].size(), std::size_t(successes > 0) + std::size_t(successes < 3));
+  const std::string page = slurpFile(out / "index.html");
+  for (const auto& p : touch["picked"]) {
+    const std::string folder = p["dir"].get<std::string>();
+    EXPECT_TRUE(p["reproduced"].get<bool>()) << folder;
+    EXPECT_TRUE(fs::exists(out / folder / "trial" / "timeseries.csv")) << folder;
+    for (const char* figure : {"dynamics.png", "filmstrip.png"}) {
+      EXPECT_GT(countColours(out / folder / figure), 200u) << folder << "/" << figure;
+      EXPECT_NE(page.find("src=\"" + folder + "/" + figure + "\""), std::string::npos) << folder;
+    }
+    EXPECT_EQ(p["mechanism"].is_null(), p["success"].get<bool>()) << folder;
+  }
+  // refused before anything is written: no models, an unknown location, a stage the models
+  // lack, an existing output directory
+  const fs::path none = dir / "none";
+  for (const std::string& args : std::vector<std::string>{
+           "study dynamics --models " + (dir / "nowhere").string() + " --out " + none.string(),
+           "study dynamics --models " + models.string() + " --location seen9 --out " + none.string(),
+           "study dynamics --models " + models.string() + " --stages simple --out " + none.string(),
+           "study dynamics --models " + models.string() + " --frames 1 --out " + none.string(),
+           "study dynamics --models " + models.string() + " --out " + out.string()})
+    EXPECT_EQ(causact(args).code, 2) << args;
+  EXPECT_FALSE(fs::exists(none));
 }
 
 TEST(Cli, TrainRejectsBadInputWithoutWriting) {
