@@ -13,6 +13,7 @@ option(CAUSACT_BUILD_TESTS "Build the causact test suite" ON)
 
 find_package(Simbody REQUIRED)
 find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -56,6 +57,7 @@ add_subdirectory(biomech/retina)
 add_subdirectory(objects)
 add_subdirectory(learning)
 add_subdirectory(control)
+add_subdirectory(control/optimal)
 add_subdirectory(studies)
 
 # cmake --install build --prefix P: P/bin/causact, the plot scripts and example configs in

@@ -14,3 +14,4 @@ causact_add_test(control_perturbation_schedule_test SOURCES perturbation_schedul
   LIBS causact::control)
 causact_add_test(control_feedforward_test SOURCES feedforward_test.cpp
   LIBS causact::control causact::objects)
+add_subdirectory(optimal)

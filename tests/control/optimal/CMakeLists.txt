@@ -1,0 +1,2 @@
+causact_add_test(control_optimal_rigid_arm_model_test SOURCES rigid_arm_model_test.cpp
+  LIBS causact::optimal causact::control causact::objects)
