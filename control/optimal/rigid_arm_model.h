@@ -199,4 +199,16 @@ Eigen::Matrix<S, 3, 1> calcPalmCentre(const RigidArmModel& m, const Eigen::Matri
   return pose.origin[1] + pose.R[1] * m.palmCentre_F.cast<S>();
 }
 
+/// The palm centre's velocity in W at (q, u) [m/s]: Σ_j u_j a_j × (p − o_j) over the joint
+/// axes a_j through the points o_j.
+template <class S>
+Eigen::Matrix<S, 3, 1> calcPalmVelocity(const RigidArmModel& m, const Eigen::Matrix<S, 3, 1>& q,
+                                        const Eigen::Matrix<S, 3, 1>& u) {
+  const detail::ArmPose<S> pose = detail::calcPose(m, q);
+  const Eigen::Matrix<S, 3, 1> p = pose.origin[1] + pose.R[1] * m.palmCentre_F.cast<S>();
+  Eigen::Matrix<S, 3, 1> v = Eigen::Matrix<S, 3, 1>::Zero();
+  for (int j = 0; j < 3; ++j) v += pose.axis[j].cross(p - pose.point[j]) * u[j];
+  return v;
+}
+
 }  // namespace causact::optimal
