@@ -2,10 +2,12 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "biomech/tactile_classifier.h"
+#include "control/arm_command.h"
 #include "control/feedforward.h"
 #include "control/joint_torques.h"
 #include "control/loop_integrator.h"
@@ -36,6 +38,9 @@ struct TrialSpec {
   /// Model-based torque added to the PID's command (feedforward.h): none for the learner's
   /// trials; the failure study re-runs failed trials with each of the others.
   FeedforwardKind feedforward = FeedforwardKind::None;
+  /// A command added to the PID's instead of a feed-forward (arm_command.h): replays of
+  /// planned movements. Shared, immutable; trial.json records its describe().
+  std::shared_ptr<const ArmCommand> command;
   WorldParameters world;
   TactileParameters tactile;
   ActionRecognitionParams recognition;

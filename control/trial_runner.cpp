@@ -43,6 +43,8 @@ void validatePlacement(const TablePlacement& at) {
 }
 
 void validateTrialSpec(const TrialSpec& spec) {
+  if (spec.command && spec.feedforward != FeedforwardKind::None)
+    throw std::invalid_argument("feedforward: a trial with a command takes no feed-forward");
   validateObjectName(spec.object);
   if (spec.object != "none") validatePlacement(spec.at);
   const ArmParameters& arm = spec.world.arm;
@@ -84,9 +86,14 @@ TrialRecord runTrialOnce(const TrialSpec& spec) {
   const Force::Gravity* gravity = nullptr;  // set once the world is built; read in the trial
   World world(spec.world, spec.object == "none" ? nullptr : makeObject(spec.object), spec.at,
               [&](MultibodySystem& system, GeneralForceSubsystem& forces, const ArmHand& body) {
-                pid = new PidController(
-                    system.getMatterSubsystem(), body, spec.pid,
-                    makeFeedforward(spec.feedforward, system.getMatterSubsystem(), gravity, body, pid));
+                PidController::Feedforward extra =
+                    spec.command
+                        ? PidController::Feedforward([command = spec.command, &body](const State& s) {
+                            return command->torque(s.getTime(), body.armAngles(s), body.armRates(s));
+                          })
+                        : makeFeedforward(spec.feedforward, system.getMatterSubsystem(), gravity,
+                                          body, pid);
+                pid = new PidController(system.getMatterSubsystem(), body, spec.pid, std::move(extra));
                 Force::Custom(forces, pid);
                 addWitnessTrigger(system, slot);
               });

@@ -49,7 +49,8 @@ json trialSpecJson(const TrialSpec& s) {
        {{"kp", g.kp}, {"ki", g.ki}, {"kd", g.kd}, {"torque_limit", g.torqueLimit},
         {"integral_band_rad", g.integralBand},
         {"set_point_omega_rad_per_s", g.setPointOmega},
-        {"feedforward", toString(s.feedforward)}}},
+        {"feedforward", toString(s.feedforward)},
+        {"command", s.command ? nlohmann::json(s.command->describe()) : nlohmann::json(nullptr)}}},
   };
 }
 
