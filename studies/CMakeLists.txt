@@ -12,11 +12,13 @@ add_library(causact_studies
   failure_mechanism.cpp
   filmstrip_command.cpp
   failure_study.cpp
+  learned_trial.cpp
   learner_config_json.cpp
   locations.cpp
   map_command.cpp
   model_description.cpp
   model_evaluation.cpp
+  optimal_command.cpp
   output_files.cpp
   perturbation_map.cpp
   plot_command.cpp
@@ -37,7 +39,7 @@ add_library(causact_studies
 add_library(causact::studies ALIAS causact_studies)
 target_include_directories(causact_studies PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(causact_studies
-  PUBLIC causact::control causact::objects causact::retina causact::learning nlohmann_json::nlohmann_json
+  PUBLIC causact::optimal causact::control causact::objects causact::retina causact::learning nlohmann_json::nlohmann_json
   PRIVATE CLI11::CLI11 causact_warnings)
 
 find_package(Threads REQUIRED)

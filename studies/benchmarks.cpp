@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "biomech/arm_kinematics.h"
+#include "control/optimal/optimal_movement.h"
 #include "control/trial.h"
 #include "objects/object_catalog.h"
 
@@ -53,6 +54,27 @@ BENCHMARK(BM_Trial)
     ->ArgsProduct({{0, 1}, {0, 1}})  // {free, contact} × {cvode, cpodes}
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
+
+/// The optimal-trajectory baseline's solve: 50 intervals over 2 s from the rest posture at rest
+/// to a posture over the table, effort (0) or torque change (1).
+void BM_OptimalSolve(benchmark::State& st) {
+  const World world(WorldParameters{}, nullptr, {0.40, 0.0});
+  const optimal::RigidArmModel model = optimal::RigidArmModel::fromBody(world.body());
+  optimal::MovementTarget target;
+  target.start = model.rest;
+  target.duration = 2.0;
+  target.end = *solvePalmCentre(world.body().arm(), world.body().hand(), {0.38, -0.05, 0.10});
+  const auto cost = st.range(0) == 0 ? optimal::OptimalCost::Effort : optimal::OptimalCost::TorqueChange;
+  int iterations = 0;
+  for (auto _ : st) {
+    optimal::OptimalMovement movement(model, cost, target, PidGains{}.torqueLimit, 50);
+    const optimal::SolveResult& r = movement.solve();
+    if (!r.converged) st.SkipWithError(r.status.c_str());
+    iterations = r.iterations;
+  }
+  st.counters["ipopt_iterations"] = iterations;
+}
+BENCHMARK(BM_OptimalSolve)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -13,6 +13,7 @@
 #include "studies/evaluate_command.h"
 #include "studies/filmstrip_command.h"
 #include "studies/map_command.h"
+#include "studies/optimal_command.h"
 #include "studies/plot_command.h"
 #include "studies/scene_command.h"
 #include "studies/study_command.h"
@@ -37,6 +38,7 @@ int run(int argc, char** argv) {
   addEvaluateCommand(app);
   addCurriculumCommand(app);
   addStudyCommand(app);
+  addOptimalCommand(app);
   addPlotCommand(app);
   addFilmstripCommand(app);
   try {

@@ -638,6 +638,65 @@ TEST(Cli, StudyDynamicsShowsEachActionsTrialsOnOnePage) {
   EXPECT_FALSE(fs::exists(none));
 }
 
+// The optimal movement matched to a recorded door trial: its files, the solve's record, the
+// optimal path ending at the trial's contact posture, and two replays; refusals write nothing.
+TEST(Cli, OptimalMatchesARecordedTrialAndReplaysIt) {
+  const fs::path dir = freshDir("optimal");
+  const fs::path trial = dir / "t";
+  ASSERT_EQ(causact("trial --object door --at 0.4,0.05 --goal 0.1,1.2,1.3 --duration 0.8 --out " +
+                    trial.string())
+                .code,
+            0);
+  const auto learned = nlohmann::json::parse(slurpFile(trial / "trial.json"));
+  const double contact = learned["outcome"]["first_contact_s"].get<double>();
+  ASSERT_GT(contact, 0.0) << "the door trial must touch the door";
+  const fs::path out = dir / "o";
+  const auto r = causact("optimal --from " + trial.string() + " --cost torque-change --intervals 30 --out " +
+                         out.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto o = nlohmann::json::parse(slurpFile(out / "optimal.json"));
+  EXPECT_EQ(o["ipopt"]["status"], "success");
+  EXPECT_TRUE(o["problem"]["palm_velocity_matched"].get<bool>());  // the door has an event
+  EXPECT_NEAR(o["problem"]["duration_s"].get<double>(), contact, 1e-12);
+  EXPECT_GT(o["costs"]["optimal_effort"].get<double>(), 0.0);
+  for (const char* mode : {"open-loop", "tracking"}) {
+    const std::string folder = o["replays"][mode]["dir"].get<std::string>();
+    EXPECT_TRUE(fs::exists(out / folder / "timeseries.csv")) << mode;
+    EXPECT_TRUE(o["replays"][mode]["same_outcome_as_learned"].is_boolean()) << mode;
+  }
+  // the optimal path's last row is the trial's posture at first contact
+  const auto rows = readCsvRows(out / "timeseries.csv");
+  const auto trialRows = readCsvRows(trial / "timeseries.csv");
+  ASSERT_GT(rows.size(), 2u);
+  EXPECT_EQ(rows[0][0], "t");
+  EXPECT_NEAR(std::stod(rows.back()[0]), contact, 1e-9);
+  int contactRows = 0;
+  for (const auto& row : trialRows)
+    if (row[0] != "t" && std::abs(std::stod(row[0]) - contact) < 1e-9 && ++contactRows)
+      for (int j = 1; j <= 3; ++j)
+        EXPECT_NEAR(std::stod(rows.back()[j]), std::stod(row[1 + j]), 1e-6) << j;  // t, phase, q1..
+  EXPECT_EQ(contactRows, 1);
+  EXPECT_TRUE(o["problem"]["notes"].empty()) << "the contact posture was clamped";
+  // refusals: no directory, a malformed one, a trial without contact, a bad cost, an existing
+  // output directory
+  const fs::path bad = dir / "bad";
+  fs::create_directories(bad);
+  std::ofstream(bad / "trial.json") << "{\"spec\": 3}";
+  std::ofstream(bad / "timeseries.csv") << "t,q1\n0,0\n";
+  const fs::path free = dir / "free";
+  ASSERT_EQ(causact("trial --object none --goal 0.1,1.2,1.3 --duration 0.3 --out " + free.string()).code, 0);
+  const fs::path none = dir / "none";
+  for (const std::string& args : std::vector<std::string>{
+           "optimal --from " + (dir / "nowhere").string() + " --out " + none.string(),
+           "optimal --from " + bad.string() + " --out " + none.string(),
+           "optimal --from " + free.string() + " --out " + none.string(),
+           "optimal --from " + trial.string() + " --cost jerkiness --out " + none.string(),
+           "optimal --from " + trial.string() + " --intervals 2 --out " + none.string(),
+           "optimal --from " + trial.string() + " --out " + out.string()})
+    EXPECT_EQ(causact(args).code, 2) << args;
+  EXPECT_FALSE(fs::exists(none));
+}
+
 TEST(Cli, TrainRejectsBadInputWithoutWriting) {
   const fs::path dir = freshDir("train_bad");
   const std::string out = (dir / "m").string();
