@@ -46,7 +46,7 @@ endif()
 message(STATUS "causact ${PROJECT_VERSION}+${CAUSACT_COMMIT}")
 # The plot scripts, installed to share/causact and compiled into the binary as text.
 set(CAUSACT_PLOT_SCRIPTS notebooks_data/figure7.py notebooks_data/failure_attribution.py
-    notebooks_data/plot_trial.py notebooks_data/filmstrip.py)
+    notebooks_data/plot_trial.py notebooks_data/filmstrip.py notebooks_data/learned_vs_optimal.py)
 include(cmake/EmbedPlotScripts.cmake)
 causact_embed_plot_scripts(${CMAKE_BINARY_DIR}/generated/causact/embedded_plot_scripts.cpp
                            ${PROJECT_SOURCE_DIR} ${CAUSACT_PLOT_SCRIPTS})
@@ -69,7 +69,7 @@ install(FILES ${CAUSACT_PLOT_SCRIPTS} scripts/map-transfer.py scripts/draw-valid
         DESTINATION ${CMAKE_INSTALL_DATADIR}/causact)
 install(DIRECTORY notebooks_data/configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/causact/configs)
 install(FILES notebooks_data/curriculum.ipynb notebooks_data/failure_study.ipynb
-        notebooks_data/dynamics_study.ipynb DESTINATION ${CMAKE_INSTALL_DATADIR}/causact/notebooks)
+        notebooks_data/dynamics_study.ipynb notebooks_data/learned_vs_optimal.ipynb DESTINATION ${CMAKE_INSTALL_DATADIR}/causact/notebooks)
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY docs DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(FILES notebooks_data/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR}/notebooks_data)

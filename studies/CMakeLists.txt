@@ -13,11 +13,13 @@ add_library(causact_studies
   filmstrip_command.cpp
   failure_study.cpp
   learned_trial.cpp
+  learned_vs_optimal.cpp
   learner_config_json.cpp
   locations.cpp
   map_command.cpp
   model_description.cpp
   model_evaluation.cpp
+  movement_metrics.cpp
   optimal_command.cpp
   output_files.cpp
   perturbation_map.cpp
@@ -30,6 +32,7 @@ add_library(causact_studies
   stage_training.cpp
   statistics.cpp
   study_command.cpp
+  study_rows.cpp
   torque_share.cpp
   train_command.cpp
   training_bench.cpp

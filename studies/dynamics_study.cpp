@@ -66,10 +66,7 @@ std::string actionName(const EvaluationRow& row, const learning::LearnerConfig& 
   return row.request;
 }
 
-namespace {
-
-/// A folder name for the action: letters, digits and '-' only.
-std::string slug(const std::string& action) {
+std::string actionSlug(const std::string& action) {
   std::string s;
   for (char c : action) {
     if (std::isalnum(static_cast<unsigned char>(c)))
@@ -80,6 +77,8 @@ std::string slug(const std::string& action) {
   while (!s.empty() && s.back() == '-') s.pop_back();
   return s;
 }
+
+namespace {
 
 std::string escapeHtml(const std::string& text) {
   std::string e;
@@ -239,7 +238,7 @@ json runDynamicsStudy(const std::string& models, const std::string& out,
     json* entry = nullptr;
     for (json& a : actions)
       if (a["action"] == action) entry = &a;
-    const std::string dir = slug(action) + (p.success ? "-success" : "-failure");
+    const std::string dir = actionSlug(action) + (p.success ? "-success" : "-failure");
     const fs::path folder = fs::path(out) / dir;
     const TrialSpec spec = makeRowSpec(row, config);
     const TrialRecord record = runTrial(spec);

@@ -44,6 +44,10 @@ std::vector<PickedTrial> pickRepresentativeTrials(const std::vector<EvaluationRo
 /// The action a row asks for: "touch", the simple program, or "<event> (<object>)".
 std::string actionName(const EvaluationRow& row, const learning::LearnerConfig& config);
 
+/// A folder or file name for an action: its letters and digits, other runs of characters as
+/// one '-' ("bend (lever)" → "bend-lever").
+std::string actionSlug(const std::string& action);
+
 /// Runs the study on the models in `models` and writes `out` (which must be absent or empty):
 /// evaluation.csv, one folder per picked trial (trial/, dynamics.png, filmstrip.png),
 /// study.json and index.html. Returns study.json's content.

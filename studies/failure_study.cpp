@@ -12,6 +12,7 @@
 
 #include "learning/motor_programs.h"
 #include "studies/cli_errors.h"
+#include "studies/parallel_rows.h"
 #include "studies/simulated_stage_world.h"
 #include "studies/statistics.h"
 #include "studies/torque_share.h"
@@ -141,37 +142,22 @@ std::vector<StudiedTrial> runFailureStudy(const std::vector<EvaluationRow>& rows
   std::vector<RequestedOutcome> wants;
   for (const EvaluationRow& r : rows) wants.push_back(requestedOutcome(r, config));  // checks
   std::vector<StudiedTrial> out(rows.size());
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr error;
-  std::mutex errorLock;
-  auto work = [&] {
-    for (std::size_t i; (i = next++) < rows.size();) {
-      try {
-        StudiedTrial& t = out[i];
-        t.row = rows[i];
-        const TrialSpec plain = makeRowSpec(rows[i], config);
-        const TrialRecord r = runTrial(plain);
-        t.success = isSuccess(r, wants[i]);
-        t.reproduced = t.success == rows[i].success;
-        t.velocityShare = calcVelocityTorqueShare(r);
-        if (!t.success) t.label = labelFailure(plain, r, wants[i], plain.world.arm);
-        for (const Counterfactual& c : counterfactuals()) {
-          const TrialSpec spec = makeRowSpec(rows[i], config, c);
-          const TrialRecord cr = runTrial(spec);
-          t.counterfactualSuccess.push_back(isSuccess(cr, wants[i]));
-          t.counterfactualLabel.push_back(resultLabel(spec, cr, wants[i]));
-        }
-      } catch (...) {
-        std::lock_guard<std::mutex> hold(errorLock);
-        if (!error) error = std::current_exception();
-      }
+  forEachRowInParallel(rows.size(), threads, [&](std::size_t i) {
+    StudiedTrial& t = out[i];
+    t.row = rows[i];
+    const TrialSpec plain = makeRowSpec(rows[i], config);
+    const TrialRecord r = runTrial(plain);
+    t.success = isSuccess(r, wants[i]);
+    t.reproduced = t.success == rows[i].success;
+    t.velocityShare = calcVelocityTorqueShare(r);
+    if (!t.success) t.label = labelFailure(plain, r, wants[i], plain.world.arm);
+    for (const Counterfactual& c : counterfactuals()) {
+      const TrialSpec spec = makeRowSpec(rows[i], config, c);
+      const TrialRecord cr = runTrial(spec);
+      t.counterfactualSuccess.push_back(isSuccess(cr, wants[i]));
+      t.counterfactualLabel.push_back(resultLabel(spec, cr, wants[i]));
     }
-  };
-  std::vector<std::thread> pool;
-  for (int k = 1; k < threads; ++k) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+  });
   return out;
 }
 

@@ -24,6 +24,25 @@ std::array<double, 3> triple(const json& a) { return anglesOf(a); }
 
 }  // namespace
 
+LearnedTrial learnedTrialOf(const TrialSpec& spec, const TrialRecord& record, std::string dir) {
+  LearnedTrial r;
+  r.dir = std::move(dir);
+  r.spec = spec;
+  for (const TrialSample& x : record.samples) {
+    r.t.push_back(x.t);
+    r.q.push_back(x.q);
+    r.u.push_back(x.u);
+    r.torque.push_back(x.torques.pid);
+    r.hand.push_back(x.hand);
+  }
+  r.firstContact = record.outcome.firstContactTime;
+  r.switchTimes = record.outcome.switchTimes;
+  r.switchAngles = record.outcome.switchAngles;
+  r.tactileClass = toString(record.outcome.tactile.winner);
+  if (record.outcome.event.event) r.event = toString(*record.outcome.event.event);
+  return r;
+}
+
 LearnedTrial readLearnedTrial(const std::string& dir) {
   LearnedTrial r;
   r.dir = dir;
@@ -68,7 +87,8 @@ LearnedTrial readLearnedTrial(const std::string& dir) {
     for (std::string name; std::getline(ss, name, ',');) column[name] = i++;
   }
   std::vector<std::size_t> at;
-  for (const char* name : {"t", "q1", "q2", "q3", "u1", "u2", "u3", "tau_pid1", "tau_pid2", "tau_pid3"}) {
+  for (const char* name : {"t", "q1", "q2", "q3", "u1", "u2", "u3", "tau_pid1", "tau_pid2", "tau_pid3",
+                           "hand_x", "hand_y", "hand_z"}) {
     const auto it = column.find(name);
     if (it == column.end()) throw BadInput("--from: " + csvPath.string() + ": no column '" + name + "'");
     at.push_back(it->second);
@@ -93,6 +113,7 @@ LearnedTrial readLearnedTrial(const std::string& dir) {
     r.q.push_back({cells[at[1]], cells[at[2]], cells[at[3]]});
     r.u.push_back({cells[at[4]], cells[at[5]], cells[at[6]]});
     r.torque.push_back({cells[at[7]], cells[at[8]], cells[at[9]]});
+    r.hand.push_back({cells[at[10]], cells[at[11]], cells[at[12]]});
   }
   if (r.t.size() < 2) throw BadInput("--from: " + csvPath.string() + " holds fewer than two samples");
   return r;
@@ -140,6 +161,23 @@ TrialMatch matchLearnedTrial(const LearnedTrial& trial, const optimal::RigidArmM
     m.velocityMatched = true;
   }
   return m;
+}
+
+std::pair<double, double> calcLearnedCosts(const LearnedTrial& trial, int last) {
+  double effort = 0, change = 0;
+  for (int k = 0; k < last; ++k) {
+    const double h = trial.t[k + 1] - trial.t[k];
+    double a = 0, b = 0, d = 0;
+    for (int j = 0; j < 3; ++j) {
+      a += trial.torque[k][j] * trial.torque[k][j];
+      b += trial.torque[k + 1][j] * trial.torque[k + 1][j];
+      const double rate = (trial.torque[k + 1][j] - trial.torque[k][j]) / h;
+      d += rate * rate;
+    }
+    effort += 0.5 * h * (a + b);
+    change += h * d;
+  }
+  return {effort, change};
 }
 
 }  // namespace causact

@@ -8,6 +8,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "control/optimal/optimal_movement.h"
@@ -22,12 +23,16 @@ struct LearnedTrial {
   std::vector<double> t;             ///< sample times [s]
   std::vector<ArmAngles> q, u;       ///< arm angles [rad] and rates [rad/s] per sample
   std::vector<ArmAngles> torque;     ///< the PID's applied torque per sample [N·m]
+  std::vector<std::array<double, 3>> hand;  ///< palm centre per sample, W [m]
   double firstContact = -1;          ///< [s], −1 if none
   std::vector<double> switchTimes;   ///< perturbation phase ends [s]
   std::vector<ArmAngles> switchAngles;
   std::string tactileClass;          ///< the trial's tactile outcome
   std::optional<std::string> event;  ///< its event, if any
 };
+
+/// The trial `spec` recorded as `record` (`dir` names it in messages).
+LearnedTrial learnedTrialOf(const TrialSpec& spec, const TrialRecord& record, std::string dir);
 
 /// Reads DIR/trial.json and DIR/timeseries.csv.
 /// @throws BadInput naming the file and what is missing or malformed.
@@ -50,5 +55,9 @@ struct TrialMatch {
 /// @throws BadInput if the trial has no contact to match.
 TrialMatch matchLearnedTrial(const LearnedTrial& trial, const optimal::RigidArmModel& model,
                              VelocityMatch velocity = VelocityMatch::Auto);
+
+/// The trial's ∫Σ τ² dt over samples 0…last (trapezoid rule) and ∫Σ τ̇² dt (τ̇ by differences
+/// between samples) of its PID torque [N²·m²·s], [N²·m²/s].
+std::pair<double, double> calcLearnedCosts(const LearnedTrial& trial, int last);
 
 }  // namespace causact

@@ -35,24 +35,6 @@ struct OptimalRequest {
 json vec3(const Eigen::Vector3d& v) { return json::array({v[0], v[1], v[2]}); }
 json arm(const ArmAngles& a) { return json::array({a[0], a[1], a[2]}); }
 
-/// The learned trial's ∫Σ τ² and ∫Σ τ̇² over [0, T] (trapezoid on its samples; τ̇ by
-/// differences between samples) [N²·m²·s], [N²·m²/s].
-std::pair<double, double> learnedCosts(const LearnedTrial& trial, int lastSample) {
-  double effort = 0, change = 0;
-  for (int k = 0; k < lastSample; ++k) {
-    const double h = trial.t[k + 1] - trial.t[k];
-    double a = 0, b = 0, d = 0;
-    for (int j = 0; j < 3; ++j) {
-      a += trial.torque[k][j] * trial.torque[k][j];
-      b += trial.torque[k + 1][j] * trial.torque[k + 1][j];
-      const double rate = (trial.torque[k + 1][j] - trial.torque[k][j]) / h;
-      d += rate * rate;
-    }
-    effort += 0.5 * h * (a + b);
-    change += h * d;
-  }
-  return {effort, change};
-}
 
 /// The optimal trajectory every `dt` from 0 to T in the trial's columns that apply.
 std::string optimalCsv(const optimal::OptimalMovement& m, double dt) {
@@ -141,7 +123,7 @@ void runOptimal(const OptimalRequest& r) {
   }
   writeFileAtomically((out / "timeseries.csv").string(),
                       optimalCsv(*movement, learned.spec.sampleInterval));
-  const auto [learnedEffort, learnedChange] = learnedCosts(learned, match.contactSample);
+  const auto [learnedEffort, learnedChange] = calcLearnedCosts(learned, match.contactSample);
   json via = json::array();
   for (std::size_t i = 0; i < match.target.viaTimes.size(); ++i)
     via.push_back({{"t_s", match.target.viaTimes[i]}, {"arm_rad", arm(match.target.viaPostures[i])}});

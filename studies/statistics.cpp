@@ -1,5 +1,6 @@
 #include "studies/statistics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
@@ -33,6 +34,18 @@ TTestResult calcUnpairedTTest(const std::vector<double>& a, const std::vector<do
   r.pOneSided = boost::math::cdf(boost::math::complement(dist, r.t));
   r.pTwoSided = 2 * boost::math::cdf(boost::math::complement(dist, std::abs(r.t)));
   return r;
+}
+
+Quartiles calcQuartiles(std::vector<double> values) {
+  if (values.empty()) throw std::invalid_argument("quartiles: no values");
+  std::sort(values.begin(), values.end());
+  auto at = [&](double p) {
+    const double h = (values.size() - 1) * p;
+    const std::size_t lo = static_cast<std::size_t>(std::floor(h));
+    const std::size_t hi = std::min(lo + 1, values.size() - 1);
+    return values[lo] + (h - lo) * (values[hi] - values[lo]);
+  };
+  return {at(0.25), at(0.5), at(0.75), static_cast<int>(values.size())};
 }
 
 }  // namespace causact

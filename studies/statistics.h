@@ -20,4 +20,13 @@ struct TTestResult {
 /// @throws std::invalid_argument if a sample is empty.
 TTestResult calcUnpairedTTest(const std::vector<double>& a, const std::vector<double>& b);
 
+/// Median and quartiles of a sample, by linear interpolation between order statistics
+/// (Hyndman & Fan 1996, definition 7: the default of R and numpy).
+struct Quartiles {
+  double q1 = 0, median = 0, q3 = 0;
+  int n = 0;
+};
+/// @throws std::invalid_argument if `values` is empty.
+Quartiles calcQuartiles(std::vector<double> values);
+
 }  // namespace causact

@@ -1,9 +1,11 @@
 #include "studies/study_command.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <memory>
 
 #include <CLI/CLI.hpp>
@@ -13,12 +15,14 @@
 #include "studies/cli_errors.h"
 #include "studies/cli_options.h"
 #include "studies/dynamics_study.h"
+#include "studies/learned_vs_optimal.h"
 #include "studies/failure_study.h"
 #include "studies/learner_config_json.h"
 #include "studies/locations.h"
 #include "studies/model_evaluation.h"
 #include "studies/output_files.h"
 #include "studies/plot_scripts.h"
+#include "studies/study_rows.h"
 #include "studies/train_command.h"
 
 namespace causact {
@@ -74,52 +78,18 @@ std::string attributionTable(const json& summary) {
   return t.str();
 }
 
-void runFailureStudyCommand(FailureStudyRequest r) {
-  if (r.models.empty() && !r.from.empty() && fs::exists(fs::path(r.from) / "models"))
-    r.models = (fs::path(r.from) / "models").string();
-  if (r.models.empty()) throw BadInput("--models: a model directory is required");
-  requireSameWorld(r.models);
-  const fs::path configPath = fs::path(r.models) / "config.json";
-  const learning::LearnerConfig config = fs::exists(configPath)
-                                             ? resolveLearnerConfig(configPath.string())
-                                             : learning::makeDefaultLearnerConfig();
-  if (r.threads < 1 || r.threads > 64) throw BadInput("--threads: must lie in [1, 64]");
-  std::vector<EvaluationRow> rows;
-  Evaluation fresh;
-  if (!r.from.empty()) {
-    rows = readEvaluationCsv((fs::path(r.from) / "evaluation.csv").string());
-    if (rows.empty()) throw BadInput("--from: '" + r.from + "' holds no evaluation trials");
-  }
-  if (r.out.empty()) throw BadInput("--out: a directory is required");
-  requireFreshDirectory(r.out);
+void runFailureStudyCommand(const FailureStudyRequest& r) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (r.from.empty()) {  // evaluate first, as `causact evaluate` would
-    const learning::ModelFile model = loadModelDirectory(r.models);
-    std::string locPath = r.locations;
-    if (locPath.empty() && fs::exists(fs::path(r.models) / "locations.csv"))
-      locPath = (fs::path(r.models) / "locations.csv").string();
-    const std::vector<NamedLocation> locations =
-        locPath.empty() ? defaultLocations() : readLocationsCsv(locPath);
-    EvaluationOptions options;
-    options.trials = r.trials;
-    options.seed = r.seed;
-    options.threads = r.threads;
-    options.setFromConfig(config);
-    fresh = evaluateModel(model, locations, options);
-  }
-  fs::create_directories(r.out);
+  const StudyRows input =
+      prepareStudyRows({r.models, r.from, r.locations, r.trials, r.seed, r.threads, {}}, r.out);
   auto put = [&](const std::string& name, const std::string& text) {
     writeFileAtomically((fs::path(r.out) / name).string(), text);
   };
-  if (r.from.empty()) {
-    put("evaluation.csv", fresh.csv);
-    rows = readEvaluationCsv((fs::path(r.out) / "evaluation.csv").string());
-  }
-  const std::vector<StudiedTrial> trials = runFailureStudy(rows, config, r.threads);
+  const std::vector<StudiedTrial> trials = runFailureStudy(input.rows, input.config, r.threads);
   json summary = summarizeFailureStudy(trials);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   summary["version"] = kVersion;
-  summary["models"] = r.models;
+  summary["models"] = input.models;
   summary["from"] = r.from.empty() ? json(nullptr) : json(r.from);
   summary["seed"] = r.seed;
   summary["trials_per_cell"] = r.from.empty() ? json(r.trials) : json(nullptr);
@@ -187,10 +157,109 @@ void addDynamicsStudy(CLI::App* study) {
   cmd->callback([r] { runDynamicsStudyCommand(*r); });
 }
 
+struct LearnedVsOptimalRequest {
+  std::string models, out, locations, from;
+  int trials = 1;
+  std::uint64_t seed = 1;
+  std::vector<learning::Stage> stages;
+  LearnedVsOptimalOptions options;
+};
+
+void runLearnedVsOptimalCommand(const LearnedVsOptimalRequest& r) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const StudyRows input = prepareStudyRows(
+      {r.models, r.from, r.locations, r.trials, r.seed, r.options.threads, r.stages}, r.out);
+  const fs::path out(r.out);
+  const std::vector<LearnedVsOptimalRow> studied =
+      runLearnedVsOptimal(input.rows, input.config, r.options);
+  writeFileAtomically((out / "comparison.csv").string(), comparisonCsv(studied));
+  fs::create_directories(out / "trajectories");
+  std::map<std::string, int> seen;  // trials so far per action and location
+  std::vector<std::pair<std::string, std::string>> actions;  // slug, label, in row order
+  for (const LearnedVsOptimalRow& row : studied) {
+    const std::string slug = actionSlug(row.action);
+    const int k = seen[slug + "__" + row.row.location]++;
+    if (!row.matched) continue;
+    if (std::find(actions.begin(), actions.end(), std::make_pair(slug, row.action)) == actions.end())
+      actions.emplace_back(slug, row.action);
+    writeFileAtomically(
+        (out / "trajectories" / (slug + "__" + row.row.location + "__" + std::to_string(k) + ".csv")).string(),
+        trajectoryCsv(row));
+  }
+  json summary = summarizeLearnedVsOptimal(studied);
+  summary["version"] = kVersion;
+  summary["models"] = input.models;
+  summary["from"] = r.from.empty() ? json(nullptr) : json(r.from);
+  summary["seed"] = r.seed;
+  summary["trials_per_cell"] = r.from.empty() ? json(r.trials) : json(nullptr);
+  summary["intervals"] = r.options.intervals;
+  fs::create_directories(out / "figures");
+  try {
+    for (const auto& [slug, label] : actions)
+      drawFigureAtomically("learned_vs_optimal.py", {out.string(), "action", slug, label},
+                           out / "figures" / (slug + ".png"));
+    if (!actions.empty())
+      drawFigureAtomically("learned_vs_optimal.py", {out.string(), "summary"},
+                           out / "figures" / "cost_ratios.png");
+  } catch (const std::runtime_error& e) {
+    std::cerr << "warning: a figure was not drawn: " << e.what() << "\n";
+  }
+  writeFileAtomically((out / "summary.json").string(), summary.dump(2) + "\n");
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const json run = {{"command", "study learned-vs-optimal"}, {"version", kVersion},
+                    {"models", input.models}, {"threads", r.options.threads}, {"wall_s", wall},
+                    {"solve_s", solveTimesJson(studied)}};
+  writeFileAtomically((out / "run.json").string(), run.dump(2) + "\n");
+  std::cout << "learned movement's cost over its optimal counterpart's (median), and how often the "
+               "optimal movement replayed gives the learned outcome\n"
+            << std::left << std::setw(15) << "cost" << std::setw(26) << "action/set" << std::right
+            << std::setw(4) << "n" << std::setw(10) << "ratio" << std::setw(12) << "open loop"
+            << std::setw(10) << "tracking\n";
+  for (const char* cost : {"effort", "torque-change"})
+    for (const auto& [key, g] : summary["by_cost"][cost].items()) {
+      const char* ratio = std::string(cost) == "effort" ? "effort_ratio" : "torque_change_ratio";
+      if (!g.contains(ratio) || g[ratio].is_null()) continue;
+      std::cout << std::left << std::setw(15) << cost << std::setw(26) << key << std::right
+                << std::setw(4) << g[ratio]["n"].get<int>() << std::fixed << std::setprecision(2)
+                << std::setw(10) << g[ratio]["median"].get<double>() << std::setprecision(0)
+                << std::setw(10) << 100 * g["replay_same_outcome_share"]["open-loop"].get<double>()
+                << " %" << std::setw(8)
+                << 100 * g["replay_same_outcome_share"]["tracking"].get<double>() << " %\n";
+    }
+  std::cout << summary["matched"].get<int>() << " of " << summary["trials"].get<int>()
+            << " trials touched their object; " << summary["converged"].get<int>() << " of "
+            << summary["solves"].get<int>() << " solves converged; " << std::setprecision(1)
+            << wall << " s\nwrote " << r.out << "\n";
+}
+
+void addLearnedVsOptimalStudy(CLI::App* study) {
+  auto r = std::make_shared<LearnedVsOptimalRequest>();
+  CLI::App* cmd = study->add_subcommand(
+      "learned-vs-optimal",
+      "Every evaluation trial against its effort- and torque-change-optimal counterparts: costs, "
+      "hand paths, smoothness, and replays of the optimal movements in the world");
+  cmd->add_option("--models", r->models, "Model directory (default: <--from>/models)");
+  cmd->add_option("--from", r->from, "Evaluation or curriculum directory whose evaluation.csv to use");
+  cmd->add_option("--out", r->out, "Directory to create")->required();
+  cmd->add_option("--locations", r->locations, "Locations CSV for the evaluation (no --from)");
+  addStageList(*cmd, "--stages", r->stages, "Stages to compare (default: every trained stage)");
+  cmd->add_option("--trials", r->trials, "Evaluation trials per cell (no --from)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--seed", r->seed, "Seed of the evaluation's placement jitter")->capture_default_str();
+  cmd->add_option("--intervals", r->options.intervals, "Collocation intervals per solve")
+      ->capture_default_str()
+      ->check(CLI::Range(4, 2000));
+  cmd->add_option("--threads", r->options.threads, "Trials at once (results do not depend on it)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
+  cmd->callback([r] { runLearnedVsOptimalCommand(*r); });
+}
+
 }  // namespace
 
 void addStudyCommand(CLI::App& app) {
-  CLI::App* study = app.add_subcommand("study", "Studies of trained models: failures, dynamics");
+  CLI::App* study = app.add_subcommand("study", "Studies of trained models: failures, dynamics, learned-vs-optimal");
   study->require_subcommand(1);
   auto r = std::make_shared<FailureStudyRequest>();
   CLI::App* cmd = study->add_subcommand(
@@ -213,6 +282,7 @@ void addStudyCommand(CLI::App& app) {
       ->check(CLI::Range(1, 64));
   cmd->callback([r] { runFailureStudyCommand(*r); });
   addDynamicsStudy(study);
+  addLearnedVsOptimalStudy(study);
 }
 
 }  // namespace causact

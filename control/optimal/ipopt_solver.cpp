@@ -1,6 +1,7 @@
 #include "control/optimal/ipopt_solver.h"
 
 #include <chrono>
+#include <mutex>
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
@@ -129,6 +130,9 @@ class CollocationNlp : public Ipopt::TNLP {
 
 SolveResult solveWithIpopt(HermiteSimpson& nlp, const Eigen::VectorXd& guess,
                            const SolveOptions& options) {
+  // Ipopt with Debian's sequential MUMPS is not documented to be thread-safe: solves take turns
+  static std::mutex oneSolveAtATime;
+  const std::lock_guard<std::mutex> hold(oneSolveAtATime);
   const auto t0 = std::chrono::steady_clock::now();
   Ipopt::SmartPtr<CollocationNlp> problem = new CollocationNlp(nlp, guess);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();

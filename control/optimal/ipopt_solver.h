@@ -28,7 +28,9 @@ struct SolveResult {
   double wallSeconds = 0;
 };
 
-/// Solves `nlp` from `guess` (clipped into the variable bounds).
+/// Solves `nlp` from `guess` (clipped into the variable bounds). Safe to call from several
+/// threads: the solves take turns (Ipopt with sequential MUMPS is not known to be reentrant);
+/// the wall time counts the solve alone.
 SolveResult solveWithIpopt(HermiteSimpson& nlp, const Eigen::VectorXd& guess,
                            const SolveOptions& options = {});
 

@@ -89,6 +89,12 @@ OptimalMovement::OptimalMovement(const RigidArmModel& model, OptimalCost cost,
     start.lower[j] = start.upper[j] = target.start[j];
     start.lower[3 + j] = start.upper[3 + j] = 0;  // at rest
   }
+  if (cost == OptimalCost::TorqueChange) {
+    // held at rest before the movement: the torque that balances gravity (else the optimum is
+    // any constant torque, with no torque change at all)
+    const Eigen::Vector3d hold = -calcGravityForce<double>(model, vec(target.start));
+    for (int j = 0; j < 3; ++j) start.lower[6 + j] = start.upper[6 + j] = hold[j];
+  }
   nlp_->setKnotStateBounds(0, start);
   Bounds end = state;
   for (int j = 0; j < 3; ++j) end.lower[j] = end.upper[j] = target.end[j];

@@ -19,7 +19,8 @@
 
 namespace causact::optimal {
 
-/// What the movement must do.
+/// What the movement must do. It starts at rest; with the torque-change cost its torque starts
+/// at the one that holds the start posture against gravity.
 struct MovementTarget {
   ArmAngles start{};          ///< posture at t = 0, at rest [rad]
   double duration = 0;        ///< [s]

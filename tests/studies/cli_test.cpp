@@ -568,7 +568,11 @@ TEST(Cli, StudyFailuresRejectsBadInputWithoutWriting) {
            "study failures --from " + (dir / "nowhere").string() + " --out " + out,
            "study failures --models " + (dir / "nowhere").string() + " --out " + out,
            "study failures --from " + notEval.string() + " --out " + out,
-           "study failures --models " + (dir / "nowhere").string() + " --threads 0 --out " + out})
+           "study failures --models " + (dir / "nowhere").string() + " --threads 0 --out " + out,
+           "study learned-vs-optimal --out " + out,
+           "study learned-vs-optimal --from " + notEval.string() + " --out " + out,
+           "study learned-vs-optimal --models " + (dir / "nowhere").string() + " --out " + out,
+           "study learned-vs-optimal --from " + notEval.string() + " --intervals 2 --out " + out})
     EXPECT_EQ(causact(args).code, 2) << args;
   EXPECT_FALSE(fs::exists(out));
 }

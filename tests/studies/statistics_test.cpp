@@ -27,4 +27,17 @@ TEST(Statistics, DegenerateSamples) {
 }
 
 }  // namespace
+// numpy.percentile([7, 1, 3, 9, 5, 11], [25, 50, 75]) = 3.5, 6, 8.5; one value is all three.
+TEST(Statistics, QuartilesInterpolateBetweenOrderStatistics) {
+  const Quartiles q = calcQuartiles({7, 1, 3, 9, 5, 11});
+  EXPECT_DOUBLE_EQ(q.q1, 3.5);
+  EXPECT_DOUBLE_EQ(q.median, 6.0);
+  EXPECT_DOUBLE_EQ(q.q3, 8.5);
+  EXPECT_EQ(q.n, 6);
+  const Quartiles one = calcQuartiles({2.5});
+  EXPECT_DOUBLE_EQ(one.q1, 2.5);
+  EXPECT_DOUBLE_EQ(one.q3, 2.5);
+  EXPECT_THROW(calcQuartiles({}), std::invalid_argument);
+}
+
 }  // namespace causact
