@@ -46,7 +46,8 @@ endif()
 message(STATUS "causact ${PROJECT_VERSION}+${CAUSACT_COMMIT}")
 # The plot scripts, installed to share/causact and compiled into the binary as text.
 set(CAUSACT_PLOT_SCRIPTS notebooks_data/figure7.py notebooks_data/failure_attribution.py
-    notebooks_data/plot_trial.py notebooks_data/filmstrip.py notebooks_data/learned_vs_optimal.py)
+    notebooks_data/plot_trial.py notebooks_data/filmstrip.py notebooks_data/learned_vs_optimal.py
+    notebooks_data/merged_figure7.py)
 include(cmake/EmbedPlotScripts.cmake)
 causact_embed_plot_scripts(${CMAKE_BINARY_DIR}/generated/causact/embedded_plot_scripts.cpp
                            ${PROJECT_SOURCE_DIR} ${CAUSACT_PLOT_SCRIPTS})

@@ -17,6 +17,8 @@ add_library(causact_studies
   learner_config_json.cpp
   locations.cpp
   map_command.cpp
+  merge_command.cpp
+  merged_runs.cpp
   model_description.cpp
   model_evaluation.cpp
   movement_metrics.cpp
@@ -33,6 +35,8 @@ add_library(causact_studies
   statistics.cpp
   study_command.cpp
   study_rows.cpp
+  sweep_command.cpp
+  sweep_plan.cpp
   torque_share.cpp
   train_command.cpp
   training_bench.cpp

@@ -465,6 +465,19 @@ LearnerConfig applyLearnerConfigJson(LearnerConfig preset, const json& overrides
   return c;
 }
 
+LearnerConfig resolveLearnerConfigJson(json j, const std::string& where) {
+  if (!j.is_object()) throw BadInput("--config: " + where + ": expected a JSON object");
+  std::string preset = "default";
+  if (j.contains("preset")) {
+    if (!j["preset"].is_string()) throw BadInput("--config: 'preset' must be a string");
+    preset = j["preset"].get<std::string>();
+    j.erase("preset");
+  }
+  if (preset != "default" && preset != "smoke")
+    throw BadInput("--config: preset '" + preset + "' is unknown (default, smoke)");
+  return applyLearnerConfigJson(preset == "smoke" ? makeSmokeLearnerConfig() : makeDefaultLearnerConfig(), j);
+}
+
 LearnerConfig resolveLearnerConfig(const std::string& nameOrFile) {
   if (nameOrFile == "default") return makeDefaultLearnerConfig();
   if (nameOrFile == "smoke") return makeSmokeLearnerConfig();
@@ -477,16 +490,7 @@ LearnerConfig resolveLearnerConfig(const std::string& nameOrFile) {
   } catch (const json::exception& e) {
     throw BadInput("--config: " + nameOrFile + ": " + e.what());
   }
-  if (!j.is_object()) throw BadInput("--config: " + nameOrFile + ": expected a JSON object");
-  std::string preset = "default";
-  if (j.contains("preset")) {
-    if (!j["preset"].is_string()) throw BadInput("--config: 'preset' must be a string");
-    preset = j["preset"].get<std::string>();
-    j.erase("preset");
-  }
-  if (preset != "default" && preset != "smoke")
-    throw BadInput("--config: preset '" + preset + "' is unknown (default, smoke)");
-  return applyLearnerConfigJson(preset == "smoke" ? makeSmokeLearnerConfig() : makeDefaultLearnerConfig(), j);
+  return resolveLearnerConfigJson(std::move(j), nameOrFile);
 }
 
 }  // namespace causact

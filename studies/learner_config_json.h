@@ -29,6 +29,10 @@ nlohmann::json learnerConfigJson(const learning::LearnerConfig& config);
 learning::LearnerConfig applyLearnerConfigJson(learning::LearnerConfig preset,
                                                const nlohmann::json& overrides);
 
+/// A configuration file's JSON {"preset": NAME, ...overrides}; `where` names it in messages.
+/// @throws BadInput naming the key at fault.
+learning::LearnerConfig resolveLearnerConfigJson(nlohmann::json j, const std::string& where);
+
 /// `--config NAME|FILE`: a preset name, or a JSON file {"preset": NAME, ...overrides}.
 /// @throws BadInput for an unknown name, unreadable file or bad JSON.
 learning::LearnerConfig resolveLearnerConfig(const std::string& nameOrFile);

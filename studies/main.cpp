@@ -13,10 +13,12 @@
 #include "studies/evaluate_command.h"
 #include "studies/filmstrip_command.h"
 #include "studies/map_command.h"
+#include "studies/merge_command.h"
 #include "studies/optimal_command.h"
 #include "studies/plot_command.h"
 #include "studies/scene_command.h"
 #include "studies/study_command.h"
+#include "studies/sweep_command.h"
 #include "studies/train_command.h"
 #include "studies/trial_command.h"
 
@@ -39,6 +41,8 @@ int run(int argc, char** argv) {
   addCurriculumCommand(app);
   addStudyCommand(app);
   addOptimalCommand(app);
+  addSweepCommand(app);
+  addMergeCommand(app);
   addPlotCommand(app);
   addFilmstripCommand(app);
   try {

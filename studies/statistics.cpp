@@ -48,4 +48,48 @@ Quartiles calcQuartiles(std::vector<double> values) {
   return {at(0.25), at(0.5), at(0.75), static_cast<int>(values.size())};
 }
 
+TTestResult calcPairedTTest(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.empty() || a.size() != b.size())
+    throw std::invalid_argument("paired t-test: samples empty or of different lengths");
+  std::vector<double> d(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) d[i] = a[i] - b[i];
+  const double n = static_cast<double>(d.size());
+  const double m = std::accumulate(d.begin(), d.end(), 0.0) / n;
+  double ss = 0;
+  for (double x : d) ss += (x - m) * (x - m);
+  TTestResult r;
+  r.dof = n - 1;
+  if (r.dof < 1) return r;
+  const double se = std::sqrt(ss / r.dof / n);
+  if (se == 0) {
+    if (m == 0) return r;
+    r.t = m > 0 ? INFINITY : -INFINITY;
+    r.pOneSided = m > 0 ? 0.0 : 1.0;
+    r.pTwoSided = 0.0;
+    return r;
+  }
+  r.t = m / se;
+  const boost::math::students_t dist(r.dof);
+  r.pOneSided = boost::math::cdf(boost::math::complement(dist, r.t));
+  r.pTwoSided = 2 * boost::math::cdf(boost::math::complement(dist, std::abs(r.t)));
+  return r;
+}
+
+MeanInterval calcMeanInterval(const std::vector<double>& v) {
+  if (v.empty()) throw std::invalid_argument("mean interval: no values");
+  MeanInterval r;
+  r.n = static_cast<int>(v.size());
+  r.mean = std::accumulate(v.begin(), v.end(), 0.0) / r.n;
+  r.low = r.high = r.mean;
+  if (r.n < 2) return r;
+  double ss = 0;
+  for (double x : v) ss += (x - r.mean) * (x - r.mean);
+  r.sd = std::sqrt(ss / (r.n - 1));
+  const boost::math::students_t dist(r.n - 1);
+  const double half = boost::math::quantile(dist, 0.975) * r.sd / std::sqrt(double(r.n));
+  r.low = r.mean - half;
+  r.high = r.mean + half;
+  return r;
+}
+
 }  // namespace causact

@@ -20,6 +20,20 @@ struct TTestResult {
 /// @throws std::invalid_argument if a sample is empty.
 TTestResult calcUnpairedTTest(const std::vector<double>& a, const std::vector<double>& b);
 
+/// Paired t-test of a − b (equal lengths, one pair per seed): the one-sample t-test of the
+/// differences, n − 1 degrees of freedom; the same degenerate cases as the unpaired test.
+/// @throws std::invalid_argument if the samples are empty or of different lengths.
+TTestResult calcPairedTTest(const std::vector<double>& a, const std::vector<double>& b);
+
+/// Mean, sample standard deviation and the 95 % confidence interval of the mean (Student's t
+/// with n − 1 degrees of freedom; the interval is the mean alone for one value).
+struct MeanInterval {
+  double mean = 0, sd = 0, low = 0, high = 0;
+  int n = 0;
+};
+/// @throws std::invalid_argument if `values` is empty.
+MeanInterval calcMeanInterval(const std::vector<double>& values);
+
 /// Median and quartiles of a sample, by linear interpolation between order statistics
 /// (Hyndman & Fan 1996, definition 7: the default of R and numpy).
 struct Quartiles {

@@ -14,3 +14,6 @@ add_test(NAME notebooks_execute
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/notebooks_test.sh $<TARGET_FILE:causact>
                  ${PROJECT_SOURCE_DIR}/notebooks_data)
 set_tests_properties(notebooks_execute PROPERTIES TIMEOUT 300)
+add_test(NAME sweep_parallel_slurm_lines_merge
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.sh $<TARGET_FILE:causact>)
+set_tests_properties(sweep_parallel_slurm_lines_merge PROPERTIES TIMEOUT 600)

@@ -9,7 +9,7 @@ trap 'rm -rf "$dir"' EXIT
 cmake --install "$build" --prefix "$dir/prefix" > "$dir/install.log"
 bin="$dir/prefix/bin/causact"
 share="$dir/prefix/share/causact"
-for f in figure7.py failure_attribution.py plot_trial.py filmstrip.py learned_vs_optimal.py map-transfer.py draw-validation-locations.py configs/quick.json notebooks/curriculum.ipynb notebooks/failure_study.ipynb notebooks/dynamics_study.ipynb notebooks/learned_vs_optimal.ipynb \
+for f in figure7.py failure_attribution.py plot_trial.py filmstrip.py learned_vs_optimal.py merged_figure7.py map-transfer.py draw-validation-locations.py configs/quick.json notebooks/curriculum.ipynb notebooks/failure_study.ipynb notebooks/dynamics_study.ipynb notebooks/learned_vs_optimal.ipynb \
          configs/reach_six_hidden.json; do
   [ -f "$share/$f" ] || { echo "not installed: share/causact/$f"; exit 1; }
 done

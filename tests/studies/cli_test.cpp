@@ -675,10 +675,13 @@ TEST(Cli, OptimalMatchesARecordedTrialAndReplaysIt) {
   EXPECT_EQ(rows[0][0], "t");
   EXPECT_NEAR(std::stod(rows.back()[0]), contact, 1e-9);
   int contactRows = 0;
-  for (const auto& row : trialRows)
-    if (row[0] != "t" && std::abs(std::stod(row[0]) - contact) < 1e-9 && ++contactRows)
-      for (int j = 1; j <= 3; ++j)
-        EXPECT_NEAR(std::stod(rows.back()[j]), std::stod(row[1 + j]), 1e-6) << j;  // t, phase, q1..
+  for (const auto& row : trialRows) {
+    if (row[0] == "t" || std::abs(std::stod(row[0]) - contact) >= 1e-9) continue;
+    ++contactRows;
+    for (int j = 1; j <= 3; ++j) {
+      EXPECT_NEAR(std::stod(rows.back()[j]), std::stod(row[1 + j]), 1e-6) << j;  // t, phase, q1..
+    }
+  }
   EXPECT_EQ(contactRows, 1);
   EXPECT_TRUE(o["problem"]["notes"].empty()) << "the contact posture was clamped";
   // refusals: no directory, a malformed one, a trial without contact, a bad cost, an existing

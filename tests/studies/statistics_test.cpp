@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace causact {
 namespace {
 
@@ -38,6 +40,21 @@ TEST(Statistics, QuartilesInterpolateBetweenOrderStatistics) {
   EXPECT_DOUBLE_EQ(one.q1, 2.5);
   EXPECT_DOUBLE_EQ(one.q3, 2.5);
   EXPECT_THROW(calcQuartiles({}), std::invalid_argument);
+}
+
+// scipy.stats.ttest_rel([0.9, 0.8, 1.0, 0.7, 0.95], [0.8, 0.75, 0.8, 0.72, 0.85]):
+// t = 2.388889, p (two-sided) = 0.075259; the 95 % interval of [2, 4, 6]: 4 ± 4.3027·2/√3.
+TEST(Statistics, PairedTTestAndMeanInterval) {
+  const TTestResult r = calcPairedTTest({0.9, 0.8, 1.0, 0.7, 0.95}, {0.8, 0.75, 0.8, 0.72, 0.85});
+  EXPECT_NEAR(r.t, 2.388889, 1e-5);
+  EXPECT_NEAR(r.pTwoSided, 0.075259, 1e-5);
+  EXPECT_NEAR(r.pOneSided, 0.075259 / 2, 1e-5);
+  EXPECT_EQ(r.dof, 4);
+  const MeanInterval m = calcMeanInterval({2, 4, 6});
+  EXPECT_DOUBLE_EQ(m.mean, 4);
+  EXPECT_DOUBLE_EQ(m.sd, 2);
+  EXPECT_NEAR(m.high - m.mean, 4.302653 * 2 / std::sqrt(3.0), 1e-5);
+  EXPECT_THROW(calcPairedTTest({1}, {1, 2}), std::invalid_argument);
 }
 
 }  // namespace causact
