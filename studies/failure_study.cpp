@@ -1,14 +1,10 @@
 #include "studies/failure_study.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <fstream>
 #include <map>
-#include <mutex>
 #include <sstream>
-#include <thread>
 
 #include "learning/motor_programs.h"
 #include "studies/cli_errors.h"

@@ -15,15 +15,11 @@
 #include "studies/cli_errors.h"
 #include "studies/cli_options.h"
 #include "studies/dynamics_study.h"
-#include "studies/learned_vs_optimal.h"
 #include "studies/failure_study.h"
-#include "studies/learner_config_json.h"
-#include "studies/locations.h"
-#include "studies/model_evaluation.h"
+#include "studies/learned_vs_optimal.h"
 #include "studies/output_files.h"
 #include "studies/plot_scripts.h"
 #include "studies/study_rows.h"
-#include "studies/train_command.h"
 
 namespace causact {
 
