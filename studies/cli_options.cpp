@@ -22,6 +22,18 @@ const CLI::Validator kFiniteNumber(
     },
     "NUMBER");
 
+/// Refuses text that is not a whole number in [0, 2^64) (CLI11 would wrap "-1" and larger
+/// numbers around into the same unsigned seeds).
+const CLI::Validator kSeed(
+    [](std::string& text) -> std::string {
+      static const std::string kMax = "18446744073709551615";
+      if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos ||
+          text.size() > kMax.size() || (text.size() == kMax.size() && text > kMax))
+        return "'" + text + "' is not a seed: a whole number from 0 to " + kMax;
+      return "";
+    },
+    "SEED");
+
 std::vector<std::string> names(const decltype(learning::kStages)& stages) {
   std::vector<std::string> out;
   for (learning::Stage s : stages) out.push_back(learning::toString(s));
@@ -38,6 +50,10 @@ CLI::Option* addNumberList(CLI::App& command, const std::string& name, std::vect
   else
     o->expected(1, CLI::detail::expected_max_vector_size);
   return o;
+}
+
+CLI::Option* addSeedOption(CLI::App& command, std::uint64_t& seed, const std::string& description) {
+  return command.add_option("--seed", seed, description)->check(kSeed)->capture_default_str();
 }
 
 CLI::Option* addStageList(CLI::App& command, const std::string& name,

@@ -3,6 +3,7 @@
 // with a message naming the option (exit code 2) before anything runs.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,10 @@ namespace causact {
 /// one or more.
 CLI::Option* addNumberList(CLI::App& command, const std::string& name, std::vector<double>& values,
                            int count, const std::string& description);
+
+/// `--seed` takes a whole number in [0, 2^64); "-1", "2^70" and the like are refused rather
+/// than wrapped around into another seed.
+CLI::Option* addSeedOption(CLI::App& command, std::uint64_t& seed, const std::string& description);
 
 /// `name` takes a comma-separated subset of reach, simple, causative (in any order; unknown
 /// names are refused).

@@ -247,7 +247,7 @@ void addCurriculumCommand(CLI::App& app) {
   cmd->add_option("--out", r->out, "Directory to create")->required();
   cmd->add_option("--config", r->config, "Learner configuration: default, smoke, or a JSON file")
       ->capture_default_str();
-  cmd->add_option("--seed", r->seed, "Random seed")->capture_default_str();
+  addSeedOption(*cmd, r->seed, "Random seed");
   cmd->add_option("--threads", r->threads,
                   "Worlds per training stage and evaluation threads (results do not depend on it)")
       ->capture_default_str();

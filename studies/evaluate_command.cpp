@@ -66,7 +66,7 @@ void addEvaluateCommand(CLI::App& app) {
   cmd->add_option("--out", r->out, "Directory to create")->required();
   cmd->add_option("--locations", r->locations, "Locations CSV name,x,y,set");
   cmd->add_option("--trials", r->trials, "Trials per cell")->capture_default_str();
-  cmd->add_option("--seed", r->seed, "Seed of the location jitter")->capture_default_str();
+  addSeedOption(*cmd, r->seed, "Seed of the location jitter");
   cmd->add_option("--threads", r->threads, "Parallel workers (results do not depend on it)")
       ->capture_default_str();
   addStageList(*cmd, "--stages", r->stages,

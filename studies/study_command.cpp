@@ -139,8 +139,7 @@ void addDynamicsStudy(CLI::App* study) {
   cmd->add_option("--trials", r->options.trials, "Evaluation trials per action")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
-  cmd->add_option("--seed", r->options.seed, "Seed of the evaluation's placement jitter")
-      ->capture_default_str();
+  addSeedOption(*cmd, r->options.seed, "Seed of the evaluation's placement jitter");
   cmd->add_option("--threads", r->options.threads, "Evaluation trials run at once")
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
@@ -242,7 +241,7 @@ void addLearnedVsOptimalStudy(CLI::App* study) {
   cmd->add_option("--trials", r->trials, "Evaluation trials per cell (no --from)")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
-  cmd->add_option("--seed", r->seed, "Seed of the evaluation's placement jitter")->capture_default_str();
+  addSeedOption(*cmd, r->seed, "Seed of the evaluation's placement jitter");
   cmd->add_option("--intervals", r->options.intervals, "Collocation intervals per solve")
       ->capture_default_str()
       ->check(CLI::Range(4, 2000));
@@ -271,8 +270,7 @@ void addStudyCommand(CLI::App& app) {
   cmd->add_option("--trials", r->trials, "Evaluation trials per cell (no --from)")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
-  cmd->add_option("--seed", r->seed, "Seed of the evaluation's location jitter (no --from)")
-      ->capture_default_str();
+  addSeedOption(*cmd, r->seed, "Seed of the evaluation's location jitter (no --from)");
   cmd->add_option("--threads", r->threads, "Trials run at once (results do not depend on it)")
       ->capture_default_str()
       ->check(CLI::Range(1, 64));

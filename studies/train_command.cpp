@@ -154,7 +154,7 @@ void addTrainCommand(CLI::App& app) {
   cmd->add_option("--config", r->config, "default, smoke, or a JSON file {\"preset\": ..., overrides}")
       ->capture_default_str();
   cmd->add_option("--locations", r->locations, "Locations CSV name,x,y,set (default: built-in)");
-  cmd->add_option("--seed", r->seed, "Random seed")->capture_default_str();
+  addSeedOption(*cmd, r->seed, "Random seed");
   cmd->add_option("--threads", r->threads,
                   "Worlds running each batch of trials (results do not depend on it)")
       ->capture_default_str();

@@ -710,6 +710,9 @@ TEST(Cli, TrainRejectsBadInputWithoutWriting) {
   for (const std::string& args : std::vector<std::string>{
            "train fly --out " + out, "train reach --config huge --out " + out,
            "train simple --config smoke --out " + out,
+           "train reach --config smoke --seed -1 --out " + out,
+           "train reach --config smoke --seed 1180591620717411303424 --out " + out,  // 2^70
+           "curriculum --config smoke --seed 18446744073709551616 --out " + out,     // 2^64
            "train simple --config smoke --models " + (dir / "nowhere").string() + " --out " + out,
            "train reach --config smoke --locations " + (dir / "none.csv").string() + " --out " + out,
            "train causative --config smoke --out " + out,
