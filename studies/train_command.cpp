@@ -100,6 +100,8 @@ void runTrain(const TrainRequest& r) {
   const std::vector<learning::Location> seen = locationsInSet(locations, "seen");
   learning::ModelFile model;
   const std::string stage = learning::toString(r.stage);
+  if (r.stage == learning::Stage::Reach && !r.models.empty())
+    throw BadInput("--models: train reach starts from nothing; it takes no model directory");
   if (r.stage != learning::Stage::Reach) {
     if (r.models.empty())
       throw BadInput("--models: train " + stage + " needs the directory of the earlier stages");

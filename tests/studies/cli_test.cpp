@@ -711,6 +711,7 @@ TEST(Cli, TrainRejectsBadInputWithoutWriting) {
            "train fly --out " + out, "train reach --config huge --out " + out,
            "train simple --config smoke --out " + out,
            "train reach --config smoke --seed -1 --out " + out,
+           "train reach --config smoke --models " + dir.string() + " --out " + out,
            "train reach --config smoke --seed 1180591620717411303424 --out " + out,  // 2^70
            "curriculum --config smoke --seed 18446744073709551616 --out " + out,     // 2^64
            "train simple --config smoke --models " + (dir / "nowhere").string() + " --out " + out,
