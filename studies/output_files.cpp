@@ -29,10 +29,13 @@ void requireNewFile(const std::string& path, const std::string& extension, bool 
 
 void writeFileAtomically(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".partial";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << text;
-    if (!f) throw std::runtime_error("cannot write " + tmp);
+  std::ofstream f(tmp, std::ios::binary);
+  f << text;
+  f.close();  // the last bytes reach the file here: a full disk fails at close, not at <<
+  if (!f) {
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw std::runtime_error("cannot write " + path + " (disk full, or no permission?)");
   }
   fs::rename(tmp, path);
 }

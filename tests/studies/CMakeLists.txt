@@ -14,3 +14,4 @@ causact_add_test(studies_torque_share_test SOURCES torque_share_test.cpp LIBS ca
 causact_add_test(studies_failure_study_test SOURCES failure_study_test.cpp LIBS causact::studies)
 causact_add_test(studies_movement_metrics_test SOURCES movement_metrics_test.cpp LIBS causact::studies)
 causact_add_test(studies_learned_vs_optimal_test SOURCES learned_vs_optimal_test.cpp LIBS causact::studies)
+causact_add_test(studies_output_files_test SOURCES output_files_test.cpp LIBS causact::studies)
