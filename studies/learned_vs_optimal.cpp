@@ -196,6 +196,13 @@ struct Group {
     if (!c.solve.converged) return;  // counted under non_converged instead
     if (c.effort > 0) values["effort_ratio"].push_back(r.learnedEffort / c.effort);
     if (c.torqueChange > 0) values["torque_change_ratio"].push_back(r.learnedTorqueChange / c.torqueChange);
+    values["contact_t_s"].push_back(r.contactTime);
+    for (int m = 0; m < 2; ++m) {
+      const std::string mode = m == 0 ? "open-loop" : "tracking";
+      ++replays[mode];
+      replaySame[mode] += c.replaySame[m] ? 1 : 0;
+    }
+    if (r.t.size() < 7) return;  // contact within 30 ms: too short a path for its metrics
     values["learned_path_ratio"].push_back(r.learned.pathRatio);
     values["optimal_path_ratio"].push_back(c.metrics.pathRatio);
     values["learned_max_deviation_m"].push_back(r.learned.maxDeviation);
@@ -206,12 +213,6 @@ struct Group {
     values["optimal_speed_peaks"].push_back(c.metrics.speedPeaks);
     values["learned_ldlj"].push_back(r.learned.logDimensionlessJerk);
     values["optimal_ldlj"].push_back(c.metrics.logDimensionlessJerk);
-    values["contact_t_s"].push_back(r.contactTime);
-    for (int m = 0; m < 2; ++m) {
-      const std::string mode = m == 0 ? "open-loop" : "tracking";
-      ++replays[mode];
-      replaySame[mode] += c.replaySame[m] ? 1 : 0;
-    }
   }
   json toJson() const {
     json j = {{"trials", trials}, {"matched", matched}};
