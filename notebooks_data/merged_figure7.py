@@ -51,7 +51,7 @@ def main(merged_path, out_path):
     ax.set_xticks(range(len(stages)))
     ax.set_xticklabels(stages)
     ax.set_ylim(0, 105)
-    ax.set_ylabel("success rate over locations [%], mean and 95 % CI over seeds")
+    ax.set_ylabel("success rate [%]: mean, 95 % CI over seeds")
     fig.tight_layout()
     fig.savefig(out_path)
 
