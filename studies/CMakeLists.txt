@@ -29,6 +29,7 @@ add_library(causact_studies
   plot_scripts.cpp
   ${CMAKE_BINARY_DIR}/generated/causact/embedded_plot_scripts.cpp
   scene_command.cpp
+  shell_quote.cpp
   trial_frame.cpp
   simulated_stage_world.cpp
   stage_training.cpp

@@ -12,7 +12,6 @@
 #include "learning/motor_programs.h"
 #include "studies/cli_errors.h"
 #include "studies/filmstrip_command.h"
-#include "studies/learner_config_json.h"
 #include "studies/locations.h"
 #include "studies/model_evaluation.h"
 #include "studies/output_files.h"
@@ -196,16 +195,10 @@ json runDynamicsStudy(const std::string& models, const std::string& out,
   if (o.view != "side" && o.view != "top" && o.view != "eye")
     throw BadInput("--view: must be side, top or eye");
   const learning::ModelFile model = loadModelDirectory(models);  // requireSameWorld first
-  const fs::path configPath = fs::path(models) / "config.json";
-  const learning::LearnerConfig config = fs::exists(configPath)
-                                             ? resolveLearnerConfig(configPath.string())
-                                             : learning::makeDefaultLearnerConfig();
-  const fs::path locPath = fs::path(models) / "locations.csv";
-  const bool haveFile = fs::exists(locPath);
-  const std::vector<NamedLocation> all =
-      haveFile ? readLocationsCsv(locPath.string()) : defaultLocations();
-  const NamedLocation where =
-      findLocation(all, o.location, haveFile ? locPath.string() : "the built-in locations");
+  const learning::LearnerConfig config = loadModelConfig(models);
+  const std::string locFile = evaluationLocationsFile("", models);
+  const NamedLocation where = findLocation(readEvaluationLocations("", models), o.location,
+                                           locFile.empty() ? "the built-in locations" : locFile);
   requireFreshDirectory(out);
 
   EvaluationOptions eval;

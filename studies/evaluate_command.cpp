@@ -28,11 +28,7 @@ namespace fs = std::filesystem;
 void runEvaluate(const EvaluateRequest& req) {
   if (req.models.empty()) throw BadInput("--models: a model directory is required");
   const learning::ModelFile model = loadModelDirectory(req.models);
-  std::string locPath = req.locations;
-  if (locPath.empty() && fs::exists(fs::path(req.models) / "locations.csv"))
-    locPath = (fs::path(req.models) / "locations.csv").string();
-  const std::vector<NamedLocation> locations =
-      locPath.empty() ? defaultLocations() : readLocationsCsv(locPath);
+  const std::vector<NamedLocation> locations = readEvaluationLocations(req.locations, req.models);
   if (req.out.empty()) throw BadInput("--out: a directory is required");
   requireFreshDirectory(req.out);
 

@@ -163,6 +163,12 @@ TrialMatch matchLearnedTrial(const LearnedTrial& trial, const optimal::RigidArmM
   return m;
 }
 
+bool givesLearnedOutcome(const LearnedTrial& trial, const TrialRecord& replay) {
+  const auto& event = replay.outcome.event.event;
+  if (trial.event) return event && toString(*event) == *trial.event;
+  return toString(replay.outcome.tactile.winner) == trial.tactileClass;
+}
+
 std::pair<double, double> calcLearnedCosts(const LearnedTrial& trial, int last) {
   double effort = 0, change = 0;
   for (int k = 0; k < last; ++k) {

@@ -56,6 +56,10 @@ struct TrialMatch {
 TrialMatch matchLearnedTrial(const LearnedTrial& trial, const optimal::RigidArmModel& model,
                              VelocityMatch velocity = VelocityMatch::Auto);
 
+/// Whether `replay` gives the learned trial's outcome: its event if it made one, else its
+/// tactile class (a replay of an optimal movement matched to it).
+bool givesLearnedOutcome(const LearnedTrial& trial, const TrialRecord& replay);
+
 /// The trial's ∫Σ τ² dt over samples 0…last (trapezoid rule) and ∫Σ τ̇² dt (τ̇ by differences
 /// between samples) of its PID torque [N²·m²·s], [N²·m²/s].
 std::pair<double, double> calcLearnedCosts(const LearnedTrial& trial, int last);

@@ -64,8 +64,7 @@ LearnedVsOptimalRow studyRow(const EvaluationRow& evalRow, const learning::Learn
       const TrialRecord replay = runTrial(optimal::makeReplaySpec(spec, movement, mode));
       c.replayTactile[m] = toString(replay.outcome.tactile.winner);
       c.replayEvent[m] = replay.outcome.event.event ? toString(*replay.outcome.event.event) : "";
-      c.replaySame[m] = learned.event ? c.replayEvent[m] == *learned.event
-                                      : c.replayTactile[m] == learned.tactileClass;
+      c.replaySame[m] = givesLearnedOutcome(learned, replay);
     }
     out.optimal.push_back(std::move(c));
   }

@@ -1,5 +1,7 @@
 #include "studies/locations.h"
 
+#include <filesystem>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -89,6 +91,18 @@ void requireJitteredPlacementsInside(const std::vector<learning::Location>& seen
       throw BadInput(m.str());
     }
   }
+}
+
+std::string evaluationLocationsFile(const std::string& file, const std::string& modelsDir) {
+  if (!file.empty()) return file;
+  const std::filesystem::path inModels = std::filesystem::path(modelsDir) / "locations.csv";
+  return std::filesystem::exists(inModels) ? inModels.string() : std::string();
+}
+
+std::vector<NamedLocation> readEvaluationLocations(const std::string& file,
+                                                  const std::string& modelsDir) {
+  const std::string path = evaluationLocationsFile(file, modelsDir);
+  return path.empty() ? defaultLocations() : readLocationsCsv(path);
 }
 
 std::string locationsCsv(const std::vector<NamedLocation>& all) {

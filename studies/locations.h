@@ -26,6 +26,13 @@ std::vector<NamedLocation> defaultLocations();
 std::vector<NamedLocation> readLocationsCsv(const std::string& path,
                                             const TableWorkspace& workspace = {});
 
+/// The locations file an evaluation of the models in `modelsDir` uses: `file` if given, else
+/// the directory's locations.csv if it has one, else "" (the built-in locations).
+std::string evaluationLocationsFile(const std::string& file, const std::string& modelsDir);
+/// readLocationsCsv of that file, or defaultLocations() for "".
+std::vector<NamedLocation> readEvaluationLocations(const std::string& file,
+                                                  const std::string& modelsDir);
+
 /// The locations of one set, in file order.
 std::vector<learning::Location> locationsInSet(const std::vector<NamedLocation>& all,
                                                const std::string& set);

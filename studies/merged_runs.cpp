@@ -77,7 +77,7 @@ json intervalJson(const std::vector<double>& v) {
   return {{"n", m.n}, {"mean", m.mean}, {"sd", m.sd}, {"ci95", {m.low, m.high}}};
 }
 
-json testJson(const TTestResult& t, bool oneSided, double paper) {
+json testJson(const TTestResult& t, bool oneSided, const json& paper) {
   return {{"t", std::isfinite(t.t) ? json(t.t) : json(nullptr)},
           {"dof", t.dof},
           {"p", oneSided ? t.pOneSided : t.pTwoSided},
@@ -163,8 +163,7 @@ json mergeRuns(const std::vector<FinishedRun>& runs) {
       const auto paper = paperSeenUnseen.find(stage);
       tests[std::string(stage) + "_seen_gt_unseen"] =
           testJson(calcPairedTTest(seen->second, unseen->second), true,
-                   paper == paperSeenUnseen.end() ? std::nan("") : paper->second);
-      if (paper == paperSeenUnseen.end()) tests[std::string(stage) + "_seen_gt_unseen"]["paper_p"] = nullptr;
+                   paper == paperSeenUnseen.end() ? json(nullptr) : json(paper->second));
     }
     auto overall = [&](const char* stage) {
       std::vector<double> v;

@@ -66,8 +66,7 @@ json replayJson(const TrialRecord& r, const LearnedTrial& learned,
   const std::string cls = toString(r.outcome.tactile.winner);
   const std::optional<std::string> event =
       r.outcome.event.event ? std::optional<std::string>(toString(*r.outcome.event.event)) : std::nullopt;
-  // the learned trial's action: its event if it made one, else its tactile class
-  const bool same = learned.event ? event == learned.event : cls == learned.tactileClass;
+  const bool same = givesLearnedOutcome(learned, r);
   // how closely the replay followed the plan: at the sample nearest the plan's end
   const double T = movement.trajectory().duration();
   const TrialSample* end = &r.samples.front();

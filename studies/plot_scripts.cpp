@@ -3,6 +3,8 @@
 #include <cstdlib>
 #include <fstream>
 
+#include "studies/shell_quote.h"
+
 namespace causact {
 
 namespace fs = std::filesystem;
@@ -16,15 +18,6 @@ fs::path findInstalledPlotScript(const std::string& name) {
 }
 
 namespace {
-
-/// `text` in single quotes for sh, with its own single quotes escaped.
-std::string quoted(const std::string& text) {
-  std::string q = "'";
-  for (char c : text) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-}  // namespace
 
 /// A private folder under the temporary directory, removed with everything in it on scope exit.
 class ScratchFolder {
@@ -45,6 +38,8 @@ class ScratchFolder {
   fs::path path_;
 };
 
+}  // namespace
+
 std::string runPlotScript(const std::string& name, const std::vector<std::string>& args) {
   fs::path script = findInstalledPlotScript(name);
   ScratchFolder scratch;
@@ -60,8 +55,8 @@ std::string runPlotScript(const std::string& name, const std::vector<std::string
     file.close();
     if (!file) return "cannot write " + script.string();
   }
-  std::string cmd = "/usr/bin/python3 " + quoted(script.string());
-  for (const std::string& a : args) cmd += " " + quoted(a);
+  std::string cmd = "/usr/bin/python3 " + shellQuote(script.string());
+  for (const std::string& a : args) cmd += " " + shellQuote(a);
   cmd += " 2>&1";
   const int rc = std::system(cmd.c_str());
   if (rc != 0) return "the plot script exited with status " + std::to_string(rc);

@@ -3,7 +3,6 @@
 #include <filesystem>
 
 #include "studies/cli_errors.h"
-#include "studies/learner_config_json.h"
 #include "studies/locations.h"
 #include "studies/model_evaluation.h"
 #include "studies/output_files.h"
@@ -21,9 +20,7 @@ StudyRows prepareStudyRows(StudySource s, const std::string& out) {
   requireSameWorld(s.models);
   StudyRows r;
   r.models = s.models;
-  const fs::path configPath = fs::path(s.models) / "config.json";
-  r.config = fs::exists(configPath) ? resolveLearnerConfig(configPath.string())
-                                    : learning::makeDefaultLearnerConfig();
+  r.config = loadModelConfig(s.models);
   if (!s.from.empty()) {
     r.rows = readEvaluationCsv((fs::path(s.from) / "evaluation.csv").string());
     if (r.rows.empty()) throw BadInput("--from: '" + s.from + "' holds no evaluation trials");
@@ -36,11 +33,7 @@ StudyRows prepareStudyRows(StudySource s, const std::string& out) {
   }
   // evaluate first, as `causact evaluate` would
   const learning::ModelFile model = loadModelDirectory(s.models);
-  std::string locPath = s.locations;
-  if (locPath.empty() && fs::exists(fs::path(s.models) / "locations.csv"))
-    locPath = (fs::path(s.models) / "locations.csv").string();
-  const std::vector<NamedLocation> locations =
-      locPath.empty() ? defaultLocations() : readLocationsCsv(locPath);
+  const std::vector<NamedLocation> locations = readEvaluationLocations(s.locations, s.models);
   EvaluationOptions options;
   options.trials = s.trials;
   options.seed = s.seed;

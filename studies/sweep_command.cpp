@@ -21,6 +21,7 @@
 #include "causact/version.h"
 #include "studies/cli_errors.h"
 #include "studies/output_files.h"
+#include "studies/shell_quote.h"
 #include "studies/sweep_plan.h"
 
 extern char** environ;

@@ -10,6 +10,7 @@
 
 #include "studies/cli_errors.h"
 #include "studies/learner_config_json.h"
+#include "studies/shell_quote.h"
 
 namespace causact {
 
@@ -82,12 +83,6 @@ SweptParameter parseSweptParameter(const std::string& text) {
     p.values.push_back(valueJson(v));
   }
   return p;
-}
-
-std::string shellQuote(const std::string& text) {
-  std::string q = "'";
-  for (char c : text) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
 }
 
 std::vector<SweepRun> planSweep(const SweepRequest& r,

@@ -61,7 +61,4 @@ std::vector<SweepRun> planSweep(const SweepRequest& request,
 /// runs.csv: index, name, config, each swept key, seed, dir, command.
 std::string runsCsv(const std::vector<SweepRun>& runs, const std::vector<SweptParameter>& parameters);
 
-/// `text` quoted for /bin/sh.
-std::string shellQuote(const std::string& text);
-
 }  // namespace causact

@@ -59,6 +59,12 @@ std::string worldRecordText() {
   return describeModel(WorldParameters{}, Camera{}, TableWorkspace{}).dump(2) + "\n";
 }
 
+learning::LearnerConfig loadModelConfig(const std::string& dir) {
+  const fs::path config = fs::path(dir) / "config.json";
+  return fs::exists(config) ? resolveLearnerConfig(config.string())
+                            : learning::makeDefaultLearnerConfig();
+}
+
 learning::ModelFile loadModelDirectory(const std::string& dir) {
   const fs::path in = fs::path(dir) / "model.causact";
   if (!fs::exists(in)) throw BadInput("--models: '" + in.string() + "' does not exist");

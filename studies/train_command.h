@@ -36,6 +36,9 @@ void runTrain(const TrainRequest& request);
 /// model.causact of a model directory, after requireSameWorld.
 /// @throws BadInput naming the file if it is missing or bad.
 learning::ModelFile loadModelDirectory(const std::string& dir);
+/// The configuration a model directory was trained with: its config.json, or the default
+/// configuration when it has none. @throws BadInput for a malformed config.json.
+learning::LearnerConfig loadModelConfig(const std::string& dir);
 /// Refuses a model directory trained in another world: its world.json must exist and carry
 /// this build's kWorldRevision. @throws BadInput naming the directory and both revisions.
 void requireSameWorld(const std::string& dir);

@@ -15,11 +15,14 @@ OptimalReplay::OptimalReplay(std::shared_ptr<const OptimalMovement> movement, Re
 ArmAngles OptimalReplay::torque(double t, const ArmAngles& q, const ArmAngles& u) const {
   const double T = movement_->trajectory().duration();
   const double at = std::clamp(t, 0.0, T);
-  const Eigen::Vector3d tau = movement_->torque(at);
+  // the interpolants once per call: the command runs at every right-hand side
+  const Eigen::VectorXd x = movement_->trajectory().state(at);
+  const Eigen::Vector3d tau =
+      movement_->problem().torques(x, movement_->trajectory().control(at));
   ArmAngles out{tau[0], tau[1], tau[2]};
   if (mode_ == ReplayMode::Tracking) {
-    const Eigen::Vector3d qRef = movement_->angles(at);
-    const Eigen::Vector3d uRef = t <= T ? movement_->rates(at) : Eigen::Vector3d::Zero();
+    const Eigen::Vector3d qRef = x.head<3>();
+    const Eigen::Vector3d uRef = t <= T ? Eigen::Vector3d(x.segment<3>(3)) : Eigen::Vector3d::Zero();
     for (int j = 0; j < 3; ++j)
       out[j] += gains_.kp[j] * (qRef[j] - q[j]) + gains_.kd[j] * (uRef[j] - u[j]);
   }

@@ -9,6 +9,14 @@ dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 cd "$dir"
 fail() { echo "FAIL: $*"; exit 1; }
+# expect_refused COMMAND ARGS: the causact command must exit 2
+expect_refused() {
+  set +e
+  "$causact" "$@" > bad.log 2>&1
+  code=$?
+  set -e
+  [ "$code" -eq 2 ] || { cat bad.log; fail "$* exited $code, not 2"; }
+}
 
 "$causact" sweep --out s --seeds 1-2 --config smoke --trials 1 --jobs 2 > sweep.log 2>&1 || { cat sweep.log; fail "sweep"; }
 [ "$(wc -l < s/runs.csv)" -eq 3 ] || fail "runs.csv should list two runs"
@@ -27,11 +35,7 @@ rm s/runs/smoke__seed1/run.json
 # another sweep into the same directory, a bad seed list, a bad key: exit 2, nothing written
 for args in "--out s --seeds 1-3 --config smoke --trials 1" "--out t --seeds 5-2 --config smoke --trials 1" \
             "--out t --seeds 1 --config smoke --trials 1 --set reach.bogus=1" "--out t --seeds 1 --config nothing"; do
-  set +e
-  "$causact" sweep $args > bad.log 2>&1
-  code=$?
-  set -e
-  [ "$code" -eq 2 ] || { cat bad.log; fail "sweep $args exited $code, not 2"; }
+  expect_refused sweep $args
 done
 [ ! -e t ] || fail "a refused sweep wrote t/"
 
@@ -70,11 +74,7 @@ grep -q '^smoke,simple/seen,4,' m/merged.csv || fail "merged.csv row"
 mkdir other && cp -r s/runs/smoke__seed1 other/run1
 sed -i 's/"world_revision": \([0-9]*\)/"world_revision": 999/' other/run1/models/world.json
 for args in "lone/models --out m2" "s other/run1 --out m2" "s --out m"; do
-  set +e
-  "$causact" merge $args > bad.log 2>&1
-  code=$?
-  set -e
-  [ "$code" -eq 2 ] || { cat bad.log; fail "merge $args exited $code, not 2"; }
+  expect_refused merge $args
 done
 [ ! -e m2 ] || fail "a refused merge wrote m2/"
 echo "sweep, resume, slurm lines, GNU parallel and merge all ran in $dir"
