@@ -13,8 +13,46 @@
 #include <stdexcept>
 #include <vector>
 
+#include <zlib.h>
+
 namespace causact::learning {
 namespace {
+
+// ---------------------------------------------------------------- checksum
+
+/// The checksum line's text for `body` (everything before it): "checksum crc32 xxxxxxxx\n".
+std::string checksumLine(const std::string& body) {
+  uLong crc = crc32(0L, Z_NULL, 0);
+  std::size_t at = 0;
+  while (at < body.size()) {  // crc32 takes at most a uInt of bytes at a time
+    const std::size_t n = std::min<std::size_t>(body.size() - at, 1u << 30);
+    crc = crc32(crc, reinterpret_cast<const Bytef*>(body.data() + at), static_cast<uInt>(n));
+    at += n;
+  }
+  char line[32];
+  std::snprintf(line, sizeof line, "checksum crc32 %08lx\n", crc & 0xffffffffUL);
+  return line;
+}
+
+/// The model's text without its checksum line, after checking that line.
+std::string verifiedBody(const std::string& text) {
+  static const std::string kEnd = "end-model\n";
+  const std::size_t end = text.rfind(kEnd);
+  if (end == std::string::npos)
+    throw std::runtime_error("causact-model: truncated: no 'end-model' line (the write that made "
+                             "it was cut short)");
+  const std::string body = text.substr(0, end + kEnd.size());
+  const std::string stored = text.substr(end + kEnd.size());
+  if (stored.rfind("checksum crc32 ", 0) != 0 || stored.size() != 24 || stored.back() != '\n')
+    throw std::runtime_error("causact-model: no checksum line after 'end-model' (expected "
+                             "'checksum crc32 <8 hex digits>'; the file was cut short or edited)");
+  const std::string computed = checksumLine(body);
+  if (stored != computed)
+    throw std::runtime_error("causact-model: checksum mismatch (stored " + stored.substr(15, 8) +
+                             ", computed " + computed.substr(15, 8) +
+                             "): the file was changed or damaged after it was written");
+  return body;
+}
 
 // ---------------------------------------------------------------- writing
 
@@ -423,9 +461,10 @@ CausativeTrainerState readCausative(Reader& r) {
 
 }  // namespace
 
-void writeModelFile(std::ostream& out, const ModelFile& m) {
+void writeModelFile(std::ostream& stream, const ModelFile& m) {
   if (m.causative)
     for (const auto& c : m.causative->plan.getCategories()) checkName(c);
+  std::ostringstream out;
   out << "causact-model " << kModelFileVersion << '\n';
   out << "# causact trained networks and trainer state; format documented in learning/model_file.h\n";
   if (m.reach) {
@@ -467,12 +506,15 @@ void writeModelFile(std::ostream& out, const ModelFile& m) {
     out << "end-causative-trainer\n";
   }
   out << "end-model\n";
+  const std::string body = out.str();
+  stream << body << checksumLine(body);
 }
 
 ModelFile readModelFile(std::istream& in) {
   const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   if (text.empty()) throw std::runtime_error("causact-model: empty file");
   const std::string first = text.substr(0, text.find('\n'));
+  int version = 0;
   {
     std::istringstream h(first);
     std::string magic, versionText, extra;
@@ -481,14 +523,17 @@ ModelFile readModelFile(std::istream& in) {
       throw std::runtime_error("causact-model: not a causact model file (first line is '" +
                                first.substr(0, 60) + "', expected 'causact-model " +
                                std::to_string(kModelFileVersion) + "')");
-    if (versionText != std::to_string(kModelFileVersion))
+    const bool known = versionText == std::to_string(kModelFileVersion) ||
+                       versionText == std::to_string(kOldestModelFileVersion);
+    if (!known)
       throw std::runtime_error(
-          "causact-model: format version '" + versionText + "' is not this build's " +
-          std::to_string(kModelFileVersion) +
-          " (a model written in another format was trained in an earlier world; retrain it)");
+          "causact-model: format version '" + versionText + "' is not one this build reads (" +
+          std::to_string(kOldestModelFileVersion) + " or " + std::to_string(kModelFileVersion) +
+          "; a model written in an older format was trained in an earlier world; retrain it)");
     if (h >> extra) throw std::runtime_error("causact-model: line 1: unexpected '" + extra + "'");
+    version = std::stoi(versionText);
   }
-  Reader r(text);
+  Reader r(version >= 7 ? verifiedBody(text) : text);
   r.token("header");
   r.token("version");
   ModelFile m;

@@ -12,10 +12,13 @@
 
 namespace causact::learning {
 
-/// The one format version this build writes and reads. Every model trained in this build's
-/// world (kWorldRevision) is in it; older versions are refused (their models came from
-/// earlier worlds, which model directories refuse anyway).
-inline constexpr int kModelFileVersion = 6;
+/// The format version this build writes: version 6 followed by a checksum line. Version 6
+/// files (the same content without the checksum, written before it existed) are still read;
+/// older versions are refused (their models came from earlier worlds, which model
+/// directories refuse anyway).
+inline constexpr int kModelFileVersion = 7;
+/// The oldest format version this build reads.
+inline constexpr int kOldestModelFileVersion = 6;
 
 /// The stages trained so far, each as its full trainer state (networks, replay store,
 /// schedule clocks, RNG), so training resumes with identical results.
@@ -29,11 +32,11 @@ struct ModelFile {
   }
 };
 
-/// Writes `model` in the causact-model format, version 6 (plain text, whitespace-separated
+/// Writes `model` in the causact-model format, version 7 (plain text, whitespace-separated
 /// tokens; '#' starts a comment to the end of the line; doubles as %.17g, so a round trip is
 /// exact):
 ///
-///     causact-model 6
+///     causact-model 7
 ///     reach-trainer                       (each section optional, at most once, any order)
 ///       trial <int> noise-step <int>
 ///       rng <n> <n unsigned integers>     (std::mt19937_64 stream state)
@@ -64,6 +67,8 @@ struct ModelFile {
 ///       <replay-store>
 ///     end-causative-trainer
 ///     end-model
+///     checksum crc32 <8 lower-case hex digits>   (CRC-32 of every byte before this line;
+///                                                 version 7 only)
 ///
 ///   <mlp>          = mlp <inputs> <hidden> <outputs> sigmoid|linear
 ///                    w1 <hidden·inputs, row-major> b1 <hidden> w2 <outputs·hidden> b2 <outputs>
@@ -77,9 +82,10 @@ struct ModelFile {
 /// @throws std::invalid_argument if a category name is empty or holds whitespace or '#'.
 void writeModelFile(std::ostream& out, const ModelFile& model);
 
-/// Reads a causact-model file.
+/// Reads a causact-model file (version 6 or 7).
 /// @throws std::runtime_error naming the line and what is wrong (bad header or version,
-///   unexpected token, bad or non-finite number, inconsistent sizes, truncation).
+///   a missing or mismatched checksum, unexpected token, bad or non-finite number,
+///   inconsistent sizes, truncation).
 ModelFile readModelFile(std::istream& in);
 
 /// writeModelFile to `path`. @throws std::runtime_error if it cannot be written.

@@ -2,7 +2,7 @@
 # Installs the Debian packages causact needs, when they are missing (run as root).
 set -eu
 packages="cmake g++ make pkg-config libsimbody-dev libsundials-dev coinor-libipopt-dev
-libeigen3-dev libosmesa6-dev libpng-dev nlohmann-json3-dev libcli11-dev libboost-math-dev
+libeigen3-dev libosmesa6-dev libpng-dev zlib1g-dev nlohmann-json3-dev libcli11-dev libboost-math-dev
 libgtest-dev libbenchmark-dev python3-matplotlib python3-pandas
 python3-nbconvert python3-ipykernel jupyter-nbconvert parallel slurm-wlm munge"
 missing=""

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <sstream>
 #include <string>
@@ -76,6 +77,17 @@ std::string dropLineEnds(const std::string& text, const std::string& linePrefix,
 /// token, which must be 0: no confirmation waits).
 std::string toVersionFive(const std::string& v6) { return dropLineEnds(v6, "  probe ", " 0", 6); }
 
+/// A version-7 text as version 6 wrote it: the same content without the checksum line. The
+/// tests that edit a file's content edit this form, which reaches the same parser without the
+/// checksum refusing every edit first.
+std::string asVersionSix(const std::string& v7) {
+  EXPECT_EQ(v7.rfind("causact-model 7\n", 0), 0u);
+  const std::size_t end = v7.rfind("end-model\n");
+  EXPECT_NE(end, std::string::npos);
+  std::string v6 = v7.substr(0, end + 10);
+  return v6.replace(0, 15, "causact-model 6");
+}
+
 std::string errorOf(const std::string& text) {
   try {
     fromText(text);
@@ -100,7 +112,7 @@ TEST(ModelFile, RoundTripIsExact) {
   ASSERT_GT(m.simple->store.size(), 0u);
   ASSERT_GT(m.causative->store.size(), 0u);
   const std::string text = toText(m);
-  EXPECT_EQ(text.rfind("causact-model 6\n", 0), 0u);
+  EXPECT_EQ(text.rfind("causact-model 7\n", 0), 0u);
   ASSERT_TRUE(m.simple->store.isBalanced());
   ASSERT_EQ(m.simple->store.size(), 12u);
   ASSERT_FALSE(m.causative->store.isBalanced());
@@ -130,7 +142,7 @@ TEST(ModelFile, ItemsASweepWeighedKeepTheirCoverageAndWeight) {
   EXPECT_FALSE(back == trainedModel());
   // a weight out of (0, 1], or other than 1 on an unswept item, is refused
   auto withFirstItemEnd = [&](const std::string& end) {
-    std::string t = text;
+    std::string t = asVersionSix(text);
     const std::size_t line = t.find("  item ", t.find("simple-trainer"));
     const std::size_t eol = t.find('\n', line);
     const std::size_t cut = t.rfind(' ', t.rfind(' ', eol - 1) - 1);
@@ -193,7 +205,7 @@ TEST(ModelFile, SimpleProbesRoundTripAndResumeWithIdenticalResults) {
   first.sweep = true;
   first.chainLeft = 0;
   first.recurred = 2;
-  const std::string sweptText = toText(swept);
+  const std::string sweptText = asVersionSix(toText(swept));
   EXPECT_NE(sweptText.find(" 1 2 0\n"), std::string::npos);
   EXPECT_TRUE(fromText(sweptText) == swept);
   EXPECT_FALSE(fromText(sweptText) == m);
@@ -213,7 +225,7 @@ TEST(ModelFile, SimpleProbesRoundTripAndResumeWithIdenticalResults) {
   LocationProbe& waiting = confirming.simple->probes.front();
   waiting.pendingGoal = {0.125, 1.25, -0.5};
   waiting.pendingScore = 0.625;
-  const std::string confirmingText = toText(confirming);
+  const std::string confirmingText = asVersionSix(toText(confirming));
   EXPECT_NE(confirmingText.find(" 0 0 3 0.125 1.25 -0.5 0.625\n"), std::string::npos);
   EXPECT_TRUE(fromText(confirmingText) == confirming);
   EXPECT_FALSE(fromText(confirmingText) == m);
@@ -225,17 +237,18 @@ TEST(ModelFile, SimpleProbesRoundTripAndResumeWithIdenticalResults) {
     EXPECT_NE(e.find("pending-goal size of probe 0 of simple-trainer"), std::string::npos) << e;
   }
   // a probe whose location is not among its tried flags is refused
-  std::string bad = text;
+  std::string bad = asVersionSix(text);
   const std::size_t p = bad.find("  probe ") + 8;
   bad.replace(p, bad.find(' ', p) - p, "9");
   EXPECT_NE(errorOf(bad).find("is not among its tried flags"), std::string::npos) << errorOf(bad);
 }
 
-// Every model of this world is in format 6 (its world revision came after it); a file in an
-// older format, as that version wrote it, is refused naming the version and what to do.
+// Every model of this world is in format 6 or 7 (its world revision came after 6); a file in
+// an older format, as that version wrote it, is refused naming the version and what to do.
 TEST(ModelFile, OlderFormatVersionsAreRefusedClearly) {
-  const std::string v6 = toText(trainedModel());
-  ASSERT_EQ(kModelFileVersion, 6);
+  const ModelFile m = trainedModel();
+  ASSERT_EQ(kModelFileVersion, 7);
+  const std::string v6 = asVersionSix(toText(m));
   const std::string v5 = toVersionFive(v6);
   ASSERT_EQ(v5.rfind("causact-model 5\n", 0), 0u);
   ASSERT_NE(v5, v6);
@@ -245,11 +258,57 @@ TEST(ModelFile, OlderFormatVersionsAreRefusedClearly) {
   for (const std::string& text : older) {
     const std::string version = text.substr(14, 1);
     const std::string e = errorOf(text);
-    EXPECT_NE(e.find("format version '" + version + "' is not this build's 6"), std::string::npos)
+    EXPECT_NE(e.find("format version '" + version + "' is not one this build reads (6 or 7"),
+              std::string::npos)
         << e;
     EXPECT_NE(e.find("retrain"), std::string::npos) << e;
   }
   EXPECT_EQ(errorOf(v6), "");
+  EXPECT_TRUE(fromText(v6) == m);  // version 6, without a checksum, is still read
+}
+
+// Version 7 ends in the CRC-32 of everything before its last line (zlib's crc32, the
+// polynomial of PNG and gzip; check value crc32("123456789") = cbf43926): a file changed
+// after it was written, by one digit of a weight or one byte anywhere, is refused naming the
+// checksum, and so is one whose checksum line is missing or damaged.
+TEST(ModelFile, AChecksumGuardsEveryByte) {
+  const std::string text = toText(trainedModel());
+  const std::size_t end = text.rfind("end-model\n") + 10;
+  EXPECT_EQ(text.substr(end, 15), "checksum crc32 ");
+  EXPECT_EQ(text.size(), end + 24);
+  {  // the stored value is the CRC-32 of the body, computed here bit by bit (reflected 0xEDB88320)
+    auto crc32 = [](const std::string& bytes) {
+      std::uint32_t c = 0xffffffffu;
+      for (unsigned char b : bytes) {
+        c ^= b;
+        for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
+      }
+      return c ^ 0xffffffffu;
+    };
+    ASSERT_EQ(crc32("123456789"), 0xcbf43926u);
+    char hex[16];
+    std::snprintf(hex, sizeof hex, "%08x", crc32(text.substr(0, end)));
+    EXPECT_EQ(text.substr(end + 15, 8), hex);
+  }
+  // a weight changed by one digit (the edit that a parser alone accepts)
+  std::string weight = text;
+  const std::size_t w1 = weight.find(" w1 ") + 4;
+  weight[w1 + (weight[w1] == '-' ? 1 : 0)] =
+      weight[w1 + (weight[w1] == '-' ? 1 : 0)] == '7' ? '3' : '7';
+  EXPECT_EQ(errorOf(asVersionSix(weight)), "");  // still a well-formed model…
+  EXPECT_NE(errorOf(weight).find("checksum mismatch"), std::string::npos) << errorOf(weight);
+  for (std::size_t i = 0; i < end; i += end / 50 + 1) {  // any byte of the body
+    std::string c = text;
+    c[i] = c[i] == '1' ? '2' : '1';
+    const std::string e = errorOf(c);
+    EXPECT_FALSE(e.empty()) << "byte " << i << " changed and accepted";
+  }
+  std::string digit = text;  // a digit of the checksum itself
+  digit[end + 15] = digit[end + 15] == '0' ? '1' : '0';
+  EXPECT_NE(errorOf(digit).find("checksum mismatch"), std::string::npos) << errorOf(digit);
+  EXPECT_NE(errorOf(text.substr(0, end)).find("no checksum line"), std::string::npos);
+  EXPECT_NE(errorOf(text + "more\n").find("no checksum line"), std::string::npos);
+  EXPECT_NE(errorOf(text.substr(0, end - 3)).find("truncated"), std::string::npos);
 }
 
 TEST(ModelFile, TruncatedFileThrowsWithAClearMessage) {
@@ -266,7 +325,7 @@ TEST(ModelFile, TruncatedFileThrowsWithAClearMessage) {
 }
 
 TEST(ModelFile, CorruptFileThrowsNamingTheProblem) {
-  const std::string text = toText(trainedModel());
+  const std::string text = asVersionSix(toText(trainedModel()));
   EXPECT_NE(errorOf("hello\n").find("not a causact model file"), std::string::npos);
   {  // a store's balance flag other than 0 or 1
     std::string flag = text;
@@ -276,7 +335,7 @@ TEST(ModelFile, CorruptFileThrowsNamingTheProblem) {
     const std::string e = errorOf(flag);
     EXPECT_NE(e.find("balance flag"), std::string::npos) << e;
   }
-  EXPECT_NE(errorOf("causact-model 7\nend-model\n").find("format version '7' is not this build's 6"),
+  EXPECT_NE(errorOf("causact-model 8\nend-model\n").find("format version '8' is not one this build reads"),
             std::string::npos);
   // a number replaced by garbage
   std::string bad = text;
