@@ -311,6 +311,11 @@ struct LearnerConfig {
   CausativeConfig causative;
 };
 
+/// Items each stage of the paper preset logs over its trials (makePaperLearnerConfig).
+inline constexpr int kPaperReachLoggedItems = 2000;
+inline constexpr int kPaperSimpleLoggedItems = 1500;
+inline constexpr int kPaperCausativeLoggedItems = 1500;
+
 /// Defaults above.
 inline LearnerConfig makeDefaultLearnerConfig() { return {}; }
 
@@ -332,6 +337,43 @@ inline LearnerConfig makeSmokeLearnerConfig() {
   c.causative.replay.threshold.riseTrials = 8;
   c.causative.replay.epochsPerRetrain = 2;
   c.causative.planStepsPerEvent = 5;
+  return c;
+}
+
+/// The paper's algorithms with every extension of ours that can be switched off switched
+/// off (docs/paper-preset.md; the world-level departures that cannot be are listed there):
+/// no cross-location probes, no fed jitter, the FIFO store of 200, no placement jitter, the
+/// reach stage's touches logged unchecked (Algorithm 1), no settle rule (Algorithm 3's Δ1
+/// runs until θ = θp), one trial per update, hidden layers of 3 (reach, §2.3.1) and 15 (the
+/// cascades, §2.3.2; the paper gives no size for the causative network's, so it is the
+/// simple network's), and the noise reduced after each logged item (Algorithms 1–3). The
+/// noise clock's length per stage is the number of items that stage logs over its trials
+/// with the noise annealed over the trials instead, so that it ends near the stage's end
+/// (choice measured: docs/experiments.md, "paper preset noise clock").
+inline LearnerConfig makePaperLearnerConfig() {
+  LearnerConfig c;
+  const auto paperReplay = [](ReplayParams& r, int loggedItems) {
+    r.storeCapacity = 200;
+    r.trialsPerUpdate = 1;
+    r.fedJitter = 0.0;
+    r.balancedStore = false;
+    r.noise.clock = AnnealClock::LoggedItem;
+    r.noise.annealSteps = loggedItems;
+  };
+  c.reach.hidden = 3;
+  c.reach.checkTouchGoal = false;
+  c.reach.checkNeedsTouch = false;
+  paperReplay(c.reach.replay, kPaperReachLoggedItems);
+  c.simple.hidden = 15;
+  c.simple.placementJitter = 0.0;
+  c.simple.probes = ProbeParams{};
+  paperReplay(c.simple.replay, kPaperSimpleLoggedItems);
+  c.causative.hidden = 15;
+  c.causative.placementJitter = 0.0;
+  c.causative.probes = ProbeParams{};
+  c.causative.trial.settleSpeed = 0.0;
+  c.causative.trial.settleEndsLast = false;
+  paperReplay(c.causative.replay, kPaperCausativeLoggedItems);
   return c;
 }
 

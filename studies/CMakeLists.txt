@@ -33,6 +33,7 @@ add_library(causact_studies
   trial_frame.cpp
   simulated_stage_world.cpp
   stage_training.cpp
+  staged_directory.cpp
   statistics.cpp
   study_command.cpp
   study_rows.cpp

@@ -151,12 +151,9 @@ void addBenchCommand(CLI::App& app) {
   cmd->add_option("--models", r->models, "Reach model directory, to time the simple trainer too");
   cmd->callback([r] {
     if (!r->jsonPath.empty()) {
-      const std::filesystem::path json(r->jsonPath);
-      if (std::filesystem::exists(json))
+      if (std::filesystem::exists(r->jsonPath))
         throw BadInput("--json: '" + r->jsonPath + "' exists; choose a new file");
-      const std::filesystem::path dir = json.has_parent_path() ? json.parent_path() : ".";
-      if (!std::filesystem::is_directory(dir))
-        throw BadInput("--json: directory '" + dir.string() + "' does not exist");
+      requireNewFile(r->jsonPath, ".json", false, "--json");
     }
     const auto result = runBench(*r);
     std::cout << formatBench(result);

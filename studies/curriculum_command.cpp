@@ -29,6 +29,7 @@
 #include "studies/model_evaluation.h"
 #include "studies/output_files.h"
 #include "studies/stage_training.h"
+#include "studies/staged_directory.h"
 #include "studies/train_command.h"
 
 namespace causact {
@@ -118,10 +119,9 @@ void runCurriculum(const CurriculumRequest& r) {
   for (Stage stage : stages) requireStagePlacementsInside(stage, config, seen);
   if (r.threads < 1 || r.threads > 64) throw BadInput("--threads: must lie in [1, 64]");
   if (r.trials < 1 || r.trials > 1000) throw BadInput("--trials: must lie in [1, 1000]");
-  if (r.out.empty()) throw BadInput("--out: a directory is required");
-  requireFreshDirectory(r.out);
+  StagedDirectory staged(r.out);  // checked and made before the first stage trains
 
-  const fs::path out(r.out), models = out / "models";
+  const fs::path out = staged.path(), models = out / "models";
   fs::create_directories(models);
   auto put = [&](const fs::path& file, const std::string& text) {
     writeFileAtomically(file.string(), text);
@@ -229,6 +229,7 @@ void runCurriculum(const CurriculumRequest& r) {
                     {"figure", figureProblem.empty() ? json("figure7.png") : json(nullptr)},
                     {"wall_s", total}};
   put(out / "run.json", run.dump(2) + "\n");
+  staged.commit();
   std::cout << resultsTable(e.summary) << "curriculum: " << std::fixed << std::setprecision(1)
             << total << " s in all";
   for (Stage stage : stages)
@@ -245,7 +246,7 @@ void addCurriculumCommand(CLI::App& app) {
       "Train reach, then simple and causative side by side, evaluate them, draw Figure 7 (the main "
       "job)");
   cmd->add_option("--out", r->out, "Directory to create")->required();
-  cmd->add_option("--config", r->config, "Learner configuration: default, smoke, or a JSON file")
+  cmd->add_option("--config", r->config, "Learner configuration: default, smoke, paper, or a JSON file")
       ->capture_default_str();
   addSeedOption(*cmd, r->seed, "Random seed");
   cmd->add_option("--threads", r->threads,

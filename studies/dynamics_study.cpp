@@ -15,6 +15,7 @@
 #include "studies/locations.h"
 #include "studies/model_evaluation.h"
 #include "studies/output_files.h"
+#include "studies/staged_directory.h"
 #include "studies/plot_command.h"
 #include "studies/torque_share.h"
 #include "studies/train_command.h"
@@ -199,7 +200,7 @@ json runDynamicsStudy(const std::string& models, const std::string& out,
   const std::string locFile = evaluationLocationsFile("", models);
   const NamedLocation where = findLocation(readEvaluationLocations("", models), o.location,
                                            locFile.empty() ? "the built-in locations" : locFile);
-  requireFreshDirectory(out);
+  StagedDirectory staged(out);  // checked and made before the trials run
 
   EvaluationOptions eval;
   eval.trials = o.trials;
@@ -208,8 +209,7 @@ json runDynamicsStudy(const std::string& models, const std::string& out,
   eval.stages = o.stages;
   eval.setFromConfig(config);
   const Evaluation evaluation = evaluateModel(model, {where}, eval);
-  fs::create_directories(out);
-  const fs::path evalCsv = fs::path(out) / "evaluation.csv";
+  const fs::path evalCsv = staged.path() / "evaluation.csv";
   writeFileAtomically(evalCsv.string(), evaluation.csv);
   const std::vector<EvaluationRow> rows = readEvaluationCsv(evalCsv.string());
 
@@ -232,7 +232,7 @@ json runDynamicsStudy(const std::string& models, const std::string& out,
     for (json& a : actions)
       if (a["action"] == action) entry = &a;
     const std::string dir = actionSlug(action) + (p.success ? "-success" : "-failure");
-    const fs::path folder = fs::path(out) / dir;
+    const fs::path folder = staged.path() / dir;
     const TrialSpec spec = makeRowSpec(row, config);
     const TrialRecord record = runTrial(spec);
     const RequestedOutcome want = requestedOutcome(row, config);
@@ -272,9 +272,10 @@ json runDynamicsStudy(const std::string& models, const std::string& out,
                 {"frames", o.frames},
                 {"view", o.view},
                 {"actions", actions}};
-  writeFileAtomically((fs::path(out) / "index.html").string(), indexHtml(study));
+  writeFileAtomically((staged.path() / "index.html").string(), indexHtml(study));
   study["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  writeFileAtomically((fs::path(out) / "study.json").string(), study.dump(2) + "\n");
+  writeFileAtomically((staged.path() / "study.json").string(), study.dump(2) + "\n");
+  staged.commit();
   return study;
 }
 

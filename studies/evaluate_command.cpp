@@ -8,6 +8,7 @@
 #include "studies/cli_errors.h"
 #include "studies/cli_options.h"
 #include "studies/output_files.h"
+#include "studies/staged_directory.h"
 
 #include <filesystem>
 #include <iostream>
@@ -19,6 +20,7 @@
 #include "studies/locations.h"
 #include "studies/model_evaluation.h"
 #include "studies/output_files.h"
+#include "studies/staged_directory.h"
 #include "studies/train_command.h"
 
 namespace causact {
@@ -29,8 +31,7 @@ void runEvaluate(const EvaluateRequest& req) {
   if (req.models.empty()) throw BadInput("--models: a model directory is required");
   const learning::ModelFile model = loadModelDirectory(req.models);
   const std::vector<NamedLocation> locations = readEvaluationLocations(req.locations, req.models);
-  if (req.out.empty()) throw BadInput("--out: a directory is required");
-  requireFreshDirectory(req.out);
+  StagedDirectory out(req.out);  // checked and made before the trials run
 
   EvaluationOptions options;
   options.trials = req.trials;
@@ -44,13 +45,13 @@ void runEvaluate(const EvaluateRequest& req) {
   Evaluation e = evaluateModel(model, locations, options);
   e.summary["models"] = req.models;
 
-  fs::create_directories(req.out);
   auto put = [&](const std::string& name, const std::string& text) {
-    writeFileAtomically((fs::path(req.out) / name).string(), text);
+    writeFileAtomically((out.path() / name).string(), text);
   };
   put("evaluation.csv", e.csv);
   put("summary.json", e.summary.dump(2) + "\n");
   put("locations.csv", locationsCsv(locations));
+  out.commit();
   std::cout << e.summary.dump(2) << "\n";
 }
 

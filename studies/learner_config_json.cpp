@@ -465,6 +465,13 @@ LearnerConfig applyLearnerConfigJson(LearnerConfig preset, const json& overrides
   return c;
 }
 
+std::optional<LearnerConfig> findLearnerPreset(const std::string& name) {
+  if (name == "default") return makeDefaultLearnerConfig();
+  if (name == "smoke") return makeSmokeLearnerConfig();
+  if (name == "paper") return makePaperLearnerConfig();
+  return std::nullopt;
+}
+
 LearnerConfig resolveLearnerConfigJson(json j, const std::string& where) {
   if (!j.is_object()) throw BadInput("--config: " + where + ": expected a JSON object");
   std::string preset = "default";
@@ -473,16 +480,17 @@ LearnerConfig resolveLearnerConfigJson(json j, const std::string& where) {
     preset = j["preset"].get<std::string>();
     j.erase("preset");
   }
-  if (preset != "default" && preset != "smoke")
-    throw BadInput("--config: preset '" + preset + "' is unknown (default, smoke)");
-  return applyLearnerConfigJson(preset == "smoke" ? makeSmokeLearnerConfig() : makeDefaultLearnerConfig(), j);
+  const std::optional<LearnerConfig> base = findLearnerPreset(preset);
+  if (!base)
+    throw BadInput("--config: preset '" + preset + "' is unknown (" + kLearnerPresetNames + ")");
+  return applyLearnerConfigJson(*base, j);
 }
 
 LearnerConfig resolveLearnerConfig(const std::string& nameOrFile) {
-  if (nameOrFile == "default") return makeDefaultLearnerConfig();
-  if (nameOrFile == "smoke") return makeSmokeLearnerConfig();
+  if (const std::optional<LearnerConfig> preset = findLearnerPreset(nameOrFile)) return *preset;
   if (!std::filesystem::exists(nameOrFile))
-    throw BadInput("--config: '" + nameOrFile + "' is neither a preset (default, smoke) nor a file");
+    throw BadInput("--config: '" + nameOrFile + "' is neither a preset (" + kLearnerPresetNames +
+                   ") nor a file");
   std::ifstream in(nameOrFile);
   json j;
   try {

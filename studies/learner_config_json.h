@@ -2,6 +2,7 @@
 // the resolved values beside every run.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -15,7 +16,13 @@ namespace causact {
 /// in learner_config.h in snake_case.
 nlohmann::json learnerConfigJson(const learning::LearnerConfig& config);
 
-/// `preset` ("default" or "smoke") with the values of `overrides` applied.
+/// The presets' names, for messages and help.
+inline constexpr const char* kLearnerPresetNames = "default, smoke, paper";
+
+/// The preset of that name (learner_config.h: default, smoke, paper), or nothing.
+std::optional<learning::LearnerConfig> findLearnerPreset(const std::string& name);
+
+/// `preset` (a preset's configuration) with the values of `overrides` applied.
 /// Only keys that learnerConfigJson() writes are accepted; every value is checked
 /// against its bounds (whole numbers must be JSON integers).
 ///

@@ -13,6 +13,7 @@
 #include "studies/cli_options.h"
 #include "studies/output_files.h"
 #include "studies/perturbation_map.h"
+#include "studies/staged_directory.h"
 
 namespace causact {
 
@@ -35,9 +36,10 @@ void runMapCommand(MapArguments& a) {
   } catch (const std::invalid_argument& e) {
     throw BadInput(std::string("map: ") + e.what());
   }
-  requireFreshDirectory(a.out);  // before the trials run, not after
+  StagedDirectory out(a.out);  // checked and made before the trials run
   const auto cells = runPerturbationMap(map);
-  const auto summary = writePerturbationMap(a.out, map, cells);
+  const auto summary = writePerturbationMap(out.path().string(), map, cells);
+  out.commit();
   std::cout << cells.size() << " perturbations:";
   for (const auto& [label, v] : summary["outcomes"].items())
     std::cout << " " << label << " " << v["count"].get<int>();

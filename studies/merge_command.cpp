@@ -13,6 +13,7 @@
 #include "studies/cli_errors.h"
 #include "studies/merged_runs.h"
 #include "studies/output_files.h"
+#include "studies/staged_directory.h"
 #include "studies/plot_scripts.h"
 
 namespace causact {
@@ -43,13 +44,12 @@ void runMerge(const MergeArguments& a) {
   std::vector<std::string> skipped;
   const std::vector<FinishedRun> runs = collectFinishedRuns(a.dirs, skipped);
   requireOneWorld(runs, a.allowMixed);
-  requireFreshDirectory(a.out);
+  StagedDirectory staged(a.out);
   json merged = mergeRuns(runs);
   merged["version"] = kVersion;
   merged["inputs"] = a.dirs;
   merged["incomplete_runs_left_out"] = skipped;
-  fs::create_directories(a.out);
-  const fs::path out(a.out);
+  const fs::path out = staged.path();
   writeFileAtomically((out / "merged.json").string(), merged.dump(2) + "\n");
   writeFileAtomically((out / "merged.csv").string(), mergedCsv(merged));
   try {
@@ -57,6 +57,7 @@ void runMerge(const MergeArguments& a) {
   } catch (const std::runtime_error& e) {
     std::cerr << "warning: figure7.png not drawn: " << e.what() << "\n";
   }
+  staged.commit();
   std::cout << "mean [95 % CI] over seeds, %\n";
   for (const json& g : merged["configurations"]) {
     std::cout << g["label"].get<std::string>() << " (" << g["runs"].get<int>() << " runs)\n";

@@ -16,6 +16,7 @@
 #include "studies/cli_errors.h"
 #include "studies/learned_trial.h"
 #include "studies/output_files.h"
+#include "studies/staged_directory.h"
 #include "studies/trial_files.h"
 
 namespace causact {
@@ -94,8 +95,7 @@ void runOptimal(const OptimalRequest& r) {
                            : r.matchVelocity == "no" ? VelocityMatch::No
                                                      : VelocityMatch::Auto;
   const LearnedTrial learned = readLearnedTrial(r.from);
-  if (r.out.empty()) throw BadInput("--out: a directory is required");
-  requireFreshDirectory(r.out);
+  StagedDirectory staged(r.out);  // checked and made before Ipopt runs
   const optimal::RigidArmModel model =
       optimal::RigidArmModel::fromBody(ArmHand(learned.spec.world.arm, learned.spec.world.hand),
                                        learned.spec.world.gravityAcceleration);
@@ -109,8 +109,7 @@ void runOptimal(const OptimalRequest& r) {
   }
   const optimal::SolveResult& solved = movement->solve();
 
-  fs::create_directories(r.out);
-  const fs::path out(r.out);
+  const fs::path out = staged.path();
   json replays;
   for (optimal::ReplayMode mode : {optimal::ReplayMode::OpenLoop, optimal::ReplayMode::Tracking}) {
     const TrialSpec spec = optimal::makeReplaySpec(learned.spec, movement, mode);
@@ -162,6 +161,7 @@ void runOptimal(const OptimalRequest& r) {
       {"learned", {{"tactile", learned.tactileClass}, {"event", learned.event ? json(*learned.event) : json(nullptr)}}},
       {"replays", replays}};
   writeFileAtomically((out / "optimal.json").string(), record.dump(2) + "\n");
+  staged.commit();
   std::cout << std::fixed << std::setprecision(3) << r.cost << " over " << match.target.duration
             << " s" << (match.velocityMatched ? " (palm velocity matched)" : "") << ": Ipopt "
             << solved.status << " in " << solved.iterations << " iterations, "

@@ -1,5 +1,7 @@
 #include "studies/output_files.h"
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -23,6 +25,8 @@ void requireNewFile(const std::string& path, const std::string& extension, bool 
   const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
   if (!fs::is_directory(dir))
     throw BadInput(option + ": directory '" + dir.string() + "' does not exist");
+  if (::access(dir.c_str(), W_OK | X_OK) != 0)
+    throw BadInput(option + ": no permission to write in '" + dir.string() + "'");
   if (fs::exists(p) && !overwrite)
     throw BadInput(option + ": '" + path + "' exists; pass --overwrite to replace it");
 }

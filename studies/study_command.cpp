@@ -19,6 +19,7 @@
 #include "studies/learned_vs_optimal.h"
 #include "studies/output_files.h"
 #include "studies/plot_scripts.h"
+#include "studies/staged_directory.h"
 #include "studies/study_rows.h"
 
 namespace causact {
@@ -76,10 +77,11 @@ std::string attributionTable(const json& summary) {
 
 void runFailureStudyCommand(const FailureStudyRequest& r) {
   const auto t0 = std::chrono::steady_clock::now();
-  const StudyRows input =
-      prepareStudyRows({r.models, r.from, r.locations, r.trials, r.seed, r.threads, {}}, r.out);
+  StagedDirectory staged(r.out);  // checked and made before the trials run
+  const StudyRows input = prepareStudyRows(
+      {r.models, r.from, r.locations, r.trials, r.seed, r.threads, {}}, staged.path().string());
   auto put = [&](const std::string& name, const std::string& text) {
-    writeFileAtomically((fs::path(r.out) / name).string(), text);
+    writeFileAtomically((staged.path() / name).string(), text);
   };
   const std::vector<StudiedTrial> trials = runFailureStudy(input.rows, input.config, r.threads);
   json summary = summarizeFailureStudy(trials);
@@ -95,11 +97,12 @@ void runFailureStudyCommand(const FailureStudyRequest& r) {
   put("trials.csv", studiedTrialsCsv(trials));
   put("summary.json", summary.dump(2) + "\n");
   try {
-    drawFigureAtomically("failure_attribution.py", {(fs::path(r.out) / "summary.json").string()},
-                         fs::path(r.out) / "attribution.png");
+    drawFigureAtomically("failure_attribution.py", {(staged.path() / "summary.json").string()},
+                         staged.path() / "attribution.png");
   } catch (const std::runtime_error& e) {
     std::cerr << "warning: attribution.png not drawn: " << e.what() << "\n";
   }
+  staged.commit();
   std::cout << attributionTable(summary) << "re-runs reproduced " << summary["reproduced"].get<int>()
             << " of " << trials.size() << " evaluation outcomes; " << std::fixed
             << std::setprecision(1) << wall << " s\nwrote " << r.out << "\n";
@@ -162,9 +165,11 @@ struct LearnedVsOptimalRequest {
 
 void runLearnedVsOptimalCommand(const LearnedVsOptimalRequest& r) {
   const auto t0 = std::chrono::steady_clock::now();
+  StagedDirectory staged(r.out);  // checked and made before the trials run
   const StudyRows input = prepareStudyRows(
-      {r.models, r.from, r.locations, r.trials, r.seed, r.options.threads, r.stages}, r.out);
-  const fs::path out(r.out);
+      {r.models, r.from, r.locations, r.trials, r.seed, r.options.threads, r.stages},
+      staged.path().string());
+  const fs::path out = staged.path();
   const std::vector<LearnedVsOptimalRow> studied =
       runLearnedVsOptimal(input.rows, input.config, r.options);
   writeFileAtomically((out / "comparison.csv").string(), comparisonCsv(studied));
@@ -205,6 +210,7 @@ void runLearnedVsOptimalCommand(const LearnedVsOptimalRequest& r) {
                     {"models", input.models}, {"threads", r.options.threads}, {"wall_s", wall},
                     {"solve_s", solveTimesJson(studied)}};
   writeFileAtomically((out / "run.json").string(), run.dump(2) + "\n");
+  staged.commit();
   std::cout << "learned movement's cost over its optimal counterpart's (median), and how often the "
                "optimal movement replayed gives the learned outcome\n"
             << std::left << std::setw(15) << "cost" << std::setw(26) << "action/set" << std::right

@@ -196,7 +196,7 @@ void addSweepCommand(CLI::App& app) {
       ->required();
   cmd->add_option("--seeds", a->seeds, "Seeds: A-B and single seeds, comma-separated (e.g. 101-120)")
       ->required();
-  cmd->add_option("--config", a->configs, "Preset (default, smoke) or configuration file; repeatable")
+  cmd->add_option("--config", a->configs, "Preset (default, smoke, paper) or configuration file; repeatable")
       ->capture_default_str();
   cmd->add_option("--set", a->sets, "KEY=V1,V2: a configuration key and its values; repeatable");
   cmd->add_option("--jobs", a->jobs, "Runs at once")->capture_default_str()->check(CLI::Range(1, 64));

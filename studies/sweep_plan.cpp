@@ -94,7 +94,7 @@ std::vector<SweepRun> planSweep(const SweepRequest& r,
   std::vector<SweepRun> runs;
   configFiles.clear();
   for (const std::string& config : r.configs) {
-    const bool isFile = config != "default" && config != "smoke";
+    const bool isFile = !findLearnerPreset(config);
     const std::string base = isFile ? fs::absolute(config).string() : config;
     resolveLearnerConfig(base);  // checks it (BadInput names --config)
     json baseJson;
@@ -141,8 +141,9 @@ std::vector<SweepRun> planSweep(const SweepRequest& r,
         run.seed = seed;
         run.dir = (out / "runs" / run.name).string();
         const std::string dir = shellQuote(run.dir);
+        // a run stopped midway left DIR.incomplete (staged_directory.h): start it again
         run.command = "[ -f " + shellQuote(run.dir + "/run.json") + " ] || { rm -rf " + dir +
-                      " && " + shellQuote(r.binary) + " curriculum --config " +
+                      " " + shellQuote(run.dir + ".incomplete") + " && " + shellQuote(r.binary) + " curriculum --config " +
                       shellQuote(configFile) + " --seed " + std::to_string(seed) + " --threads " +
                       std::to_string(r.threads) +
                       (r.trials > 0 ? " --trials " + std::to_string(r.trials) : std::string()) +

@@ -27,6 +27,7 @@
 #include "studies/model_description.h"
 #include "studies/output_files.h"
 #include "studies/stage_training.h"
+#include "studies/staged_directory.h"
 
 namespace causact {
 
@@ -115,14 +116,12 @@ void runTrain(const TrainRequest& r) {
     if (!model.reach) throw BadInput("--models: '" + r.models + "' holds no reach network");
   }
   requireStagePlacementsInside(r.stage, config, seen);
-  if (r.out.empty()) throw BadInput("--out: a directory is required");
-  requireFreshDirectory(r.out);
+  StagedDirectory out(r.out);  // checked and made before the stage trains
 
   const StageRun run = trainStage(r.stage, config, r.seed, seen, model, r.threads);
 
-  fs::create_directories(r.out);
   auto put = [&](const std::string& name, const std::string& text) {
-    writeFileAtomically((fs::path(r.out) / name).string(), text);
+    writeFileAtomically((out.path() / name).string(), text);
   };
   put("model.causact", modelFileText(model));
   put("world.json", worldRecordText());
@@ -138,6 +137,7 @@ void runTrain(const TrainRequest& r) {
                {"config", r.config},
                {"models_from", r.models.empty() ? json(nullptr) : json(r.models)}});
   put("run.json", info.dump(2) + "\n");
+  out.commit();
   std::cout << "trained " << stage << ": " << run.curve.size() << " trials in "
             << run.wallSeconds << " s, success " << info["success_rate_last_quarter"].get<double>()
             << " over the last quarter\n"
@@ -159,7 +159,7 @@ void addTrainCommand(CLI::App& app) {
       ->required();
   cmd->add_option("--models", r->models,
                   "Directory with the earlier stages' model (for simple and causative)");
-  cmd->add_option("--config", r->config, "default, smoke, or a JSON file {\"preset\": ..., overrides}")
+  cmd->add_option("--config", r->config, "default, smoke, paper, or a JSON file {\"preset\": ..., overrides}")
       ->capture_default_str();
   cmd->add_option("--locations", r->locations, "Locations CSV name,x,y,set (default: built-in)");
   addSeedOption(*cmd, r->seed, "Random seed");

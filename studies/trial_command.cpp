@@ -16,6 +16,7 @@
 #include "studies/cli_errors.h"
 #include "studies/cli_options.h"
 #include "studies/output_files.h"
+#include "studies/staged_directory.h"
 #include "studies/trial_files.h"
 
 namespace causact {
@@ -68,9 +69,10 @@ void runTrialCommand(TrialArguments& a) {
   } catch (const std::invalid_argument& e) {
     throw BadInput(std::string("trial: ") + e.what());
   }
-  requireFreshDirectory(a.out);  // before the trial runs, not after
+  StagedDirectory out(a.out);  // checked and made before the trial runs
   const TrialRecord record = runTrial(trial);
-  writeTrialDirectory(a.out, trial, record);
+  writeTrialDirectory(out.path().string(), trial, record);
+  out.commit();
   std::cout << describeOutcome(trial, record.outcome) << "\n"
             << "wrote " << a.out << "/timeseries.csv and trial.json\n";
 }

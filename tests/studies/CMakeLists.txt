@@ -15,3 +15,4 @@ causact_add_test(studies_failure_study_test SOURCES failure_study_test.cpp LIBS 
 causact_add_test(studies_movement_metrics_test SOURCES movement_metrics_test.cpp LIBS causact::studies)
 causact_add_test(studies_learned_vs_optimal_test SOURCES learned_vs_optimal_test.cpp LIBS causact::studies)
 causact_add_test(studies_output_files_test SOURCES output_files_test.cpp LIBS causact::studies)
+causact_add_test(studies_staged_directory_test SOURCES staged_directory_test.cpp LIBS causact::studies)

@@ -552,5 +552,71 @@ TEST(LearnerConfigJson, ShippedExampleConfigurationsLoad) {
   EXPECT_EQ(learnerConfigJson(six)["simple"], learnerConfigJson(def)["simple"]);
 }
 
+/// Every leaf of a written configuration, keyed by its dotted path.
+void flatten(const nlohmann::json& j, const std::string& path,
+             std::map<std::string, nlohmann::json>& out) {
+  for (const auto& [key, v] : j.items()) {
+    const std::string at = path.empty() ? key : path + "." + key;
+    if (v.is_object()) {
+      flatten(v, at, out);
+    } else {
+      out[at] = v;
+    }
+  }
+}
+
+// The paper preset is the default with each extension switched off, at the values the paper's
+// text gives (§2.3, Appendix Algorithms 1–3), and nothing else changed: a key that differs and
+// is not listed, or a listed one at another value, fails.
+TEST(LearnerConfigJson, ThePaperPresetSwitchesOffTheExtensionsAndNothingElse) {
+  const nlohmann::json nothing;  // listed keys whose value the paper does not give
+  const std::map<std::string, nlohmann::json> paperValues{
+      {"reach.hidden", 3},  // "a hidden layer with three units"
+      {"reach.check_touch_goal", false},  // Algorithm 1 logs the best touch unchecked
+      {"reach.check_needs_touch", false},
+      {"reach.replay.store_capacity", 200},  // "the most recent 200 logged training items"
+      {"reach.replay.trials_per_update", 1},  // "after each trial, ... trained"
+      {"reach.replay.noise.clock", "logged_item"},  // noise reduced when an item is logged
+      {"reach.replay.noise.anneal_steps", nothing},
+      {"simple.hidden", 15},  // "a single hidden layer of 15 neurons"
+      {"simple.placement_jitter_m", 0.0},
+      {"simple.probes.chain", 0},
+      {"simple.probes.only", nlohmann::json::array()},
+      {"simple.replay.fed_jitter", 0.0},
+      {"simple.replay.balanced_store", false},  // discard the oldest item
+      {"simple.replay.store_capacity", 200},
+      {"simple.replay.trials_per_update", 1},
+      {"simple.replay.noise.clock", "logged_item"},
+      {"simple.replay.noise.anneal_steps", nothing},
+      {"causative.hidden", 15},  // the paper's only size for a cascade network
+      {"causative.placement_jitter_m", 0.0},
+      {"causative.probes.chain", 0},
+      {"causative.trial.settle_speed_rad_s", 0.0},  // Δ1 runs "while θ ≠ θp"
+      {"causative.replay.store_capacity", 200},
+      {"causative.replay.trials_per_update", 1},
+      {"causative.replay.noise.clock", "logged_item"},
+      {"causative.replay.noise.anneal_steps", nothing}};
+  std::map<std::string, nlohmann::json> def, paper;
+  flatten(learnerConfigJson(learning::makeDefaultLearnerConfig()), "", def);
+  flatten(learnerConfigJson(*findLearnerPreset("paper")), "", paper);
+  ASSERT_EQ(def.size(), paper.size());
+  for (const auto& [key, value] : paper) {
+    const auto listed = paperValues.find(key);
+    if (listed == paperValues.end()) {
+      EXPECT_EQ(value, def.at(key)) << key << " differs from the default but is not listed";
+    } else if (!listed->second.is_null()) {
+      EXPECT_EQ(value, listed->second) << key;
+    }
+  }
+  for (const auto& [key, value] : paperValues) EXPECT_TRUE(paper.count(key)) << key;
+  // the noise clock's lengths are positive: the noise falls
+  for (const char* stage : {"reach", "simple", "causative"})
+    EXPECT_GT(paper.at(std::string(stage) + ".replay.noise.anneal_steps").get<int>(), 0);
+  // "paper" names the preset on the command line and in a file
+  EXPECT_EQ(learnerConfigJson(resolveLearnerConfig("paper")),
+            learnerConfigJson(resolveLearnerConfigJson({{"preset", "paper"}}, "test")));
+  EXPECT_FALSE(findLearnerPreset("papers"));
+}
+
 }  // namespace
 }  // namespace causact
