@@ -312,9 +312,9 @@ struct LearnerConfig {
 };
 
 /// Items each stage of the paper preset logs over its trials (makePaperLearnerConfig).
-inline constexpr int kPaperReachLoggedItems = 2000;
-inline constexpr int kPaperSimpleLoggedItems = 1500;
-inline constexpr int kPaperCausativeLoggedItems = 1500;
+inline constexpr int kPaperReachLoggedItems = 400;
+inline constexpr int kPaperSimpleLoggedItems = 620;
+inline constexpr int kPaperCausativeLoggedItems = 580;
 
 /// Defaults above.
 inline LearnerConfig makeDefaultLearnerConfig() { return {}; }

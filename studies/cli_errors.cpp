@@ -5,6 +5,16 @@
 
 namespace causact {
 
+BadInput asFlagError(const std::invalid_argument& specError) {
+  const std::string text = specError.what();
+  const std::size_t colon = text.find(':');
+  if (colon == std::string::npos || colon == 0) return BadInput(text);
+  std::string flag = "--" + text.substr(0, colon);
+  for (char& ch : flag)
+    if (ch == ' ') ch = '-';
+  return BadInput(flag + text.substr(colon));
+}
+
 std::vector<double> parseNumberList(const std::string& text, std::size_t count,
                                     const std::string& what) {
   std::vector<double> values;

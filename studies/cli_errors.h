@@ -17,6 +17,10 @@ class BadInput : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A trial specification's complaint "field name: what is wrong" (validateTrialSpec) as the
+/// BadInput "--field-name: what is wrong" of the flag that sets the field.
+BadInput asFlagError(const std::invalid_argument& specError);
+
 /// Parses "a,b,c" into exactly `count` finite numbers.
 /// @throws BadInput naming `what` if the text is malformed.
 std::vector<double> parseNumberList(const std::string& text, std::size_t count,

@@ -45,6 +45,14 @@ int run(int argc, char** argv) {
   addMergeCommand(app);
   addPlotCommand(app);
   addFilmstripCommand(app);
+  if (argc > 1 && argv[1][0] != '-') {
+    try {
+      app.get_subcommand(argv[1]);
+    } catch (const CLI::OptionNotFound&) {
+      std::cerr << "causact: unknown command '" << argv[1] << "' (causact --help lists them)\n";
+      return kExitBadInput;
+    }
+  }
   try {
     app.parse(argc, argv);  // the chosen subcommand runs in its callback
   } catch (const CLI::Success& e) {  // --help, --version

@@ -34,7 +34,7 @@ void runMapCommand(MapArguments& a) {
   try {
     validatePerturbationMapSpec(map);
   } catch (const std::invalid_argument& e) {
-    throw BadInput(std::string("map: ") + e.what());
+    throw asFlagError(e);
   }
   StagedDirectory out(a.out);  // checked and made before the trials run
   const auto cells = runPerturbationMap(map);

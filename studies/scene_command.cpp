@@ -70,12 +70,9 @@ void validate(const SceneRequest& r) {
                        "]");
   }
   if (r.out.empty()) throw BadInput("--out: a PNG path is required");
-  const fs::path out(r.out);
-  const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
-  if (!fs::is_directory(dir))
-    throw BadInput("--out: directory '" + dir.string() + "' does not exist");
-  if (!r.overwrite && (fs::exists(out) || fs::exists(r.out + ".json")))
-    throw BadInput("--out: '" + r.out + "' (or its .json sidecar) exists; pass --overwrite to replace it");
+  requireNewFile(r.out, ".png", r.overwrite);
+  if (!r.overwrite && fs::exists(r.out + ".json"))
+    throw BadInput("--out: '" + r.out + ".json' (the sidecar) exists; pass --overwrite to replace it");
 }
 
 }  // namespace

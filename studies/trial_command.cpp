@@ -67,7 +67,7 @@ void runTrialCommand(TrialArguments& a) {
   try {
     validateTrialSpec(trial);
   } catch (const std::invalid_argument& e) {
-    throw BadInput(std::string("trial: ") + e.what());
+    throw asFlagError(e);
   }
   StagedDirectory out(a.out);  // checked and made before the trial runs
   const TrialRecord record = runTrial(trial);

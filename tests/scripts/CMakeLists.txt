@@ -20,3 +20,6 @@ set_tests_properties(sweep_parallel_slurm_lines_merge PROPERTIES TIMEOUT 600)
 add_test(NAME sweep_on_one_node_slurm
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_FILE:causact>)
 set_tests_properties(sweep_on_one_node_slurm PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+add_test(NAME hostile_inputs_refused
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/hostile_inputs_test.sh $<TARGET_FILE:causact>)
+set_tests_properties(hostile_inputs_refused PROPERTIES TIMEOUT 300)
