@@ -32,9 +32,11 @@ add_library(causact_studies
   shell_quote.cpp
   trial_frame.cpp
   simulated_stage_world.cpp
+  stage_checkpoint.cpp
   stage_training.cpp
   staged_directory.cpp
   statistics.cpp
+  stop_request.cpp
   study_command.cpp
   study_rows.cpp
   sweep_command.cpp

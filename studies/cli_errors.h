@@ -10,6 +10,7 @@ namespace causact {
 constexpr int kExitOk = 0;        ///< success
 constexpr int kExitInternal = 1;  ///< internal failure
 constexpr int kExitBadInput = 2;  ///< bad input: the message names the argument or field
+constexpr int kExitStopped = 3;   ///< stopped by SIGINT or SIGTERM after writing a checkpoint
 
 /// Thrown for input the user must fix; the message names what is wrong.
 class BadInput : public std::runtime_error {

@@ -15,6 +15,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
 #include <iomanip>
 #include <iostream>
 #include <mutex>
@@ -28,8 +31,10 @@
 #include "studies/locations.h"
 #include "studies/model_evaluation.h"
 #include "studies/output_files.h"
+#include "studies/stage_checkpoint.h"
 #include "studies/stage_training.h"
 #include "studies/staged_directory.h"
+#include "studies/stop_request.h"
 #include "studies/train_command.h"
 
 namespace causact {
@@ -99,10 +104,68 @@ std::string drawFigure(const fs::path& summary, const fs::path& png) {
 
 }  // namespace
 
-void runCurriculum(const CurriculumRequest& r) {
-  const learning::LearnerConfig config = resolveLearnerConfig(r.config);
+namespace {
+
+/// The request a run was started with, kept beside its files so that `--resume` continues it.
+json runRequestJson(const CurriculumRequest& r, const std::vector<learning::Stage>& stages) {
+  return {{"version", kVersion}, {"config", r.config},   {"seed", r.seed},
+          {"trials", r.trials},  {"stages", stageNames(stages)},
+          {"models", r.models},  {"out", r.out}};
+}
+
+/// `request` with the stopped run's request and files in `staging` (version, seed,
+/// configuration, locations, stages, trials, models); refuses a build, seed or configuration
+/// that differs from the stopped run's.
+CurriculumRequest resumedRequest(const CurriculumRequest& request, const fs::path& staging) {
+  const fs::path file = staging / "run_request.json";
+  json j;
+  try {
+    std::ifstream in(file);
+    j = json::parse(in);
+  } catch (const std::exception& e) {
+    throw BadInput("--resume: " + file.string() + ": " + e.what());
+  }
+  const std::string version = j.value("version", "");
+  if (version != kVersion)
+    throw BadInput("--resume: '" + staging.string() + "' was started by causact " + version +
+                   ", this is " + kVersion + ": finish it with that build, or start again");
+  CurriculumRequest r = request;
+  const std::uint64_t seed = j.at("seed").get<std::uint64_t>();
+  if (request.seedGiven && request.seed != seed)
+    throw BadInput("--seed: the stopped run has seed " + std::to_string(seed) + ", not " +
+                   std::to_string(request.seed));
+  const fs::path config = staging / "config.json";
+  if (request.configGiven &&
+      learnerConfigJson(resolveLearnerConfig(request.config)) !=
+          learnerConfigJson(resolveLearnerConfig(config.string())))
+    throw BadInput("--config: '" + request.config +
+                   "' is not the configuration of the stopped run (" + config.string() + ")");
+  r.seed = seed;
+  r.config = j.at("config").get<std::string>();
+  r.trials = j.at("trials").get<int>();
+  r.models = j.at("models").get<std::string>();
+  r.out = j.at("out").get<std::string>();
+  r.stages.clear();
+  for (const json& name : j.at("stages")) r.stages.push_back(*learning::parseStage(name.get<std::string>()));
+  return r;
+}
+
+}  // namespace
+
+void runCurriculum(const CurriculumRequest& request) {
+  const bool resuming = !request.resume.empty();
+  if (resuming && !request.out.empty()) throw BadInput("--out: give --out or --resume, not both");
+  if (!resuming && request.out.empty()) throw BadInput("--out: a directory is required");
+  if (request.checkpointEvery < 1) throw BadInput("--checkpoint-every: must be at least 1");
+  std::optional<StagedDirectory> staged;
+  if (resuming) staged.emplace(StagedDirectory::resume(request.resume));
+  const CurriculumRequest r = resuming ? resumedRequest(request, staged->path()) : request;
+  // a resumed run reads its configuration and locations from its own files
+  const learning::LearnerConfig config =
+      resolveLearnerConfig(resuming ? (staged->path() / "config.json").string() : r.config);
   const std::vector<NamedLocation> locations =
-      r.locations.empty() ? defaultLocations() : readLocationsCsv(r.locations);
+      resuming ? readLocationsCsv((staged->path() / "locations.csv").string())
+               : r.locations.empty() ? defaultLocations() : readLocationsCsv(r.locations);
   const std::vector<learning::Location> seen = locationsInSet(locations, "seen");
   using learning::Stage;
   std::vector<Stage> stages =
@@ -119,19 +182,38 @@ void runCurriculum(const CurriculumRequest& r) {
   for (Stage stage : stages) requireStagePlacementsInside(stage, config, seen);
   if (r.threads < 1 || r.threads > 64) throw BadInput("--threads: must lie in [1, 64]");
   if (r.trials < 1 || r.trials > 1000) throw BadInput("--trials: must lie in [1, 1000]");
-  StagedDirectory staged(r.out);  // checked and made before the first stage trains
+  if (!resuming) staged.emplace(r.out);  // checked and made before the first stage trains
 
-  const fs::path out = staged.path(), models = out / "models";
+  const fs::path out = staged->path(), models = out / "models";
   fs::create_directories(models);
   auto put = [&](const fs::path& file, const std::string& text) {
     writeFileAtomically(file.string(), text);
   };
   const std::string configText = learnerConfigJson(config).dump(2) + "\n";
-  put(out / "config.json", configText);
-  put(out / "locations.csv", locationsCsv(locations));
+  if (!resuming) {
+    put(out / "config.json", configText);
+    put(out / "locations.csv", locationsCsv(locations));
+    put(out / "run_request.json", runRequestJson(r, stages).dump(2) + "\n");
+  }
   put(models / "config.json", configText);
   put(models / "locations.csv", locationsCsv(locations));
   put(models / "world.json", worldRecordText());
+  // each stage's checkpoint, if the stopped run left one
+  std::map<Stage, StageCheckpoint> checkpoints;
+  if (resuming)
+    for (Stage stage : stages)
+      if (fs::exists(stageCheckpointPath(out, stage)))
+        checkpoints[stage] = readStageCheckpoint(stageCheckpointPath(out, stage));
+  auto resumeOf = [&](Stage stage) {
+    StageResume resume;
+    if (checkpoints.count(stage)) resume.from = &checkpoints.at(stage);
+    resume.every = r.checkpointEvery;
+    resume.save = [&put, &out, stage](const StageCheckpoint& c) {
+      put(stageCheckpointPath(out, stage), stageCheckpointText(c));
+    };
+    return resume;
+  };
+  installStopHandlers();
 
   // every stage the model will hold is evaluated: those trained here and those it was given
   std::vector<Stage> evaluated;
@@ -184,20 +266,30 @@ void runCurriculum(const CurriculumRequest& r) {
   std::vector<Stage> sideBySide;
   for (Stage stage : stages)
     if (learning::readsOnlyTheReachNetwork(stage)) sideBySide.push_back(stage);
-  if (stages.front() == Stage::Reach) {
-    const StageRun run = trainStage(Stage::Reach, config, r.seed, seen, model, r.threads);
-    record(run, model);
-  }
-  if (sideBySide.size() == 1) {
-    const StageRun run = trainStage(sideBySide.front(), config, r.seed, seen, model, r.threads);
-    record(run, model);
-  } else if (sideBySide.size() > 1) {
-    trainStagesSideBySide(sideBySide, config, r.seed, seen, model, r.threads, record,
-                          [&](Stage stage, const learning::ModelFile& holding) {
-                            evaluate(Stage::Reach, holding);
-                            evaluate(stage, holding);
-                          });
-    timings["side_by_side"] = stageNames(sideBySide);
+  const std::string resumeHint =
+      "; resume it with: causact curriculum --resume " + (resuming ? request.resume : r.out);
+  try {
+    if (stages.front() == Stage::Reach) {
+      const StageRun run =
+          trainStage(Stage::Reach, config, r.seed, seen, model, r.threads, resumeOf(Stage::Reach));
+      record(run, model);
+    }
+    if (sideBySide.size() == 1) {
+      const StageRun run = trainStage(sideBySide.front(), config, r.seed, seen, model, r.threads,
+                                      resumeOf(sideBySide.front()));
+      record(run, model);
+    } else if (sideBySide.size() > 1) {
+      trainStagesSideBySide(sideBySide, config, r.seed, seen, model, r.threads, record,
+                            [&](Stage stage, const learning::ModelFile& holding) {
+                              evaluate(Stage::Reach, holding);
+                              evaluate(stage, holding);
+                            },
+                            resumeOf);
+      timings["side_by_side"] = stageNames(sideBySide);
+    }
+  } catch (const StopRequested& e) {
+    staged->keep();
+    throw StopRequested(std::string(e.what()) + "; the run is in " + out.string() + resumeHint);
   }
   for (Stage stage : evaluation.stages()) evaluate(stage, model);  // those left
   Evaluation e = evaluation.finish();
@@ -225,11 +317,15 @@ void runCurriculum(const CurriculumRequest& r) {
                     {"config", r.config},
                     {"stages", stageNames(stages)},
                     {"models_from", r.models.empty() ? json(nullptr) : json(r.models)},
+                    {"resumed", resuming},
                     {"timings", timings},
                     {"figure", figureProblem.empty() ? json("figure7.png") : json(nullptr)},
                     {"wall_s", total}};
   put(out / "run.json", run.dump(2) + "\n");
-  staged.commit();
+  // a finished run needs neither its checkpoints nor its request (run.json says it all)
+  for (Stage stage : stages) fs::remove(stageCheckpointPath(out, stage));
+  fs::remove(out / "run_request.json");
+  staged->commit();
   std::cout << resultsTable(e.summary) << "curriculum: " << std::fixed << std::setprecision(1)
             << total << " s in all";
   for (Stage stage : stages)
@@ -245,7 +341,14 @@ void addCurriculumCommand(CLI::App& app) {
       "curriculum",
       "Train reach, then simple and causative side by side, evaluate them, draw Figure 7 (the main "
       "job)");
-  cmd->add_option("--out", r->out, "Directory to create")->required();
+  cmd->add_option("--out", r->out, "Directory to create");
+  cmd->add_option("--resume", r->resume,
+                  "Finish the run that was stopped (DIR or DIR.incomplete), with its seed and "
+                  "configuration");
+  cmd->add_option("--checkpoint-every", r->checkpointEvery,
+                  "Exploration trials between a stage's checkpoints")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000000));
   cmd->add_option("--config", r->config, "Learner configuration: default, smoke, paper, or a JSON file")
       ->capture_default_str();
   addSeedOption(*cmd, r->seed, "Random seed");
@@ -257,7 +360,11 @@ void addCurriculumCommand(CLI::App& app) {
                "Comma-separated subset of reach,simple,causative (default: all)");
   cmd->add_option("--models", r->models, "Start from the stages in this model directory");
   cmd->add_option("--locations", r->locations, "Locations CSV name,x,y,set (default: built-in)");
-  cmd->callback([r] { runCurriculum(*r); });
+  cmd->callback([r, cmd] {
+    r->seedGiven = cmd->count("--seed") > 0;
+    r->configGiven = cmd->count("--config") > 0;
+    runCurriculum(*r);
+  });
 }
 
 }  // namespace causact

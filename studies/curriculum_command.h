@@ -16,6 +16,10 @@ namespace causact {
 
 struct CurriculumRequest {
   std::string out;                  ///< directory to create (must not hold files)
+  std::string resume;               ///< or: the stopped run to finish (its DIR or DIR.incomplete)
+  bool seedGiven = false;           ///< --seed was given (a resumed run must have the same)
+  bool configGiven = false;         ///< --config was given (a resumed run must have the same)
+  int checkpointEvery = 100;        ///< exploration trials between a stage's checkpoints
   std::string config = "default";   ///< "default", "smoke", or a JSON file
   std::string locations;            ///< locations CSV; built-in locations if empty
   std::string models;               ///< optional: start from the stages in this directory
@@ -39,7 +43,16 @@ struct CurriculumRequest {
 /// notebooks_data/figure7.py and /usr/bin/python3; skipped with a warning if that fails),
 /// `out`/config.json, `out`/locations.csv and `out`/run.json (version, seed, stage and
 /// evaluation timings); prints a results table.
-/// @throws BadInput for a bad request (nothing is written then).
+/// Everything is written under `out`.incomplete and renamed to `out` at the end
+/// (StagedDirectory); each stage writes checkpoint_<stage>.json there every
+/// `checkpointEvery` exploration trials and at its end (StageCheckpoint). With `resume`, the
+/// stopped run's directory is taken over: its request (run_request.json: version, seed,
+/// configuration, stages, evaluation trials, models) is reused, each stage continues from its
+/// checkpoint, and every stage is evaluated again, so the files are those of a run that was
+/// never stopped.
+/// @throws BadInput for a bad request (nothing is written then), or a resume whose build,
+///   seed or configuration differs from the stopped run's.
+/// @throws StopRequested after SIGINT or SIGTERM, once every training stage wrote its checkpoint.
 void runCurriculum(const CurriculumRequest& request);
 
 /// Registers `curriculum` on `app`: its options, and a callback that runs it.

@@ -17,6 +17,7 @@
 #include "studies/optimal_command.h"
 #include "studies/plot_command.h"
 #include "studies/scene_command.h"
+#include "studies/stop_request.h"
 #include "studies/study_command.h"
 #include "studies/sweep_command.h"
 #include "studies/train_command.h"
@@ -63,6 +64,9 @@ int run(int argc, char** argv) {
   } catch (const BadInput& e) {
     std::cerr << "causact: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const StopRequested& e) {
+    std::cerr << "causact: stopped: " << e.what() << "\n";
+    return kExitStopped;
   }
   return kExitOk;
 }

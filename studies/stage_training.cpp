@@ -14,6 +14,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <type_traits>
 #include <utility>
 
 #include "learning/causative_trainer.h"
@@ -22,6 +23,8 @@
 #include "studies/cli_errors.h"
 #include "studies/locations.h"
 #include "studies/simulated_stage_world.h"
+#include "studies/stage_checkpoint.h"
+#include "studies/stop_request.h"
 
 namespace causact {
 
@@ -34,7 +37,10 @@ namespace {
 /// split the trial loop; one report serves one call (it counts the call's records).
 class ProgressReport {
  public:
-  ProgressReport(learning::Stage stage, int trials) : stage_(learning::toString(stage)), trials_(trials) {}
+  /// `explored`: exploration trials run before this call (a resumed stage).
+  ProgressReport(learning::Stage stage, int trials, int explored = 0)
+      : stage_(learning::toString(stage)), trials_(trials), explored_(explored),
+        lastExplored_(explored) {}
 
   void operator()(const std::vector<learning::TrialRecord>& records) {
     for (std::size_t i = counted_; i < records.size(); ++i) explored_ += records[i].probe ? 0 : 1;
@@ -80,41 +86,88 @@ void requireStagePlacementsInside(learning::Stage stage, const learning::Learner
 
 StageRun trainStage(learning::Stage stage, const learning::LearnerConfig& config,
                     std::uint64_t seed, const std::vector<learning::Location>& seen,
-                    learning::ModelFile& model, int threads) {
+                    learning::ModelFile& model, int threads, const StageResume& resume) {
   const std::string name = learning::toString(stage);
   if (stage != learning::Stage::Reach && !model.reach)
     throw BadInput("--models: stage '" + name + "' needs a trained reach network");
   if (stage != learning::Stage::Reach && seen.empty())
     throw BadInput("--locations: no location in set 'seen' to train on");
   if (threads < 1 || threads > 64) throw BadInput("--threads: must lie in [1, 64]");
+  if (resume.from && resume.from->run.stage != stage)
+    throw BadInput("--resume: the checkpoint is of another stage");
   const SimulatedWorlds simulated(threads, stageTrials(config));
   const std::vector<learning::StageWorld*>& worlds = simulated.pointers();
-  StageRun run;
-  run.stage = stage;
+  StageRun before;  // what the checkpoint resumed from holds
+  before.stage = stage;
+  if (resume.from) before = resume.from->run;
   const auto t0 = std::chrono::steady_clock::now();
+  // the run so far: the checkpoint's, then this call's records and counts
+  auto runSoFar = [&](const std::vector<learning::TrialRecord>& records) {
+    StageRun run = before;
+    run.curve.insert(run.curve.end(), records.begin(), records.end());
+    run.wallSeconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    run.simulatedTrials += simulated.trialCount();
+    run.failedTrials += simulated.failureCount();
+    run.fallbackTrials += simulated.fallbackCount();
+    return run;
+  };
+  int savedAt = 0;  // exploration trials at the last checkpoint
+  // after each batch: progress, and a checkpoint when due or when a stop was asked for
+  auto batchDone = [&](auto& state, int trials, ProgressReport& progress) {
+    return [&, trials, st = &state, report = &progress](
+               const std::vector<learning::TrialRecord>& records) {
+      auto& state = *st;
+      (*report)(records);
+      if (!resume.save) return;
+      const bool stop = isStopRequested();
+      if (!stop && state.trial - savedAt < resume.every && state.trial < trials) return;
+      StageCheckpoint c;
+      if (stage != learning::Stage::Reach) c.model.reach = model.reach;
+      if constexpr (std::is_same_v<std::decay_t<decltype(state)>, learning::ReachTrainerState>)
+        c.model.reach = state;
+      if constexpr (std::is_same_v<std::decay_t<decltype(state)>, learning::SimpleTrainerState>)
+        c.model.simple = state;
+      if constexpr (std::is_same_v<std::decay_t<decltype(state)>, learning::CausativeTrainerState>)
+        c.model.causative = state;
+      c.run = runSoFar(records);
+      resume.save(c);
+      savedAt = state.trial;
+      if (stop)
+        throw StopRequested(name + " stopped after " + std::to_string(state.trial) +
+                            " exploration trials");
+    };
+  };
+  std::vector<learning::TrialRecord> records;
   if (stage == learning::Stage::Reach) {
-    learning::ReachTrainerState s = learning::makeReachTrainerState(config.reach, seed);
-    run.curve = learning::trainReach(config.reach, s, worlds, config.reach.trials,
-                                     ProgressReport(stage, config.reach.trials));
+    learning::ReachTrainerState s = resume.from ? *resume.from->model.reach
+                                                : learning::makeReachTrainerState(config.reach, seed);
+    savedAt = s.trial;
+    ProgressReport progress(stage, config.reach.trials, s.trial);
+    records = learning::trainReach(config.reach, s, worlds, config.reach.trials - s.trial,
+                                   batchDone(s, config.reach.trials, progress));
     model.reach = s;
   } else if (stage == learning::Stage::Simple) {
-    learning::SimpleTrainerState s = learning::makeSimpleTrainerState(config.simple, seed);
-    run.curve = learning::trainSimple(config.simple, s, model.reach->network, worlds, seen,
-                                      config.simple.trials,
-                                      ProgressReport(stage, config.simple.trials));
+    learning::SimpleTrainerState s = resume.from ? *resume.from->model.simple
+                                                 : learning::makeSimpleTrainerState(config.simple, seed);
+    savedAt = s.trial;
+    ProgressReport progress(stage, config.simple.trials, s.trial);
+    records = learning::trainSimple(config.simple, s, model.reach->network, worlds, seen,
+                                    config.simple.trials - s.trial,
+                                    batchDone(s, config.simple.trials, progress));
     model.simple = s;
   } else {
-    learning::CausativeTrainerState s = learning::makeCausativeTrainerState(config.causative, seed);
-    run.curve = learning::trainCausative(config.causative, s, model.reach->network, worlds, seen,
-                                         config.causative.trials,
-                                         ProgressReport(stage, config.causative.trials));
+    learning::CausativeTrainerState s =
+        resume.from ? *resume.from->model.causative
+                    : learning::makeCausativeTrainerState(config.causative, seed);
+    savedAt = s.trial;
+    ProgressReport progress(stage, config.causative.trials, s.trial);
+    records = learning::trainCausative(config.causative, s, model.reach->network, worlds, seen,
+                                       config.causative.trials - s.trial,
+                                       batchDone(s, config.causative.trials, progress));
     model.causative = s;
   }
-  run.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  run.simulatedTrials = simulated.trialCount();
-  run.failedTrials = simulated.failureCount();
-  run.fallbackTrials = simulated.fallbackCount();
-  return run;
+  return runSoFar(records);
 }
 
 namespace {
@@ -134,7 +187,8 @@ void trainStagesSideBySide(const std::vector<learning::Stage>& stages,
                            const learning::LearnerConfig& config, std::uint64_t seed,
                            const std::vector<learning::Location>& seen,
                            learning::ModelFile& model, int threads, const StageDone& done,
-                           const StageTrained& then) {
+                           const StageTrained& then,
+                           const std::function<StageResume(learning::Stage)>& resumeOf) {
   for (learning::Stage stage : stages)
     if (!learning::readsOnlyTheReachNetwork(stage))
       throw BadInput(std::string("stage '") + learning::toString(stage) +
@@ -160,7 +214,8 @@ void trainStagesSideBySide(const std::vector<learning::Stage>& stages,
                               stages.end();
         if (!lead) lowerThisThreadsPriority(10);
         try {
-          StageRun run = trainStage(stage, config, seed, seen, own[i], threads);
+          StageRun run = trainStage(stage, config, seed, seen, own[i], threads,
+                                    resumeOf ? resumeOf(stage) : StageResume{});
           {
             std::lock_guard<std::mutex> hold(lock);
             if (stage == learning::Stage::Simple) model.simple = own[i].simple;

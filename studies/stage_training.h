@@ -32,15 +32,32 @@ struct StageRun {
 void requireStagePlacementsInside(learning::Stage stage, const learning::LearnerConfig& config,
                                   const std::vector<learning::Location>& seen);
 
+struct StageCheckpoint;
+
+/// How a stage's training checkpoints and resumes (stage_checkpoint.h).
+struct StageResume {
+  /// Continue from this checkpoint of the same stage instead of a fresh trainer (nullptr:
+  /// start afresh). Its records, counts and wall time come first in the stage's run.
+  const StageCheckpoint* from = nullptr;
+  /// Called at a batch boundary once `every` more exploration trials have been learnt from,
+  /// at the stage's end, and when a stop is requested (stop_request.h), with the stage as it
+  /// stands; after the stop request's call, training throws StopRequested.
+  std::function<void(const StageCheckpoint&)> save;
+  int every = 100;  ///< exploration trials between checkpoints
+};
+
 /// Trains `stage` with `config` and `seed`, reading the
 /// earlier stages from `model` and storing the new trainer state into it. Simple and
 /// causative train at `seen`. `threads` worlds run each batch of trials side by side (the
 /// records do not depend on it). One training call; prints progress to stderr after every
 /// 100 exploration trials.
+/// With `resume`, continues from its checkpoint and saves checkpoints as it says.
 /// @throws BadInput if an earlier stage is missing from `model` or `seen` is empty.
+/// @throws StopRequested after the checkpoint that a stop request made.
 StageRun trainStage(learning::Stage stage, const learning::LearnerConfig& config,
                     std::uint64_t seed, const std::vector<learning::Location>& seen,
-                    learning::ModelFile& model, int threads = 1);
+                    learning::ModelFile& model, int threads = 1,
+                    const StageResume& resume = {});
 
 /// Called as each stage of trainStagesSideBySide ends, one call at a time, with its run and
 /// the model holding every stage stored so far.
@@ -63,10 +80,12 @@ using StageTrained =
 /// stage (`causact curriculum` evaluates it there). If a stage or its `then` throws, the
 /// others run to their end first; then the first error is rethrown.
 /// @throws BadInput as trainStage, or if a stage does not read only the reach network.
+/// `resumeOf(stage)`, if set, gives each stage's StageResume (trainStage).
 void trainStagesSideBySide(const std::vector<learning::Stage>& stages,
                            const learning::LearnerConfig& config, std::uint64_t seed,
                            const std::vector<learning::Location>& seen,
                            learning::ModelFile& model, int threads, const StageDone& done,
-                           const StageTrained& then = {});
+                           const StageTrained& then = {},
+                           const std::function<StageResume(learning::Stage)>& resumeOf = {});
 
 }  // namespace causact

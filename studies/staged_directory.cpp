@@ -63,6 +63,25 @@ StagedDirectory::StagedDirectory(const std::string& dir, const std::string& opti
     throw BadInput(option + ": cannot create '" + staging_.string() + "': " + ec.message());
 }
 
+StagedDirectory StagedDirectory::resume(const std::string& dir, const std::string& option) {
+  if (dir.empty()) throw BadInput(option + ": a directory is required");
+  StagedDirectory d;
+  d.final_ = withoutTrailingSeparator(dir);
+  d.staging_ = incompletePath(dir);
+  if (d.final_.extension() == ".incomplete") {  // named by its staging name
+    d.staging_ = d.final_;
+    d.final_.replace_extension();
+  }
+  d.committed_ = true;  // a resumed run that fails keeps what the stopped one wrote
+  std::error_code ec;
+  if (fs::exists(d.final_, ec))
+    throw BadInput(option + ": '" + d.final_.string() + "' exists: that run is complete");
+  if (!fs::is_directory(d.staging_, ec))
+    throw BadInput(option + ": no stopped run to resume: '" + d.staging_.string() +
+                   "' does not exist");
+  return d;
+}
+
 StagedDirectory::~StagedDirectory() {
   if (committed_) return;
   std::error_code ignored;

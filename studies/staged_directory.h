@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
 
 namespace causact {
 
@@ -23,18 +24,29 @@ class StagedDirectory {
   /// requireWritableDirectory(dir, option), then creates `<dir>.incomplete`.
   /// @throws BadInput naming `option` if it cannot be made.
   explicit StagedDirectory(const std::string& dir, const std::string& option = "--out");
+  /// Takes over the `<dir>.incomplete` a stopped run left, to finish it (`dir` may also name
+  /// it by that name). If the resumed run fails too, its files are kept.
+  /// @throws BadInput naming `option` if there is none, or `dir` exists already.
+  static StagedDirectory resume(const std::string& dir, const std::string& option = "--resume");
   /// Not committed: removes `<dir>.incomplete` and everything in it.
   ~StagedDirectory();
   StagedDirectory(const StagedDirectory&) = delete;
   StagedDirectory& operator=(const StagedDirectory&) = delete;
+  StagedDirectory(StagedDirectory&& o) noexcept
+      : final_(std::move(o.final_)), staging_(std::move(o.staging_)), committed_(o.committed_) {
+    o.committed_ = true;  // the moved-from object removes nothing
+  }
 
   /// Where the files go until commit(): `<dir>.incomplete`.
   const std::filesystem::path& path() const { return staging_; }
   /// Renames `<dir>.incomplete` to `<dir>` (replacing an empty `<dir>`).
   /// @throws std::runtime_error if the rename fails (the files stay under `<dir>.incomplete`).
   void commit();
+  /// Leaves `<dir>.incomplete` in place when this object goes (a stopped run, to resume).
+  void keep() { committed_ = true; }
 
  private:
+  StagedDirectory() = default;
   std::filesystem::path final_;
   std::filesystem::path staging_;
   bool committed_ = false;

@@ -141,14 +141,20 @@ std::vector<SweepRun> planSweep(const SweepRequest& r,
         run.seed = seed;
         run.dir = (out / "runs" / run.name).string();
         const std::string dir = shellQuote(run.dir);
-        // a run stopped midway left DIR.incomplete (staged_directory.h): start it again
-        run.command = "[ -f " + shellQuote(run.dir + "/run.json") + " ] || { rm -rf " + dir +
-                      " " + shellQuote(run.dir + ".incomplete") + " && " + shellQuote(r.binary) + " curriculum --config " +
-                      shellQuote(configFile) + " --seed " + std::to_string(seed) + " --threads " +
-                      std::to_string(r.threads) +
-                      (r.trials > 0 ? " --trials " + std::to_string(r.trials) : std::string()) +
-                      " --out " + dir + " > " +
-                      shellQuote(run.dir + ".log") + " 2>&1; }";
+        // a run stopped midway left DIR.incomplete (staged_directory.h): it is resumed; if
+        // the resume is refused (exit 2: another build made it), it is started again
+        const std::string binary = shellQuote(r.binary);
+        const std::string incomplete = shellQuote(run.dir + ".incomplete");
+        const std::string threads = " --threads " + std::to_string(r.threads);
+        const std::string fresh =
+            "rm -rf " + dir + " " + incomplete + " && " + binary + " curriculum --config " +
+            shellQuote(configFile) + " --seed " + std::to_string(seed) + threads +
+            (r.trials > 0 ? " --trials " + std::to_string(r.trials) : std::string()) +
+            " --out " + dir;
+        run.command = "[ -f " + shellQuote(run.dir + "/run.json") + " ] || { if [ -d " +
+                      incomplete + " ]; then " + binary + " curriculum --resume " + dir +
+                      threads + "; rc=$?; else rc=2; fi; if [ $rc -eq 2 ]; then " + fresh +
+                      "; else [ $rc -eq 0 ]; fi; } > " + shellQuote(run.dir + ".log") + " 2>&1";
         runs.push_back(std::move(run));
       }
       // next combination

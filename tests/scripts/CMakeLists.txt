@@ -23,3 +23,6 @@ set_tests_properties(sweep_on_one_node_slurm PROPERTIES TIMEOUT 900 SKIP_RETURN_
 add_test(NAME hostile_inputs_refused
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/hostile_inputs_test.sh $<TARGET_FILE:causact>)
 set_tests_properties(hostile_inputs_refused PROPERTIES TIMEOUT 300)
+add_test(NAME curriculum_stop_and_resume
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/resume_test.sh $<TARGET_FILE:causact>)
+set_tests_properties(curriculum_stop_and_resume PROPERTIES TIMEOUT 600)
