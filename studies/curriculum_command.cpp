@@ -113,40 +113,28 @@ json runRequestJson(const CurriculumRequest& r, const std::vector<learning::Stag
           {"models", r.models},  {"out", r.out}};
 }
 
-/// `request` with the stopped run's request and files in `staging` (version, seed,
-/// configuration, locations, stages, trials, models); refuses a build, seed or configuration
-/// that differs from the stopped run's.
+/// `request` with the stopped run's request in `staging` (seed, configuration, stages,
+/// trials, models), after readStoppedRunRequest's checks.
 CurriculumRequest resumedRequest(const CurriculumRequest& request, const fs::path& staging) {
-  const fs::path file = staging / "run_request.json";
-  json j;
-  try {
-    std::ifstream in(file);
-    j = json::parse(in);
-  } catch (const std::exception& e) {
-    throw BadInput("--resume: " + file.string() + ": " + e.what());
-  }
-  const std::string version = j.value("version", "");
-  if (version != kVersion)
-    throw BadInput("--resume: '" + staging.string() + "' was started by causact " + version +
-                   ", this is " + kVersion + ": finish it with that build, or start again");
+  const json j = readStoppedRunRequest(
+      staging, request.seedGiven ? std::optional<std::uint64_t>(request.seed) : std::nullopt,
+      request.configGiven ? std::optional<std::string>(request.config) : std::nullopt);
   CurriculumRequest r = request;
-  const std::uint64_t seed = j.at("seed").get<std::uint64_t>();
-  if (request.seedGiven && request.seed != seed)
-    throw BadInput("--seed: the stopped run has seed " + std::to_string(seed) + ", not " +
-                   std::to_string(request.seed));
-  const fs::path config = staging / "config.json";
-  if (request.configGiven &&
-      learnerConfigJson(resolveLearnerConfig(request.config)) !=
-          learnerConfigJson(resolveLearnerConfig(config.string())))
-    throw BadInput("--config: '" + request.config +
-                   "' is not the configuration of the stopped run (" + config.string() + ")");
-  r.seed = seed;
-  r.config = j.at("config").get<std::string>();
-  r.trials = j.at("trials").get<int>();
-  r.models = j.at("models").get<std::string>();
-  r.out = j.at("out").get<std::string>();
-  r.stages.clear();
-  for (const json& name : j.at("stages")) r.stages.push_back(*learning::parseStage(name.get<std::string>()));
+  try {
+    r.seed = j.at("seed").get<std::uint64_t>();
+    r.config = j.at("config").get<std::string>();
+    r.trials = j.at("trials").get<int>();
+    r.models = j.at("models").get<std::string>();
+    r.out = j.at("out").get<std::string>();
+    r.stages.clear();
+    for (const json& name : j.at("stages")) {
+      const std::optional<learning::Stage> stage = learning::parseStage(name.get<std::string>());
+      if (!stage) throw std::runtime_error("unknown stage " + name.dump());
+      r.stages.push_back(*stage);
+    }
+  } catch (const std::exception& e) {
+    throw BadInput("--resume: " + (staging / "run_request.json").string() + ": " + e.what());
+  }
   return r;
 }
 

@@ -5,7 +5,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "causact/version.h"
 #include "studies/cli_errors.h"
+#include "studies/learner_config_json.h"
 
 namespace causact {
 
@@ -104,6 +106,34 @@ StageCheckpoint readStageCheckpoint(const fs::path& file) {
     throw BadInput(where + ": " + e.what());
   }
   return c;
+}
+
+json readStoppedRunRequest(const fs::path& staging, const std::optional<std::uint64_t>& seed,
+                           const std::optional<std::string>& config) {
+  const fs::path file = staging / "run_request.json";
+  json j;
+  try {
+    std::ifstream in(file);
+    j = json::parse(in);
+    j.at("seed").get<std::uint64_t>();
+    j.at("config").get<std::string>();
+  } catch (const std::exception& e) {
+    throw BadInput("--resume: " + file.string() + ": " + e.what());
+  }
+  const std::string version = j.value("version", "");
+  if (version != kVersion)
+    throw BadInput("--resume: '" + staging.string() + "' was started by causact " + version +
+                   ", this is " + kVersion + ": finish it with that build, or start again");
+  const std::uint64_t stoppedSeed = j.at("seed").get<std::uint64_t>();
+  if (seed && *seed != stoppedSeed)
+    throw BadInput("--seed: the stopped run has seed " + std::to_string(stoppedSeed) + ", not " +
+                   std::to_string(*seed));
+  const fs::path stoppedConfig = staging / "config.json";
+  if (config && learnerConfigJson(resolveLearnerConfig(*config)) !=
+                    learnerConfigJson(resolveLearnerConfig(stoppedConfig.string())))
+    throw BadInput("--config: '" + *config + "' is not the configuration of the stopped run (" +
+                   stoppedConfig.string() + ")");
+  return j;
 }
 
 }  // namespace causact

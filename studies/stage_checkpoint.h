@@ -4,8 +4,12 @@
 // networks of a run that was never stopped.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "learning/model_file.h"
 #include "learning/stage.h"
@@ -35,5 +39,14 @@ StageCheckpoint readStageCheckpoint(const std::filesystem::path& file);
 
 /// Exploration trials the checkpoint's stage has run (its trainer's `trial`).
 int exploredTrials(const StageCheckpoint& checkpoint);
+
+/// The request a stopped run kept in `staging`/run_request.json (`version`, `seed`, `config`,
+/// …), after checking it against this build and the resume's own flags: refused if another
+/// version wrote it, or if `seed` or `config` (when given) differ from the stopped run's
+/// (`config` compared as resolved against `staging`/config.json).
+/// @throws BadInput naming the flag or the file.
+nlohmann::json readStoppedRunRequest(const std::filesystem::path& staging,
+                                     const std::optional<std::uint64_t>& seed,
+                                     const std::optional<std::string>& config);
 
 }  // namespace causact

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <iostream>
 #include <sstream>
 
@@ -26,8 +27,10 @@
 #include "studies/locations.h"
 #include "studies/model_description.h"
 #include "studies/output_files.h"
+#include "studies/stage_checkpoint.h"
 #include "studies/stage_training.h"
 #include "studies/staged_directory.h"
+#include "studies/stop_request.h"
 
 namespace causact {
 
@@ -100,10 +103,30 @@ std::string modelFileText(const learning::ModelFile& model) {
   return text.str();
 }
 
-void runTrain(const TrainRequest& r) {
-  const learning::LearnerConfig config = resolveLearnerConfig(r.config);
+void runTrain(const TrainRequest& request) {
+  const bool resuming = !request.resume.empty();
+  if (resuming && !request.out.empty()) throw BadInput("--out: give --out or --resume, not both");
+  if (!resuming && request.out.empty()) throw BadInput("--out: a directory is required");
+  std::optional<StagedDirectory> out;
+  TrainRequest r = request;
+  if (resuming) {
+    out.emplace(StagedDirectory::resume(request.resume));
+    const json j = readStoppedRunRequest(
+        out->path(), request.seedGiven ? std::optional<std::uint64_t>(request.seed) : std::nullopt,
+        request.configGiven ? std::optional<std::string>(request.config) : std::nullopt);
+    if (j.value("stage", "") != learning::toString(request.stage))
+      throw BadInput("--resume: the stopped run trained " + j.value("stage", std::string("?")) +
+                     ", not " + learning::toString(request.stage));
+    r.seed = j.at("seed").get<std::uint64_t>();
+    r.config = j.at("config").get<std::string>();
+    r.models = j.value("models", "");
+    r.out = j.value("out", "");
+  }
+  const learning::LearnerConfig config =
+      resolveLearnerConfig(resuming ? (out->path() / "config.json").string() : r.config);
   const std::vector<NamedLocation> locations =
-      r.locations.empty() ? defaultLocations() : readLocationsCsv(r.locations);
+      resuming ? readLocationsCsv((out->path() / "locations.csv").string())
+               : r.locations.empty() ? defaultLocations() : readLocationsCsv(r.locations);
   const std::vector<learning::Location> seen = locationsInSet(locations, "seen");
   learning::ModelFile model;
   const std::string stage = learning::toString(r.stage);
@@ -116,18 +139,47 @@ void runTrain(const TrainRequest& r) {
     if (!model.reach) throw BadInput("--models: '" + r.models + "' holds no reach network");
   }
   requireStagePlacementsInside(r.stage, config, seen);
-  StagedDirectory out(r.out);  // checked and made before the stage trains
-
-  const StageRun run = trainStage(r.stage, config, r.seed, seen, model, r.threads);
+  if (r.checkpointEvery < 1) throw BadInput("--checkpoint-every: must be at least 1");
+  if (!resuming) out.emplace(r.out);  // checked and made before the stage trains
 
   auto put = [&](const std::string& name, const std::string& text) {
-    writeFileAtomically((out.path() / name).string(), text);
+    writeFileAtomically((out->path() / name).string(), text);
   };
+  if (!resuming) {
+    put("config.json", learnerConfigJson(config).dump(2) + "\n");
+    put("locations.csv", locationsCsv(locations));
+    put("run_request.json", json{{"version", kVersion},
+                                 {"stage", stage},
+                                 {"config", r.config},
+                                 {"seed", r.seed},
+                                 {"models", r.models},
+                                 {"out", r.out}}
+                                    .dump(2) +
+                                "\n");
+  }
+  const fs::path checkpointFile = stageCheckpointPath(out->path(), r.stage);
+  std::optional<StageCheckpoint> checkpoint;
+  if (resuming && fs::exists(checkpointFile)) checkpoint = readStageCheckpoint(checkpointFile);
+  StageResume resume;
+  resume.from = checkpoint ? &*checkpoint : nullptr;
+  resume.every = r.checkpointEvery;
+  resume.save = [&](const StageCheckpoint& c) {
+    writeFileAtomically(checkpointFile.string(), stageCheckpointText(c));
+  };
+  installStopHandlers();
+  StageRun run;
+  try {
+    run = trainStage(r.stage, config, r.seed, seen, model, r.threads, resume);
+  } catch (const StopRequested& e) {
+    out->keep();
+    throw StopRequested(std::string(e.what()) + "; the run is in " + out->path().string() +
+                        "; resume it with: causact train " + stage + " --resume " +
+                        (resuming ? request.resume : r.out));
+  }
+
   put("model.causact", modelFileText(model));
   put("world.json", worldRecordText());
   put("learning_" + stage + ".csv", learningCurveCsv(run));
-  put("locations.csv", locationsCsv(locations));
-  put("config.json", learnerConfigJson(config).dump(2) + "\n");
   json info = stageRunJson(run);
   info.update({{"version", kVersion},
                {"command", "train"},
@@ -135,13 +187,16 @@ void runTrain(const TrainRequest& r) {
                {"seed", r.seed},
                {"threads", r.threads},
                {"config", r.config},
+               {"resumed", resuming},
                {"models_from", r.models.empty() ? json(nullptr) : json(r.models)}});
   put("run.json", info.dump(2) + "\n");
-  out.commit();
+  fs::remove(checkpointFile);
+  fs::remove(out->path() / "run_request.json");
+  out->commit();
   std::cout << "trained " << stage << ": " << run.curve.size() << " trials in "
             << run.wallSeconds << " s, success " << info["success_rate_last_quarter"].get<double>()
             << " over the last quarter\n"
-            << "wrote " << r.out << "\n";
+            << "wrote " << (resuming ? request.resume : r.out) << "\n";
 }
 
 void addTrainCommand(CLI::App& app) {
@@ -155,8 +210,14 @@ void addTrainCommand(CLI::App& app) {
          "reach, simple or causative")
       ->required()
       ->check(CLI::IsMember(stageNames));
-  cmd->add_option("--out", r->out, "Directory to create for the model and learning curve")
-      ->required();
+  cmd->add_option("--out", r->out, "Directory to create for the model and learning curve");
+  cmd->add_option("--resume", r->resume,
+                  "Finish the run that was stopped (DIR or DIR.incomplete), with its seed and "
+                  "configuration");
+  cmd->add_option("--checkpoint-every", r->checkpointEvery,
+                  "Exploration trials between checkpoints")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000000));
   cmd->add_option("--models", r->models,
                   "Directory with the earlier stages' model (for simple and causative)");
   cmd->add_option("--config", r->config, "default, smoke, paper, or a JSON file {\"preset\": ..., overrides}")
@@ -166,7 +227,11 @@ void addTrainCommand(CLI::App& app) {
   cmd->add_option("--threads", r->threads,
                   "Worlds running each batch of trials (results do not depend on it)")
       ->capture_default_str();
-  cmd->callback([r] { runTrain(*r); });
+  cmd->callback([r, cmd] {
+    r->seedGiven = cmd->count("--seed") > 0;
+    r->configGiven = cmd->count("--config") > 0;
+    runTrain(*r);
+  });
 }
 
 }  // namespace causact

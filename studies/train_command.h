@@ -19,6 +19,10 @@ namespace causact {
 struct TrainRequest {
   learning::Stage stage = learning::Stage::Reach;
   std::string out;            ///< directory to create (must not hold files)
+  std::string resume;         ///< or: the stopped run to finish (its DIR or DIR.incomplete)
+  bool seedGiven = false;     ///< --seed was given (a resumed run must have the same)
+  bool configGiven = false;   ///< --config was given (a resumed run must have the same)
+  int checkpointEvery = 100;  ///< exploration trials between checkpoints
   std::string models;         ///< for simple and causative: directory of the earlier stages
   std::string config = "default";  ///< "default", "smoke", or a JSON file (learner_config_json.h)
   std::string locations;      ///< locations CSV; built-in locations if empty
@@ -30,7 +34,10 @@ struct TrainRequest {
 /// network it was given is included), `out`/world.json (worldRecordText), `out`/learning_<stage>.csv,
 /// `out`/locations.csv, `out`/config.json (the resolved learner configuration) and `out`/run.json (stage, seed, config, version,
 /// trial and failure counts, wall time).
+/// Written under `out`.incomplete and renamed when whole; checkpoints and resumes as
+/// runCurriculum does (checkpoint_<stage>.json, run_request.json, `resume`).
 /// @throws BadInput for a bad request (nothing is written then).
+/// @throws StopRequested after SIGINT or SIGTERM, once the checkpoint is written.
 void runTrain(const TrainRequest& request);
 
 /// model.causact of a model directory, after requireSameWorld.

@@ -3,6 +3,7 @@
 # middle of training and one stopped by SIGINT, each resumed, end with the summary.json,
 # evaluation.csv, learning curves and model of the run that was never stopped, byte for byte;
 # SIGINT exits 3 after writing its checkpoints and says how to resume; bad resumes are refused.
+# The same for `train` (SIGINT, then --resume).
 set -eu
 causact=$1
 dir=$(mktemp -d)
@@ -83,4 +84,32 @@ set +e
 code=$?
 set -e
 [ "$code" -eq 2 ] || fail "resuming a complete run exited $code, not 2"
+
+# train: SIGINT after a checkpoint, exit 3, resume: the model and curve of the run never stopped
+printf '{"preset": "smoke", "reach": {"trials": 150}}\n' > long_reach.json
+train="train reach --config long_reach.json --seed 6 --checkpoint-every 5"
+"$causact" $train --out trained > trained.log 2>&1 || { cat trained.log; fail "straight train"; }
+"$causact" $train --out tstop > tstop.log 2>&1 &
+pid=$!
+wait_for tstop.incomplete/checkpoint_reach.json
+kill -INT "$pid"
+set +e
+wait "$pid"
+code=$?
+set -e
+if [ "$code" -ne 0 ]; then
+  [ "$code" -eq 3 ] || { cat tstop.log; fail "train: SIGINT exited $code, not 3"; }
+  grep -q "resume it with: causact train reach --resume tstop" tstop.log || { cat tstop.log; fail "train: no resume hint"; }
+  set +e
+  "$causact" train simple --resume tstop > bad.log 2>&1
+  code=$?
+  set -e
+  [ "$code" -eq 2 ] || fail "resuming a reach run as simple exited $code, not 2"
+  "$causact" train reach --resume tstop --threads 2 > tresumed.log 2>&1 || { cat tresumed.log; fail "train resume"; }
+else
+  echo "SIGINT came after training ended: the train run finished (exit 0)"
+fi
+for f in model.causact learning_reach.csv; do
+  cmp -s "trained/$f" "tstop/$f" || fail "train: tstop/$f differs from the run never stopped"
+done
 echo "killed and stopped runs resumed byte for byte"
