@@ -10,6 +10,20 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(CAUSACT_BUILD_TESTS "Build the causact test suite" ON)
+# Sanitizers for every target (CMakePresets.json, preset "sanitize"): e.g. "address,undefined".
+set(CAUSACT_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list; empty: none")
+# libFuzzer targets (clang only; CMakePresets.json, preset "fuzz"; tests/fuzz/README.md): every
+# library instrumented for coverage and checked by AddressSanitizer.
+option(CAUSACT_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
+if(CAUSACT_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(CAUSACT_SANITIZE)
+  add_compile_options(-fsanitize=${CAUSACT_SANITIZE} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${CAUSACT_SANITIZE})
+endif()
 
 find_package(Simbody REQUIRED)
 find_package(PkgConfig REQUIRED)

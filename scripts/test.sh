@@ -4,3 +4,4 @@ set -eu
 cd "$(dirname "$0")/.."
 ./scripts/build.sh
 ctest --test-dir build -j2 --output-on-failure
+./scripts/test-sanitized.sh

@@ -10,7 +10,11 @@ function(causact_add_test name)
   # TIMEOUT guards against hangs; it is not a speed target (benchmarks are). The smoke
   # curriculum test (a curriculum, then its models evaluated again on one thread) took
   # 204 s on a 2-core host running at a third of its usual speed.
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  # LABELS the folder (learning, studies, ...): the sanitized build's test presets choose by
+  # it (CMakePresets.json); CAUSACT_TESTS_<folder> lists the folder's executables
+  get_filename_component(folder ${CMAKE_CURRENT_SOURCE_DIR} NAME)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS ${folder})
+  set_property(GLOBAL APPEND PROPERTY CAUSACT_TESTS_${folder} ${name})
 endfunction()
 
 add_subdirectory(biomech)
@@ -20,3 +24,9 @@ add_subdirectory(learning)
 add_subdirectory(control)
 add_subdirectory(studies)
 add_subdirectory(scripts)
+add_subdirectory(fuzz)
+
+# The learner's unit tests (Eigen only, no physics): what CI builds and runs under the
+# sanitizers (scripts/test-sanitized.sh).
+get_property(learning_tests GLOBAL PROPERTY CAUSACT_TESTS_learning)
+add_custom_target(learning_unit_tests DEPENDS ${learning_tests})
