@@ -155,6 +155,7 @@ void runCurriculum(const CurriculumRequest& request) {
       resuming ? readLocationsCsv((staged->path() / "locations.csv").string())
                : r.locations.empty() ? defaultLocations() : readLocationsCsv(r.locations);
   const std::vector<learning::Location> seen = locationsInSet(locations, "seen");
+  for (const std::string& w : likelySetNameTypos(locations)) std::cerr << "warning: " << w << "\n";
   using learning::Stage;
   std::vector<Stage> stages =
       r.stages.empty() ? std::vector<Stage>(learning::kStages.begin(), learning::kStages.end())

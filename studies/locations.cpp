@@ -7,6 +7,7 @@
 #include <fstream>
 #include <limits>
 #include <set>
+#include <vector>
 #include <sstream>
 
 #include "studies/cli_errors.h"
@@ -103,6 +104,39 @@ std::vector<NamedLocation> readEvaluationLocations(const std::string& file,
                                                   const std::string& modelsDir) {
   const std::string path = evaluationLocationsFile(file, modelsDir);
   return path.empty() ? defaultLocations() : readLocationsCsv(path);
+}
+
+namespace {
+
+/// Levenshtein distance between a and b (case-sensitive).
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+std::vector<std::string> likelySetNameTypos(const std::vector<NamedLocation>& all) {
+  std::vector<std::string> warnings;
+  std::set<std::string> named;
+  for (const NamedLocation& l : all) {
+    if (l.set == "seen" || l.set == "unseen" || !named.insert(l.set).second) continue;
+    if (editDistance(l.set, "seen") <= 2)
+      warnings.push_back("--locations: set '" + l.set + "' (location '" + l.at.name +
+                         "') is not 'seen': no stage trains at its locations (did you mean "
+                         "'seen'?)");
+  }
+  return warnings;
 }
 
 std::string locationsCsv(const std::vector<NamedLocation>& all) {

@@ -33,6 +33,11 @@ std::string evaluationLocationsFile(const std::string& file, const std::string& 
 std::vector<NamedLocation> readEvaluationLocations(const std::string& file,
                                                   const std::string& modelsDir);
 
+/// For training commands: a warning line (without "warning: ") for each set name one or two
+/// edits away from "seen" (e.g. "sene", "Seen"), whose locations a stage would then not train
+/// at; empty if none. Any set name stays valid (evaluation reports one key per set).
+std::vector<std::string> likelySetNameTypos(const std::vector<NamedLocation>& all);
+
 /// The locations of one set, in file order.
 std::vector<learning::Location> locationsInSet(const std::vector<NamedLocation>& all,
                                                const std::string& set);

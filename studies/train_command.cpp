@@ -128,6 +128,7 @@ void runTrain(const TrainRequest& request) {
       resuming ? readLocationsCsv((out->path() / "locations.csv").string())
                : r.locations.empty() ? defaultLocations() : readLocationsCsv(r.locations);
   const std::vector<learning::Location> seen = locationsInSet(locations, "seen");
+  for (const std::string& w : likelySetNameTypos(locations)) std::cerr << "warning: " << w << "\n";
   learning::ModelFile model;
   const std::string stage = learning::toString(r.stage);
   if (r.stage == learning::Stage::Reach && !r.models.empty())

@@ -56,3 +56,26 @@ TEST(Locations, JitteredPlacementsMustStayInTheReachableRegion) {
 
 }  // namespace
 }  // namespace causact
+
+namespace causact {
+namespace {
+
+// A set name a letter or two from "seen" is warned about (its locations would not be trained
+// at); "seen", "unseen", and names far from "seen" are not; each such set is named once.
+TEST(Locations, SetNamesNearSeenAreWarnedAbout) {
+  auto at = [](const std::string& name, const std::string& set) {
+    return NamedLocation{{name, 0.35, 0.0}, set};
+  };
+  EXPECT_TRUE(likelySetNameTypos({at("a", "seen"), at("b", "unseen"), at("c", "validation"),
+                                  at("d", "far"), at("e", "test")})
+                  .empty());
+  const auto w = likelySetNameTypos(
+      {at("a", "seen"), at("b", "sene"), at("c", "sene"), at("d", "Seen"), at("e", "seed")});
+  ASSERT_EQ(w.size(), 3u);
+  EXPECT_NE(w[0].find("set 'sene' (location 'b')"), std::string::npos) << w[0];
+  EXPECT_NE(w[1].find("'Seen'"), std::string::npos) << w[1];
+  EXPECT_NE(w[2].find("'seed'"), std::string::npos) << w[2];
+}
+
+}  // namespace
+}  // namespace causact
