@@ -52,6 +52,16 @@ CLI::Option* addNumberList(CLI::App& command, const std::string& name, std::vect
   return o;
 }
 
+void addResumeOptions(CLI::App& command, std::string& resume, int& checkpointEvery) {
+  command.add_option("--resume", resume,
+                     "Finish the run that was stopped (DIR or DIR.incomplete), with its seed and "
+                     "configuration");
+  command.add_option("--checkpoint-every", checkpointEvery,
+                     "Exploration trials between a stage's checkpoints")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000000));
+}
+
 CLI::Option* addSeedOption(CLI::App& command, std::uint64_t& seed, const std::string& description) {
   return command.add_option("--seed", seed, description)->check(kSeed)->capture_default_str();
 }

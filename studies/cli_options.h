@@ -25,6 +25,10 @@ CLI::Option* addNumberList(CLI::App& command, const std::string& name, std::vect
 /// than wrapped around into another seed.
 CLI::Option* addSeedOption(CLI::App& command, std::uint64_t& seed, const std::string& description);
 
+/// `--resume DIR` (finish a stopped run) and `--checkpoint-every N` (exploration trials between
+/// checkpoints, in [1, 10^6]) of the training commands (docs/cli.md, "Stopping and resuming").
+void addResumeOptions(CLI::App& command, std::string& resume, int& checkpointEvery);
+
 /// `name` takes a comma-separated subset of reach, simple, causative (in any order; unknown
 /// names are refused).
 CLI::Option* addStageList(CLI::App& command, const std::string& name,

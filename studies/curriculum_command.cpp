@@ -331,13 +331,7 @@ void addCurriculumCommand(CLI::App& app) {
       "Train reach, then simple and causative side by side, evaluate them, draw Figure 7 (the main "
       "job)");
   cmd->add_option("--out", r->out, "Directory to create");
-  cmd->add_option("--resume", r->resume,
-                  "Finish the run that was stopped (DIR or DIR.incomplete), with its seed and "
-                  "configuration");
-  cmd->add_option("--checkpoint-every", r->checkpointEvery,
-                  "Exploration trials between a stage's checkpoints")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 1000000));
+  addResumeOptions(*cmd, r->resume, r->checkpointEvery);
   cmd->add_option("--config", r->config, "Learner configuration: default, smoke, paper, or a JSON file")
       ->capture_default_str();
   addSeedOption(*cmd, r->seed, "Random seed");

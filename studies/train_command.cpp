@@ -212,13 +212,7 @@ void addTrainCommand(CLI::App& app) {
       ->required()
       ->check(CLI::IsMember(stageNames));
   cmd->add_option("--out", r->out, "Directory to create for the model and learning curve");
-  cmd->add_option("--resume", r->resume,
-                  "Finish the run that was stopped (DIR or DIR.incomplete), with its seed and "
-                  "configuration");
-  cmd->add_option("--checkpoint-every", r->checkpointEvery,
-                  "Exploration trials between checkpoints")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 1000000));
+  addResumeOptions(*cmd, r->resume, r->checkpointEvery);
   cmd->add_option("--models", r->models,
                   "Directory with the earlier stages' model (for simple and causative)");
   cmd->add_option("--config", r->config, "default, smoke, paper, or a JSON file {\"preset\": ..., overrides}")
