@@ -81,23 +81,25 @@ class CvodeLoopIntegrator : public LoopIntegrator {
       interpolate(tOut);
       return {AdvanceResult::ReachedTime, ""};
     }
+    nonFinite_ = false;
     while (t_ < tOut) {
       if (steps_ >= settings_.maxSteps)
-        return {AdvanceResult::Failed,
-                "CVODE exceeded " + std::to_string(settings_.maxSteps) + " steps" + statistics()};
+        return failed("CVODE exceeded " + std::to_string(settings_.maxSteps) + " steps" + statistics());
       realtype tReached = t_;
       const int flag = CVode(mem_, tOut, y_, &tReached, CV_ONE_STEP);
       if (flag < 0 && rhsCalls_ > settings_.maxRhsEvaluations)  // rhs refused to go on
-        return {AdvanceResult::Failed, "CVODE exceeded " + std::to_string(settings_.maxRhsEvaluations) +
-                                           " equations-of-motion evaluations" + statistics()};
+        return failed("CVODE exceeded " + std::to_string(settings_.maxRhsEvaluations) +
+                      " equations-of-motion evaluations" + statistics());
       if (flag < 0)
-        return {AdvanceResult::Failed, std::string("CVODE: ") + CVodeGetReturnFlagName(flag) +
-                                           (lastError_.empty() ? "" : ": " + lastError_) + statistics()};
+        return failed(std::string("CVODE: ") + CVodeGetReturnFlagName(flag) +
+                      (lastError_.empty() ? "" : ": " + lastError_) + statistics());
       ++steps_;
       t_ = tReached;
       // Keep the integrator's state at the accepted step and let Simbody's
       // auto-update discrete variables (the contact tracker's memory) advance.
       toState(y_, t_, state_);
+      if (!findRunaway(state_, settings_.runawaySpeed).empty())
+        return failed("CVODE stopped at the runaway" + statistics());
       system_.realize(state_, Stage::Dynamics);
       state_.autoUpdateDiscreteVariables();
       if (flag == CV_ROOT_RETURN) {
@@ -132,6 +134,20 @@ class CvodeLoopIntegrator : public LoopIntegrator {
   std::int64_t rhsCount() const override { return rhsCalls_; }
 
  private:
+  /// A failed advance: current_ ← the last accepted step (CVode leaves y(t_n) in y_ when it
+  /// fails; only Y and t are written, as in interpolate, and nothing is realized: the state
+  /// may not be finite). Diverged if that state ran away or if the equations met a
+  /// non-finite state or derivative during this advance.
+  AdvanceResult failed(std::string message) {
+    toState(y_, t_, current_);
+    AdvanceResult r{AdvanceResult::Failed, std::move(message)};
+    const std::string runaway = findRunaway(current_, settings_.runawaySpeed);
+    if (!runaway.empty()) r.message = runaway + "; " + r.message;
+    else if (nonFinite_) r.message = "the equations met a non-finite state or derivative; " + r.message;
+    r.diverged = !runaway.empty() || nonFinite_;
+    return r;
+  }
+
   /// Why a trial stalled: CVODE's counters since initialize, for the failure message.
   std::string statistics() const {
     long steps = 0, errorTestFails = 0, newtonFails = 0, setups = 0, jacobians = 0;
@@ -161,13 +177,19 @@ class CvodeLoopIntegrator : public LoopIntegrator {
     try {
       const realtype* yin = N_VGetArrayPointer(y);
       for (int i = 0; i < self->n_; ++i)
-        if (!std::isfinite(yin[i])) return -1;  // the state itself diverged: stop
+        if (!std::isfinite(yin[i])) {  // the state itself diverged: stop
+          self->nonFinite_ = true;
+          return -1;
+        }
       toState(y, t, self->state_);
       self->system_.realize(self->state_, Stage::Acceleration);
       const Vector& yd = self->state_.getYDot();
       realtype* out = N_VGetArrayPointer(ydot);
       for (int i = 0; i < self->n_; ++i) {
-        if (!std::isfinite(yd[i])) return 1;  // recoverable: CVODE retries smaller
+        if (!std::isfinite(yd[i])) {  // recoverable: CVODE retries smaller
+          self->nonFinite_ = true;
+          return 1;
+        }
         out[i] = yd[i];
       }
       return 0;
@@ -258,6 +280,7 @@ class CvodeLoopIntegrator : public LoopIntegrator {
   std::int64_t steps_ = 0;
   std::int64_t rhsCalls_ = 0;
   std::string lastError_;  ///< CVODE's last error message
+  bool nonFinite_ = false;  ///< a non-finite state or derivative met since advanceTo began
   State state_;    ///< at the last accepted step; also the RHS and root-function workspace
   State current_;  ///< what state() reports
   State rootState_;  ///< state at the last witness crossing

@@ -1,5 +1,7 @@
 #include "control/loop_integrator.h"
 
+#include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace causact {
@@ -52,6 +54,7 @@ class SimbodyLoopIntegrator : public LoopIntegrator {
     integ_->setInternalStepLimit(1000);
     maxSteps_ = settings.maxSteps;
     maxRhs_ = settings.maxRhsEvaluations;
+    runawaySpeed_ = settings.runawaySpeed;
     integ_->setReturnEveryInternalStep(false);
   }
   void initialize(const State& state) override { integ_->initialize(state); }
@@ -64,12 +67,14 @@ class SimbodyLoopIntegrator : public LoopIntegrator {
                                            maxRhs_ - integ_->getNumRealizations());
         integ_->setInternalStepLimit(static_cast<int>(std::max<std::int64_t>(1, std::min<std::int64_t>(1000, left))));
         const auto status = integ_->stepTo(t);
+        if (!findRunaway(integ_->getAdvancedState(), runawaySpeed_).empty())
+          return failed(std::string(integ_->getMethodName()) + " stopped at the runaway");
         if (integ_->getNumStepsTaken() >= maxSteps_)
-          return {AdvanceResult::Failed,
-                  std::string(integ_->getMethodName()) + " exceeded " + std::to_string(maxSteps_) + " steps"};
+          return failed(std::string(integ_->getMethodName()) + " exceeded " + std::to_string(maxSteps_) +
+                        " steps");
         if (integ_->getNumRealizations() > maxRhs_)
-          return {AdvanceResult::Failed, std::string(integ_->getMethodName()) + " exceeded " +
-                                             std::to_string(maxRhs_) + " equations-of-motion evaluations"};
+          return failed(std::string(integ_->getMethodName()) + " exceeded " + std::to_string(maxRhs_) +
+                        " equations-of-motion evaluations");
         switch (status) {
           case Integrator::ReachedReportTime:
           case Integrator::ReachedScheduledEvent:
@@ -79,14 +84,22 @@ class SimbodyLoopIntegrator : public LoopIntegrator {
             witnessed_ = true;
             return {AdvanceResult::WitnessCrossed, ""};
           case Integrator::EndOfSimulation:
-            return {AdvanceResult::Failed, "integrator ended the simulation"};
+            return failed("integrator ended the simulation");
           default:
             break;  // step limit, time advanced, start of interval: keep going
         }
       }
     } catch (const std::exception& e) {
-      return {AdvanceResult::Failed, e.what()};
+      return failed(e.what());
     }
+  }
+  // Simbody keeps no record of non-finite evaluations: the state it ends at tells.
+  AdvanceResult failed(std::string message) const {
+    AdvanceResult r{AdvanceResult::Failed, std::move(message)};
+    const std::string runaway = findRunaway(integ_->getAdvancedState(), runawaySpeed_);
+    r.diverged = !runaway.empty();
+    if (r.diverged) r.message = runaway + "; " + r.message;
+    return r;
   }
   // After an event the advanced state (just past the crossing) is the one to
   // change; otherwise the (possibly interpolated) current state.
@@ -105,6 +118,7 @@ class SimbodyLoopIntegrator : public LoopIntegrator {
   std::unique_ptr<Integrator> integ_;
   std::int64_t maxSteps_ = 0;
   std::int64_t maxRhs_ = 0;
+  double runawaySpeed_ = 0;  ///< [rad/s or m/s] (IntegratorSettings::runawaySpeed)
   bool witnessed_ = false;
 };
 
@@ -112,6 +126,24 @@ class SimbodyLoopIntegrator : public LoopIntegrator {
 
 void addWitnessTrigger(MultibodySystem& system, std::shared_ptr<WitnessSlot> slot) {
   system.addEventHandler(new WitnessTrigger(std::move(slot)));
+}
+
+std::string findRunaway(const State& s, double speedLimit) {
+  const auto number = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return std::string(buf);
+  };
+  const std::string when = " at t = " + number(s.getTime()) + " s";
+  const Vector& q = s.getQ();
+  for (int i = 0; i < q.size(); ++i)
+    if (!std::isfinite(q[i])) return "coordinate q[" + std::to_string(i) + "] = " + number(q[i]) + when;
+  const Vector& u = s.getU();
+  for (int i = 0; i < u.size(); ++i)
+    if (!std::isfinite(u[i]) || std::abs(u[i]) > speedLimit)
+      return "speed u[" + std::to_string(i) + "] = " + number(u[i]) + " rad/s or m/s (a runaway: above " +
+             number(speedLimit) + ")" + when;
+  return "";
 }
 
 std::unique_ptr<LoopIntegrator> makeLoopIntegrator(const MultibodySystem& system,

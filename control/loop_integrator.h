@@ -35,6 +35,10 @@ struct IntegratorSettings {
   /// the cylinder takes about 5 k, while a stiff stall can spend minutes inside a few steps
   /// (choice measured: docs/experiments.md, "Integration: evaluation budget and fallback").
   std::int64_t maxRhsEvaluations = 100'000;
+  /// A speed of any mobility (arm, hand or object) above this in an accepted state ends the
+  /// integration as diverged: healthy trials stay below 140 [rad/s or m/s]
+  /// (choice measured: docs/experiments.md, "Diverging trials: the runaway speed").
+  double runawaySpeed = 1000;
   /// When the integration fails, the trial runs again from its start with this integrator
   /// (runTrial; none, or the same kind: the failure stands). A failure that stands costs a
   /// second budget (maxRhsEvaluations) in the fallback. The BDF methods' Newton iterations
@@ -52,7 +56,14 @@ using Witness = std::function<double(const SimTK::State&)>;
 struct AdvanceResult {
   enum Kind { ReachedTime, WitnessCrossed, Failed } kind = ReachedTime;
   std::string message;  ///< for Failed: what the integrator reported
+  /// For Failed: the state ran away (findRunaway, or the equations met a non-finite state
+  /// or derivative), not merely a step the integrator could not take.
+  bool diverged = false;
 };
+
+/// What ran away in `s`, "" if nothing: the first coordinate or speed that is not finite, or
+/// the first speed above `speedLimit` [rad/s or m/s], with its value and the time.
+std::string findRunaway(const SimTK::State& s, double speedLimit);
 
 /// Advances a Simbody system from a state; the same interface over CVODE
 /// (BDF, dense Newton) and Simbody's CPodes and Runge–Kutta–Merson.
@@ -63,7 +74,8 @@ struct AdvanceResult {
 /// reinitialize() before the next advanceTo(). After a crossing updState() is
 /// the state at the crossing; after reaching t it is CVODE's state at t, but
 /// Simbody's integrators' advanced state, at t or up to one step past it
-/// (they interpolate the report at t).
+/// (they interpolate the report at t). After Failed, state() is the last state the
+/// integrator accepted.
 class LoopIntegrator {
  public:
   virtual ~LoopIntegrator() = default;

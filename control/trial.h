@@ -72,8 +72,18 @@ struct TrialSample {
 
 /// Failure labels of a trial; "" when it ran to its end.
 struct TrialFailure {
+  /// The integrator gave up (evaluation or step budget, Newton or error-test failures at its
+  /// smallest step) while the state it had reached was finite and physical.
   static constexpr const char* kIntegrator = "integrator";
+  /// The state itself ran away (AdvanceResult::diverged): a coordinate or speed not finite,
+  /// or a speed above IntegratorSettings::runawaySpeed. The trial stops there instead of
+  /// simulating on.
+  static constexpr const char* kDiverged = "diverged";
 };
+
+/// Farthest a goal plus perturbation may lie outside a joint's range [rad] (validateTrialSpec):
+/// the learner's goals lie inside the ranges and its perturbations within ±0.8 rad.
+inline constexpr double kGoalMargin = 1.5707963267948966;
 
 /// What ended a perturbation phase (PerturbationSchedule).
 struct PhaseEnd {
@@ -92,10 +102,11 @@ struct TrialOutcome {
   std::vector<ArmAngles> switchAngles;  ///< arm angles at each switch [rad]
   std::vector<std::string> switchCauses;  ///< PhaseEnd label of each switch
   std::string failure;               ///< TrialFailure label, "" if none
-  std::string failureMessage;        ///< the integrator's words
+  std::string failureMessage;        ///< what ran away, or the integrator's words
   /// The integrator that produced this record: the spec's, or its fallback after a failure.
   IntegratorKind integrator = IntegratorKind::Cvode;
-  /// "<kind>: <failure message>" of the spec's integrator when the fallback ran, "" otherwise.
+  /// "<kind> <failure label>: <failure message>" of the spec's integrator when the fallback
+  /// ran (e.g. "cvode integrator: CVODE exceeded ..."), "" otherwise.
   std::string fallbackReason;
   double endTime = 0;                ///< [s]
   std::int64_t steps = 0;            ///< integrator steps (of the run that made the record)
@@ -118,14 +129,15 @@ void validatePlacement(const TablePlacement& at);
 
 /// Checks a spec before anything runs.
 /// @throws std::invalid_argument naming the bad field (unknown object,
-///         location out of reach, goal outside the joint limits, ...).
+///         location out of reach, goal outside the joint limits, goal + Δ more than
+///         kGoalMargin outside them, ...).
 void validateTrialSpec(const TrialSpec& spec);
 
-/// Runs one trial from the rest state. If the integration fails and the spec names a
-/// fallback integrator of another kind (IntegratorSettings::fallback), the trial runs again
-/// from the start with it, and the record is the second run's (TrialOutcome::integrator,
-/// fallbackReason), unless that fails too and ends earlier. A failure that stands ends the trial with failure
-/// "integrator" (the record keeps everything up to then).
+/// Runs one trial from the rest state. If the integration fails or diverges and the spec
+/// names a fallback integrator of another kind (IntegratorSettings::fallback), the trial runs
+/// again from the start with it, and the record is the second run's (TrialOutcome::integrator,
+/// fallbackReason), unless that fails too and ends earlier. A failure that stands ends the
+/// trial with its label, "integrator" or "diverged" (the record keeps everything up to then).
 TrialRecord runTrial(const TrialSpec& spec);
 
 }  // namespace causact

@@ -58,8 +58,18 @@ void validateTrialSpec(const TrialSpec& spec) {
                                   ", " + fmt(arm.range[j].high) + "]");
   if (spec.schedule.perturbations.size() > 2)
     throw std::invalid_argument("perturb: at most two perturbations (Δ1;Δ2)");
-  for (const ArmAngles& d : spec.schedule.perturbations)
+  for (std::size_t k = 0; k < spec.schedule.perturbations.size(); ++k) {
+    const ArmAngles& d = spec.schedule.perturbations[k];
     if (!finite3(d)) throw std::invalid_argument("perturb: not a finite number");
+    for (int j = 0; j < 3; ++j) {
+      const double to = g[j] + d[j];
+      if (to < arm.range[j].low - kGoalMargin || to > arm.range[j].high + kGoalMargin)
+        throw std::invalid_argument(
+            "perturb: Δ" + std::to_string(k + 1) + " puts the " + joint[j] + " goal at " + fmt(to) +
+            " rad, more than " + fmt(kGoalMargin) + " rad outside its joint range [" +
+            fmt(arm.range[j].low) + ", " + fmt(arm.range[j].high) + "]");
+    }
+  }
   if (!(spec.duration > 0 && spec.duration <= 60))
     throw std::invalid_argument("duration: must lie in (0, 60] s, got " + fmt(spec.duration));
   if (!(spec.sampleInterval > 0 && spec.sampleInterval <= spec.duration))
@@ -199,7 +209,7 @@ TrialRecord runTrialOnce(const TrialSpec& spec) {
     while (true) {
       const AdvanceResult r = integ->advanceTo(tk);
       if (r.kind == AdvanceResult::Failed) {
-        out.failure = TrialFailure::kIntegrator;
+        out.failure = r.diverged ? TrialFailure::kDiverged : TrialFailure::kIntegrator;
         out.failureMessage = r.message;
         break;
       }
@@ -246,8 +256,8 @@ TrialRecord runTrial(const TrialSpec& spec) {
   // before CVODE)
   if (!second.outcome.failure.empty() && second.outcome.endTime < first.outcome.endTime)
     return first;
-  second.outcome.fallbackReason =
-      std::string(toString(spec.integrator.kind)) + ": " + first.outcome.failureMessage;
+  second.outcome.fallbackReason = std::string(toString(spec.integrator.kind)) + " " +
+                                  first.outcome.failure + ": " + first.outcome.failureMessage;
   return second;
 }
 

@@ -18,6 +18,7 @@ const char* enabledName(EnabledNetwork e) {
 
 void fillCausativeOutcome(TrialRecord& r, const CausativeResult& res, CausativeAction affords) {
   r.failed = res.failed;
+  r.simulation = res.simulation;
   r.score = res.score;
   r.outcome = res.failed ? "failed" : res.event ? getName(*res.event) : "none";
   r.success = !res.failed && res.event && *res.event == affords;

@@ -120,6 +120,7 @@ TrialRecord learnFromReachTrial(const ReachConfig& c, ReachTrainerState& s,
   const ReachResult& res = checked.reach;
   TrialRecord r = plan.record;
   r.failed = res.failed;
+  r.simulation = res.simulation;
   r.success = res.touched && !res.failed;
   r.outcome = res.failed ? "failed" : res.touched ? "touch" : "none";
   // a touch whose posture, reached plainly, the goal check refuses is not logged
@@ -175,6 +176,7 @@ TrialRecord runReachEvaluationTrial(const ReachNetwork& net, const std::string& 
   // a plain reach to the trial's end, so that the outcome shows any rich class it produced
   const ReachResult res = world.plainReach(at, object, r.goal);
   r.failed = res.failed;
+  r.simulation = res.simulation;
   r.success = res.touched && !res.failed;
   r.outcome = res.failed         ? "failed"
               : res.richClass    ? getName(*res.richClass)

@@ -17,6 +17,7 @@ const char* enabledName(EnabledNetwork e) {
 
 void fillSimpleOutcome(TrialRecord& r, const SimpleResult& res, SimpleProgram program) {
   r.failed = res.failed;
+  r.simulation = res.simulation;
   r.score = res.score;
   r.outcome = res.failed ? "failed" : res.richClass ? getName(*res.richClass)
                                     : res.touched ? "touch" : "none";

@@ -39,12 +39,23 @@ inline Location jitterLocation(const Location& at, double jitter, std::mt19937_6
   return out;
 }
 
+/// What the world says about a trial's simulation besides its outcome; both empty for a
+/// trial that ran cleanly.
+struct SimulationNote {
+  std::string failure;         ///< label of a failure that stands ("integrator", "diverged")
+  std::string fallbackReason;  ///< why a second integration made the record, "" if none
+  bool operator==(const SimulationNote& o) const {
+    return failure == o.failure && fallbackReason == o.fallbackReason;
+  }
+};
+
 /// Outcome of a plain reach (stage 1).
 struct ReachResult {
   bool touched = false;                   ///< any tactile signal
   double touchScore = 0;                  ///< best touch score of the trial [0–1]
   std::array<double, 3> bestTouchAngles{};///< arm joint angles at the best touch [rad]
   bool failed = false;                    ///< the simulation failed (never logged)
+  SimulationNote simulation;              ///< the failure's label, any fallback's reason
   /// The rich tactile class that won, if any. Only StageWorld::plainReach sets it: reach()
   /// stops at the first full touch, too early for a grasp to be held.
   std::optional<SimpleProgram> richClass;
@@ -56,6 +67,7 @@ struct SimpleResult {
   double score = 0;                       ///< its score [0–1]
   bool touched = false;
   bool failed = false;
+  SimulationNote simulation;
   int perturbationsEnded = 0;             ///< 1 if Δ was removed (hand within d, or Δ reached)
 };
 
@@ -64,6 +76,7 @@ struct CausativeResult {
   std::optional<CausativeAction> event;   ///< event recognised from the object's motion, if any
   double score = 0;                       ///< its score [0–1]
   bool failed = false;
+  SimulationNote simulation;
   /// Perturbation phases that ended: 0 (goal + Δ1 never reached), 1 (Δ2 still on at the
   /// end), 2 (Δ2 removed, the arm went for the goal).
   int perturbationsEnded = 0;

@@ -3,14 +3,15 @@
 #include <cstdio>
 
 namespace causact::learning {
-namespace {
 
 std::string csvField(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
   std::string q = "\"";
   for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
   return q + "\"";
 }
+
+namespace {
 
 std::string number(double v) {
   char buf[32];
@@ -23,7 +24,7 @@ std::string number(double v) {
 void writeLearningCurveCsv(std::ostream& out, const std::vector<TrialRecord>& records) {
   out << "trial,location,x,y,request,outcome,success,score,noise,threshold,logged,store_size,"
          "failed,enabled,"
-      << kGoalAndPerturbationColumns << ",perturbations_ended,probe\n";
+      << kGoalAndPerturbationColumns << ",perturbations_ended,probe,failure,fallback_reason\n";
   for (const auto& r : records) {
     out << r.trial << ',' << csvField(r.location) << ',' << number(r.x) << ',' << number(r.y) << ','
         << csvField(r.request) << ','
@@ -31,7 +32,8 @@ void writeLearningCurveCsv(std::ostream& out, const std::vector<TrialRecord>& re
         << number(r.noise) << ',' << number(r.threshold) << ',' << (r.logged ? 1 : 0) << ','
         << r.storeSize << ',' << (r.failed ? 1 : 0) << ',' << csvField(r.enabled);
     writeGoalAndPerturbation(out, r);
-    out << ',' << r.perturbationsEnded << ',' << (r.probe ? 1 : 0) << '\n';
+    out << ',' << r.perturbationsEnded << ',' << (r.probe ? 1 : 0) << ',' << csvField(r.simulation.failure)
+        << ',' << csvField(r.simulation.fallbackReason) << '\n';
   }
 }
 

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "learning/stage_world.h"
+
 namespace causact::learning {
 
 /// What happened in one training (or evaluation) trial.
@@ -24,6 +26,7 @@ struct TrialRecord {
   bool logged = false;                 ///< an item was logged
   std::size_t storeSize = 0;           ///< items in the replay store after the trial
   bool failed = false;                 ///< the world reported a simulation failure
+  SimulationNote simulation;           ///< the world's label of it, and any fallback's reason
   std::string enabled;                 ///< network the motor program enabled ("simple"/"causative"/"")
   std::array<double, 3> goal{};        ///< goal motor state [rad]
   std::vector<double> perturbation;    ///< Δ (3) or Δ1, Δ2 (6) applied [rad]
@@ -36,17 +39,23 @@ struct TrialRecord {
            request == o.request &&
            outcome == o.outcome && success == o.success && score == o.score &&
            noise == o.noise && threshold == o.threshold && logged == o.logged &&
-           storeSize == o.storeSize && failed == o.failed && enabled == o.enabled &&
+           storeSize == o.storeSize && failed == o.failed && simulation == o.simulation &&
+           enabled == o.enabled &&
            goal == o.goal && perturbation == o.perturbation && planningInput == o.planningInput &&
            perturbationsEnded == o.perturbationsEnded && probe == o.probe;
   }
 };
 
+/// `s` as one CSV field: as it is, or quoted with its quotes doubled if it holds a comma, a
+/// quote or a line break.
+std::string csvField(const std::string& s);
+
 /// Writes a header line and one row per record:
 /// trial,location,x,y,request,outcome,success,score,noise,threshold,logged,store_size,failed,enabled,
 /// goal_az,goal_pitch,goal_elbow [rad], delta1_az..delta2_elbow [rad] (empty where the stage has
 /// no such perturbation): enough to re-run any trial from its row; perturbations_ended; probe
-/// (1 for a cross-location probe).
+/// (1 for a cross-location probe); failure (the world's label of a failure, e.g. "diverged"),
+/// fallback_reason (why a second integration made the record; quoted as CSV needs).
 void writeLearningCurveCsv(std::ostream& out, const std::vector<TrialRecord>& records);
 
 /// Header of the goal and perturbation columns, without a leading comma.

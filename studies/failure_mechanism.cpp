@@ -73,7 +73,10 @@ FailureLabel labelFailure(const TrialSpec& spec, const TrialRecord& record,
     label.mechanism = m;
     return label;
   };
-  if (!o.failure.empty()) return is(FailureMechanism::IntegratorFailure);
+  if (!o.failure.empty()) {
+    label.detail = o.failure;
+    return is(FailureMechanism::IntegratorFailure);
+  }
   if (heldAtJointLimit(record.samples.back(), arm)) return is(FailureMechanism::JointLimit);
   if (o.switchTimes.size() < spec.schedule.perturbations.size())
     return is(FailureMechanism::PerturbationNeverRemoved);

@@ -15,7 +15,8 @@ namespace causact {
 
 /// A failure's mechanism, in the order the rules are tried.
 enum class FailureMechanism {
-  /// The integration failed (TrialOutcome::failure): the record ends early.
+  /// The integration failed or diverged (TrialOutcome::failure; FailureLabel::detail names
+  /// the label, "integrator" or "diverged"): the record ends early.
   IntegratorFailure,
   /// At the last sample some joint is within kJointLimitMargin of an end of its range
   /// (ArmParameters::range) while the active goal lies there or beyond: the stop, not the
@@ -64,10 +65,11 @@ struct RequestedOutcome {
 /// Whether `record` produced `requested` (the evaluation's success rule).
 bool isSuccess(const TrialRecord& record, const RequestedOutcome& requested);
 
-/// A failed trial's mechanism and, for WrongClass and WrongEvent, what it gave instead.
+/// A failed trial's mechanism and, for WrongClass and WrongEvent, what it gave instead (for
+/// IntegratorFailure, the trial's failure label).
 struct FailureLabel {
   FailureMechanism mechanism = FailureMechanism::IntegratorFailure;
-  std::string detail;  ///< the class or event given instead; "" for the other mechanisms
+  std::string detail;  ///< the class or event given instead, the failure label; "" otherwise
   /// The closest approach's offset from the object's axis (radial, lateral) [m], and its
   /// time [s]: set for every label, for the study's table.
   double radialOffset = 0, lateralOffset = 0, closestTime = 0;

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "learning/motor_programs.h"
+#include "learning/trial_record.h"
 #include "studies/cli_errors.h"
 #include "studies/parallel_rows.h"
 #include "studies/simulated_stage_world.h"
@@ -53,13 +54,18 @@ std::vector<EvaluationRow> readEvaluationCsv(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw BadInput("--from: cannot read '" + path + "'");
   std::string line;
-  if (!std::getline(in, line) || line != kHeader)
+  // evaluation.csv gained a last column, fallback_reason (quoted where it holds commas);
+  // files written before it are read too
+  if (!std::getline(in, line) || (line != kHeader && line != std::string(kHeader) + ",fallback_reason"))
     throw BadInput("--from: '" + path + "' is not an evaluation.csv (its header differs)");
+  const bool hasFallbackReason = line != kHeader;
   std::vector<EvaluationRow> rows;
   for (int lineNo = 2; std::getline(in, line); ++lineNo) {
     const std::string where = "--from: " + path + ":" + std::to_string(lineNo);
     const std::vector<std::string> c = splitCells(line);
-    if (c.size() != 20) throw BadInput(where + ": expected 20 cells, got " + std::to_string(c.size()));
+    if (hasFallbackReason ? c.size() < 21 : c.size() != 20)
+      throw BadInput(where + ": expected " + (hasFallbackReason ? "21" : "20") + " cells, got " +
+                     std::to_string(c.size()));
     EvaluationRow r;
     const auto stage = learning::parseStage(c[0]);
     if (!stage) throw BadInput(where + ": unknown stage '" + c[0] + "'");
@@ -146,6 +152,8 @@ std::vector<StudiedTrial> runFailureStudy(const std::vector<EvaluationRow>& rows
     t.success = isSuccess(r, wants[i]);
     t.reproduced = t.success == rows[i].success;
     t.velocityShare = calcVelocityTorqueShare(r);
+    t.failure = r.outcome.failure;
+    t.fallbackReason = r.outcome.fallbackReason;
     if (!t.success) t.label = labelFailure(plain, r, wants[i], plain.world.arm);
     for (const Counterfactual& c : counterfactuals()) {
       const TrialSpec spec = makeRowSpec(rows[i], config, c);
@@ -178,7 +186,7 @@ std::string failuresCsv(const std::vector<StudiedTrial>& trials) {
   csv << "stage,request,location,set,x,y,outcome,mechanism,detail,radial_offset_m,"
          "lateral_offset_m,closest_t_s,velocity_share";
   for (const Counterfactual& c : counterfactuals()) csv << ',' << c.name;
-  csv << '\n';
+  csv << ",fallback_reason\n";
   for (const StudiedTrial& t : trials) {
     if (t.success) continue;
     writeRowKey(csv, t);
@@ -186,7 +194,7 @@ std::string failuresCsv(const std::vector<StudiedTrial>& trials) {
         << ',' << number(t.label.radialOffset) << ',' << number(t.label.lateralOffset) << ','
         << number(t.label.closestTime) << ',' << number(t.velocityShare);
     for (const std::string& l : t.counterfactualLabel) csv << ',' << l;
-    csv << '\n';
+    csv << ',' << learning::csvField(t.fallbackReason) << '\n';
   }
   return csv.str();
 }
@@ -195,13 +203,13 @@ std::string studiedTrialsCsv(const std::vector<StudiedTrial>& trials) {
   std::ostringstream csv;
   csv << "stage,request,location,set,x,y,success,reproduced,velocity_share";
   for (const Counterfactual& c : counterfactuals()) csv << ',' << c.name;
-  csv << '\n';
+  csv << ",failure,fallback_reason\n";
   for (const StudiedTrial& t : trials) {
     writeRowKey(csv, t);
     csv << ',' << (t.success ? 1 : 0) << ',' << (t.reproduced ? 1 : 0) << ','
         << number(t.velocityShare);
     for (bool s : t.counterfactualSuccess) csv << ',' << (s ? 1 : 0);
-    csv << '\n';
+    csv << ',' << learning::csvField(t.failure) << ',' << learning::csvField(t.fallbackReason) << '\n';
   }
   return csv.str();
 }

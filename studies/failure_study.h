@@ -64,6 +64,8 @@ struct StudiedTrial {
   double velocityShare = 0;    ///< calcVelocityTorqueShare of the plain re-run [1]
   std::vector<bool> counterfactualSuccess;  ///< in counterfactuals() order
   std::vector<std::string> counterfactualLabel;  ///< mechanism, or "success"
+  std::string failure;         ///< the plain re-run's failure label (TrialFailure), "" if none
+  std::string fallbackReason;  ///< the plain re-run's TrialOutcome::fallbackReason
 };
 
 /// Re-runs every row on `threads` threads (results do not depend on it).
@@ -71,9 +73,11 @@ std::vector<StudiedTrial> runFailureStudy(const std::vector<EvaluationRow>& rows
                                           const learning::LearnerConfig& config, int threads);
 
 /// failures.csv: one row per failed trial (stage, request, location, set, x, y, outcome,
-/// mechanism, detail, radial/lateral offset, velocity share, then each counterfactual's result).
+/// mechanism, detail, radial/lateral offset, velocity share, then each counterfactual's result,
+/// then the plain re-run's fallback_reason).
 std::string failuresCsv(const std::vector<StudiedTrial>& trials);
-/// trials.csv: every trial, with its velocity share and each counterfactual's success.
+/// trials.csv: every trial, with its velocity share, each counterfactual's success, and the
+/// plain re-run's failure label and fallback_reason.
 std::string studiedTrialsCsv(const std::vector<StudiedTrial>& trials);
 /// summary.json: per stage, request and set, the failures each counterfactual rescues and the
 /// successes it breaks (counts and shares); mechanism counts; the velocity share of failed

@@ -48,6 +48,9 @@ constexpr Count kHidden{1, 1000};
 constexpr Count kTrials{1, 1000000};
 constexpr Count kScheduleLength{0, 10000000};  ///< 0: no noise, or the final threshold at once
 const Interval kRangeEnd = closed(-10, 10);     ///< an end of a coded or scaled range
+/// An end of a perturbation range [rad]: with goals inside the joint ranges, goal + Δ stays
+/// within the margin every trial accepts (validateTrialSpec).
+const Interval kPerturbationEnd = closed(-kGoalMargin, kGoalMargin);
 
 /// Context of a stage's replay table: its network is a cascade (fed jitter allowed) or not.
 struct ReplayRules {
@@ -311,18 +314,18 @@ void fields(V& v, ReplayParams& r, const ReplayRules& rules) {
   v.section("threshold", r.threshold);
 }
 
-/// {"lo": [3], "hi": [3]}, every lo below its hi.
+/// {"lo": [3], "hi": [3]}, each end within `end`, every lo below its hi.
 template <class V, class Ranges>
-void rangeFields(V& v, Ranges& r) {
-  v.triple("lo", r.lo, kRangeEnd);
-  v.triple("hi", r.hi, kRangeEnd);
+void rangeFields(V& v, Ranges& r, const Interval& end = kRangeEnd) {
+  v.triple("lo", r.lo, end);
+  v.triple("hi", r.hi, end);
   for (int k = 0; k < 3; ++k)
     v.checkSection(r.lo[k] < r.hi[k], ": lo[" + std::to_string(k) + "] must be below hi[" +
                                           std::to_string(k) + "]");
 }
 template <class V> void fields(V& v, JointRanges& r) { rangeFields(v, r); }
 template <class V> void fields(V& v, PerceptRanges& r) { rangeFields(v, r); }
-template <class V> void fields(V& v, PerturbationRanges& r) { rangeFields(v, r); }
+template <class V> void fields(V& v, PerturbationRanges& r) { rangeFields(v, r, kPerturbationEnd); }
 
 template <class V>
 void fields(V& v, CodeParams& c) {

@@ -157,19 +157,26 @@ std::vector<Task> planTasks(const std::vector<learning::Stage>& stages,
   return tasks;
 }
 
+/// The failure column: the world's label ("integrator", "diverged"), "failed" for a failure
+/// that came without one, "" for none.
+std::string failureLabel(const learning::TrialRecord& r) {
+  if (!r.failed) return "";
+  return r.simulation.failure.empty() ? "failed" : learning::csvField(r.simulation.failure);
+}
+
 std::string evaluationCsv(const std::vector<Row>& rows) {
   std::ostringstream csv;
   csv.precision(17);  // enough to re-run a trial exactly
   csv << "stage,request,location,set,x,y,success,outcome,failure,score,"
-      << learning::kGoalAndPerturbationColumns << ",perturbations_ended\n";
+      << learning::kGoalAndPerturbationColumns << ",perturbations_ended,fallback_reason\n";
   for (const Row& r : rows) {
     csv << learning::toString(r.stage) << ',' << r.request << ',' << r.where.at.name << ',' << r.where.set << ','
         << r.where.at.x << ',' << r.where.at.y << ',' << (r.record.success ? 1 : 0) << ','
-        << r.record.outcome << ',' << (r.record.failed ? "integrator" : "") << ','
-        << r.record.score;
+        << r.record.outcome << ',' << failureLabel(r.record) << ',' << r.record.score;
     // the goal and perturbations the networks chose, so `causact trial` can re-run it
     learning::writeGoalAndPerturbation(csv, r.record);
-    csv << ',' << r.record.perturbationsEnded << '\n';
+    csv << ',' << r.record.perturbationsEnded << ','
+        << learning::csvField(r.record.simulation.fallbackReason) << '\n';
   }
   return csv.str();
 }

@@ -1,6 +1,7 @@
 // The perturbation map: a cube of Δ around a goal, one trial per cell.
 #include "studies/perturbation_map.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include <thread>
 
 #include "causact/version.h"
+#include "learning/trial_record.h"
 #include "studies/output_files.h"
 #include "studies/trial_files.h"
 
@@ -30,6 +32,17 @@ void validatePerturbationMapSpec(const PerturbationMapSpec& spec) {
     if (!std::isfinite(v)) throw std::invalid_argument("values: not a finite number");
   if (spec.threads < 1) throw std::invalid_argument("threads: must be ≥ 1");
   validateTrialSpec(spec.base);
+  // every cell's goal + Δ within the margin the trial accepts: the cube's corners tell
+  const auto [lo, hi] = std::minmax_element(spec.values.begin(), spec.values.end());
+  for (double d : {*lo, *hi}) {
+    TrialSpec corner = spec.base;
+    corner.schedule.perturbations = {{d, d, d}};
+    try {
+      validateTrialSpec(corner);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("values: Δ = " + std::to_string(d) + " rad: " + e.what());
+    }
+  }
 }
 
 std::vector<PerturbationMapCell> runPerturbationMap(const PerturbationMapSpec& spec) {
@@ -74,7 +87,7 @@ json writePerturbationMap(const std::string& dir, const PerturbationMapSpec& spe
   std::ostringstream csv;
   csv << std::setprecision(17);
   csv << "d_az,d_pitch,d_elbow,label,tactile,tactile_score,grasp_score,slap_score,punch_score,"
-         "event,event_score,failure,grasp_hold_s,grasp_squeeze_n,integrator\n";
+         "event,event_score,failure,grasp_hold_s,grasp_squeeze_n,integrator,fallback_reason\n";
   for (const auto& c : cells) {
     const TrialOutcome& o = c.outcome;
     csv << c.delta[0] << ',' << c.delta[1] << ',' << c.delta[2] << ','
@@ -83,7 +96,8 @@ json writePerturbationMap(const std::string& dir, const PerturbationMapSpec& spe
         << ',' << o.tactile.richScores[2] << ','
         << (o.event.event ? toString(*o.event.event) : std::string("none")) << ','
         << o.event.score << ',' << o.failure << ',' << o.tactile.graspHold << ','
-        << o.tactile.graspSqueeze << ',' << toString(o.integrator) << '\n';
+        << o.tactile.graspSqueeze << ',' << toString(o.integrator) << ','
+        << learning::csvField(o.fallbackReason) << '\n';
   }
   writeFileAtomically((fs::path(dir) / "map.csv").string(), csv.str());
   json base = trialSpecJson(spec.base);

@@ -82,6 +82,7 @@ std::optional<SimpleProgram> richClassOf(const TrialRecord& r) {
 learning::ReachResult reachResultOf(const TrialRecord& r) {
   learning::ReachResult out;
   out.failed = !r.outcome.failure.empty();
+  out.simulation = {r.outcome.failure, r.outcome.fallbackReason};
   out.touched = r.outcome.firstContactTime >= 0;
   out.touchScore = r.outcome.tactile.touchScore;
   const int best = r.outcome.tactile.bestTouchSample;
@@ -113,6 +114,7 @@ learning::SimpleResult SimulatedStageWorld::simpleAction(const learning::Locatio
   const TrialRecord r = run(stages_.simple, object, at, goal, {delta});
   learning::SimpleResult out;
   out.failed = !r.outcome.failure.empty();
+  out.simulation = {r.outcome.failure, r.outcome.fallbackReason};
   out.touched = r.outcome.firstContactTime >= 0;
   out.perturbationsEnded = static_cast<int>(r.outcome.switchTimes.size());
   out.richClass = richClassOf(r);
@@ -126,6 +128,7 @@ learning::CausativeResult SimulatedStageWorld::causativeAction(
   const TrialRecord r = run(stages_.causative, object, at, goal, {delta1, delta2});
   learning::CausativeResult out;
   out.failed = !r.outcome.failure.empty();
+  out.simulation = {r.outcome.failure, r.outcome.fallbackReason};
   out.perturbationsEnded = static_cast<int>(r.outcome.switchTimes.size());
   if (r.outcome.event.event) {
     switch (*r.outcome.event.event) {

@@ -82,7 +82,7 @@ class SimulatedWorlds {
   /// The worlds as the trainers and learning::runOnWorlds take them.
   const std::vector<learning::StageWorld*>& pointers() const { return pointers_; }
   int trialCount() const;    ///< trials run so far, all worlds
-  int failureCount() const;  ///< of which failed (integrator)
+  int failureCount() const;  ///< of which failed (integrator or diverged)
   int fallbackCount() const; ///< of which the fallback integrator made the record
 
  private:

@@ -23,7 +23,8 @@ json recordJson(const learning::TrialRecord& r) {
           {"threshold", r.threshold}, {"logged", r.logged},     {"store_size", r.storeSize},
           {"failed", r.failed},     {"enabled", r.enabled},     {"goal", r.goal},
           {"perturbation", r.perturbation}, {"planning_input", r.planningInput},
-          {"perturbations_ended", r.perturbationsEnded}, {"probe", r.probe}};
+          {"perturbations_ended", r.perturbationsEnded}, {"probe", r.probe},
+          {"failure", r.simulation.failure}, {"fallback_reason", r.simulation.fallbackReason}};
 }
 
 learning::TrialRecord recordOf(const json& j) {
@@ -47,6 +48,8 @@ learning::TrialRecord recordOf(const json& j) {
   j.at("planning_input").get_to(r.planningInput);
   j.at("perturbations_ended").get_to(r.perturbationsEnded);
   j.at("probe").get_to(r.probe);
+  j.at("failure").get_to(r.simulation.failure);
+  j.at("fallback_reason").get_to(r.simulation.fallbackReason);
   return r;
 }
 

@@ -231,6 +231,8 @@ void nanFeedforwardFails(IntegratorKind kind) {
   ASSERT_NO_THROW(r = integ->advanceTo(0.2));
   EXPECT_EQ(r.kind, AdvanceResult::Failed) << toString(kind);
   EXPECT_FALSE(r.message.empty());
+  // CVODE saw the non-finite derivatives itself; Simbody's integrators do not say
+  if (kind == IntegratorKind::Cvode) EXPECT_TRUE(r.diverged) << r.message;
   if (r.kind != AdvanceResult::Failed) {
     // whatever it did, it must not report a non-finite state as a success
     const Vector& y = integ->state().getY();
@@ -248,13 +250,12 @@ TEST(LoopIntegrator, NaNFeedforwardIsAFailureRKMerson) {
   nanFeedforwardFails(IntegratorKind::RKMerson);
 }
 
-TEST(LoopIntegrator, DivergingTrialEndsAsLabelledIntegratorFailure) {
+TEST(LoopIntegrator, DivergingTrialEndsLabelledDivergedAtTheRunaway) {
   // Anti-damping feedback (kd < 0) with no effective torque limit: the loop is
   // unstable and |u| grows exponentially (rate ~|kd|/I ≳ 10³ /s) until the
-  // state overflows. CVODE follows the growth and then stalls before the
-  // overflow; the trial ends when the step budget is spent. The budget (5000)
-  // is ≥ 10× what the healthy reach needs (checked below), so it cannot be what
-  // fails a healthy trial; the default 2e6 would take minutes (see the report).
+  // state overflows. CVODE follows the growth; the first accepted step faster than
+  // runawaySpeed ends the trial as diverged, long before the step budget (5000, ≥ 10×
+  // what the healthy reach needs, checked below) or the trial's end.
   TrialSpec healthy = freeReach(IntegratorKind::Cvode, 1e-4);
   healthy.integrator.maxSteps = 5000;
   const TrialRecord ok = runTrial(healthy);
@@ -263,6 +264,7 @@ TEST(LoopIntegrator, DivergingTrialEndsAsLabelledIntegratorFailure) {
   double uHealthy = 0;
   for (const TrialSample& x : ok.samples)
     for (double u : x.u) uHealthy = std::max(uHealthy, std::abs(u));
+  ASSERT_LT(10 * uHealthy, healthy.integrator.runawaySpeed);
 
   TrialSpec spec = healthy;
   spec.integrator.fallback = std::nullopt;  // CVODE's own failure
@@ -272,17 +274,18 @@ TEST(LoopIntegrator, DivergingTrialEndsAsLabelledIntegratorFailure) {
   spec.sampleInterval = 0.001;  // the growth happens within ~10 ms
   TrialRecord r;
   ASSERT_NO_THROW(r = runTrial(spec));
-  EXPECT_EQ(r.outcome.failure, TrialFailure::kIntegrator);
-  EXPECT_FALSE(r.outcome.failureMessage.empty());
-  EXPECT_LT(r.outcome.endTime, spec.duration);
+  EXPECT_EQ(r.outcome.failure, TrialFailure::kDiverged);
+  EXPECT_NE(r.outcome.failureMessage.find("speed u["), std::string::npos) << r.outcome.failureMessage;
+  EXPECT_LT(r.outcome.endTime, 1.0);
+  EXPECT_LT(r.outcome.steps, healthy.integrator.maxSteps);
   ASSERT_FALSE(r.samples.empty());
   EXPECT_EQ(r.outcome.endTime, r.samples.back().t);
-  // it did diverge: rates far beyond anything the healthy loop produces
+  // the record stops short of the runaway (the light hand's speeds run away first)
   double uMax = 0;
   for (const TrialSample& x : r.samples)
     for (double u : x.u) uMax = std::max(uMax, std::abs(u));
-  EXPECT_GT(uMax, 100 * uHealthy);
-  std::printf("healthy |u| ≤ %.3g; diverged to %.3g rad/s by t=%g, %lld steps: %s\n", uHealthy,
+  EXPECT_LE(uMax, spec.integrator.runawaySpeed);
+  std::printf("healthy |u| ≤ %.3g; recorded up to %.3g rad/s by t=%g, %lld steps: %s\n", uHealthy,
               uMax, r.outcome.endTime, static_cast<long long>(r.outcome.steps),
               r.outcome.failureMessage.c_str());
 }

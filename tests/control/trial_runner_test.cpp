@@ -354,6 +354,23 @@ TEST(TrialRunner, ValidationNamesTheBadField) {
   s.schedule.perturbations.pop_back();
   EXPECT_NO_THROW(validateTrialSpec(s));
 
+  // goal + Δ at most kGoalMargin outside a joint's range, for Δ1 and Δ2 alike
+  for (int j = 0; j < 3; ++j)
+    for (std::size_t k : {0, 1}) {
+      s = good;
+      s.schedule.perturbations = {{0, 0, 0}, {0, 0, 0}};
+      s.schedule.goal[j] = range[j].high;
+      s.schedule.perturbations[k][j] = kGoalMargin - 1e-6;
+      EXPECT_NO_THROW(validateTrialSpec(s)) << "joint " << j;
+      s.schedule.perturbations[k][j] = kGoalMargin + 1e-6;
+      expectRejected(s, "perturb");
+      s.schedule.goal[j] = range[j].low;
+      s.schedule.perturbations[k][j] = -kGoalMargin - 1e-6;
+      expectRejected(s, "perturb");
+      s.schedule.perturbations[k][j] = 1e6;  // the hostile case: a goal a million radians away
+      expectRejected(s, "perturb");
+    }
+
   for (double duration : {0.0, -1.0}) {
     s = good;
     s.duration = duration;
@@ -477,6 +494,38 @@ TEST(TrialRunner, EvaluationBudgetEndsAStalledTrialAsAnIntegratorFailure) {
   }
 }
 
+// An anti-damped loop (a derivative gain of −10⁵ N·m·s/rad with the torque limits lifted)
+// drives the arm's speeds up by e-folds of microseconds: whichever integrator runs, the trial
+// is labelled diverged, says what ran away, and stops within a few thousand evaluations
+// instead of integrating the runaway to the end of its budget.
+TEST(TrialRunner, ARunawayLoopIsLabelledDivergedAndStopsAtOnce) {
+  TrialSpec spec = reachToCylinder();
+  spec.pid.kd = {-1e5, -1e5, -1e5};
+  spec.pid.torqueLimit = {1e12, 1e12, 1e12};
+  for (IntegratorKind kind : {IntegratorKind::Cvode, IntegratorKind::CPodes, IntegratorKind::RKMerson}) {
+    TrialSpec alone = spec;
+    alone.integrator.kind = kind;
+    alone.integrator.fallback = std::nullopt;
+    const TrialRecord r = runTrial(alone);
+    EXPECT_EQ(r.outcome.failure, TrialFailure::kDiverged) << toString(kind) << ": " << r.outcome.failureMessage;
+    EXPECT_NE(r.outcome.failureMessage.find("speed u["), std::string::npos)
+        << toString(kind) << ": " << r.outcome.failureMessage;
+    EXPECT_LT(r.outcome.endTime, 0.1) << toString(kind);
+    EXPECT_LT(r.outcome.rhsEvaluations, 10'000) << toString(kind);  // the budget is 100 000
+    for (const TrialSample& x : r.samples)  // nothing of the runaway is in the record
+      for (double u : x.u) EXPECT_LE(std::abs(u), alone.integrator.runawaySpeed) << toString(kind);
+  }
+  // the fallback diverges too; the reason names the first run's label
+  const TrialRecord r = runTrial(spec);
+  EXPECT_EQ(r.outcome.failure, TrialFailure::kDiverged);
+  if (r.outcome.integrator == IntegratorKind::RKMerson)
+    EXPECT_EQ(r.outcome.fallbackReason.rfind("cvode diverged: speed u[", 0), 0u) << r.outcome.fallbackReason;
+  // the ordinary gains: the same reach runs to its end
+  const TrialRecord healthy = runTrial(reachToCylinder());
+  EXPECT_EQ(healthy.outcome.failure, "") << healthy.outcome.failureMessage;
+  EXPECT_DOUBLE_EQ(healthy.outcome.endTime, reachToCylinder().duration);
+}
+
 // A causative training trial of the revision-7 seed-1 curriculum (trial 300, plates at seen6)
 // whose Δ1 presses the palm on the table at ~50 N while the arm swings it sideways: CVODE's
 // Newton iteration stops converging (thousands of convergence failures), and the trial runs
@@ -514,7 +563,7 @@ TEST(TrialRunner, AFailedIntegrationRunsAgainWithTheFallbackIntegrator) {
   const TrialRecord rerun = runTrial(spec);
   EXPECT_EQ(rerun.outcome.failure, "") << rerun.outcome.failureMessage;
   EXPECT_EQ(rerun.outcome.integrator, IntegratorKind::RKMerson);
-  EXPECT_EQ(rerun.outcome.fallbackReason, "cvode: " + stalled.outcome.failureMessage);
+  EXPECT_EQ(rerun.outcome.fallbackReason, "cvode integrator: " + stalled.outcome.failureMessage);
   EXPECT_DOUBLE_EQ(rerun.outcome.endTime, spec.duration);
   // from the start, not from where CVODE stopped: the same record as RK-Merson alone
   TrialSpec rk = alone;

@@ -55,6 +55,41 @@ TEST(LearningCurveCsv, RowsCarryGoalAndPerturbationsUnderTheirHeaders) {
   EXPECT_EQ(b[column("perturbations_ended")], "2");
   EXPECT_EQ(a[column("probe")], "1");
   EXPECT_EQ(b[column("probe")], "0");
+  EXPECT_EQ(a[column("failure")], "");
+  EXPECT_EQ(a[column("fallback_reason")], "");
+}
+
+// A failed trial's label and a fallback's reason, whose integrator message holds commas and
+// quotes, come back cell for cell.
+TEST(LearningCurveCsv, FailureLabelAndFallbackReasonSurviveAsCells) {
+  TrialRecord diverged;
+  diverged.failed = true;
+  diverged.outcome = "failed";
+  diverged.simulation = {"diverged", ""};
+  TrialRecord rescued;
+  rescued.simulation = {"", "cvode integrator: CVODE exceeded 100000 evaluations at t = 0.5 s "
+                            "(since the last restart: 9 steps, 3 \"Newton\" failures)"};
+  const auto lines = csvLines({diverged, rescued});
+  ASSERT_EQ(lines.size(), 3u);
+  const auto header = splitCsvLine(lines[0]);
+  ASSERT_GE(header.size(), 2u);
+  EXPECT_EQ(header[header.size() - 2], "failure");
+  EXPECT_EQ(header.back(), "fallback_reason");
+  const auto a = splitCsvLine(lines[1]), b = splitCsvLine(lines[2]);
+  ASSERT_EQ(a.size(), header.size());
+  ASSERT_EQ(b.size(), header.size()) << lines[2];
+  EXPECT_EQ(a[header.size() - 2], "diverged");
+  EXPECT_EQ(a[header.size() - 1], "");
+  EXPECT_EQ(b[header.size() - 2], "");
+  EXPECT_EQ(b.back(), rescued.simulation.fallbackReason);
+}
+
+TEST(CsvField, QuotesOnlyWhatNeedsIt) {
+  EXPECT_EQ(csvField("plain text; no comma"), "plain text; no comma");
+  EXPECT_EQ(csvField("a,b"), "\"a,b\"");
+  EXPECT_EQ(csvField("say \"hi\""), "\"say \"\"hi\"\"\"");
+  EXPECT_EQ(csvField("two\nlines"), "\"two\nlines\"");
+  EXPECT_EQ(csvField(""), "");
 }
 
 }  // namespace

@@ -38,6 +38,7 @@ cfg bigstore '{"reach": {"replay": {"store_capacity": 2000000}}}'
 cfg hidden '{"simple": {"hidden": 2e9}}'
 cfg preset '{"preset": "papers"}'
 cfg typo '{"reach": {"trialz": 3}}'
+cfg bigdelta '{"causative": {"delta2_rad": {"lo": [-0.8, -0.8, -0.8], "hi": [0.8, 2.0, 0.8]}}}'
 cfg notjson '{"reach": '
 cfg noise '{"causative": {"replay": {"noise": {"clock": "sometimes"}}}}'
 echo 'not,a,run' > merge_me.csv
@@ -88,6 +89,10 @@ expect_refused "--out" trial --goal 0,1,1 --out ""
 [ -z "$locked" ] || expect_refused "--out" trial --goal 0,1,1 --out locked/t2
 expect_refused "--threads" map --goal 0,0.5,0.5 --values 0 --threads 300 --out mp
 expect_refused "--values" map --goal 0,0.5,0.5 --values 0,inf --out mp
+# goal + Δ far outside the joint ranges: refused before any trial, not simulated for nothing
+expect_refused "--perturb" trial --goal 0,1,1 --perturb 1000000,0,0 --out t2
+expect_refused "--perturb" trial --goal 0,1,1 --perturb "0,0,0;0,0,-3" --out t2
+expect_refused "--values" map --goal 0,0.5,0.5 --values -0.5,4 --out mp
 expect_refused "--out" map --goal 0,0.5,0.5 --values 0 --duration 0.2 --out t
 # train: stages, model directories, configurations, seeds
 expect_refused "stage" train bogus --out x
@@ -105,6 +110,7 @@ expect_refused "store_capacity" train reach --config bigstore.json --out x
 expect_refused "simple.hidden" train reach --config hidden.json --out x
 expect_refused "papers" train reach --config preset.json --out x
 expect_refused "trialz" train reach --config typo.json --out x
+expect_refused "causative.delta2_rad" train reach --config bigdelta.json --out x
 expect_refused "clock" train reach --config noise.json --out x
 expect_refused "--seed" train reach --config smoke --seed -1 --out x
 expect_refused "--seed" train reach --config smoke --seed 1180591620717411303424 --out x

@@ -389,7 +389,7 @@ TEST(Cli, SmokeTrainingOfReachThenSimpleWritesSelfContainedModels) {
                            "goal_pitch,goal_elbow,delta1_az,delta1_pitch,delta1_elbow,delta2_az,",
                            0),
               0u);
-    EXPECT_EQ(header.substr(header.rfind(',') + 1), "perturbations_ended");
+    EXPECT_NE(header.find(",delta2_elbow,perturbations_ended,fallback_reason"), std::string::npos) << header;
     int rerun = 0;
     while (std::getline(csv, line) && rerun < 2) {
       std::vector<std::string> f;
@@ -737,10 +737,15 @@ TEST(Cli, PerturbationMapRunsTheTrialOfEveryCell) {
   const auto rows = readCsvRows(dir / "one" / "map.csv");
   ASSERT_EQ(rows.size(), 9u);  // header + 2³ cells, az slowest
   EXPECT_EQ(rows[0][0], "d_az");
-  ASSERT_EQ(rows[0].size(), 15u);
+  ASSERT_EQ(rows[0].size(), 16u);
   EXPECT_EQ(rows[0][12], "grasp_hold_s");
   EXPECT_EQ(rows[0][13], "grasp_squeeze_n");
   EXPECT_EQ(rows[0][14], "integrator");
+  EXPECT_EQ(rows[0][15], "fallback_reason");
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    ASSERT_EQ(rows[i].size(), 16u) << "row " << i;
+    EXPECT_EQ(rows[i][15], "") << "row " << i;  // healthy cells: no fallback ran
+  }
   EXPECT_EQ(std::stod(rows[1][0]), -0.5);
   EXPECT_EQ(std::stod(rows[1][2]), -0.5);
   EXPECT_EQ(std::stod(rows[2][2]), 0.5);

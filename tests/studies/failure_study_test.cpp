@@ -94,7 +94,13 @@ TEST(FailureStudy, AMalformedEvaluationFileIsRefusedNamingTheLine) {
     return std::string();
   };
   EXPECT_NE(error("stage,x\n" + first).find("not an evaluation.csv"), std::string::npos);
-  EXPECT_NE(error(header + "reach,reach,seen1\n").find(":2: expected 20 cells"), std::string::npos);
+  EXPECT_NE(error(header + "reach,reach,seen1\n").find(":2: expected 21 cells"), std::string::npos);
+  // a file written before the fallback_reason column is read as it was
+  const std::string oldHeader = header.substr(0, header.rfind(",fallback_reason")) + "\n";
+  ASSERT_NE(oldHeader, header);
+  const std::string oldFirst = first.substr(0, first.rfind(',')) + "\n";
+  EXPECT_EQ(error(oldHeader + oldFirst), "");
+  EXPECT_NE(error(oldHeader + "reach,reach,seen1\n").find(":2: expected 20 cells"), std::string::npos);
   std::string bad = first;
   bad.replace(0, 5, "grasp");
   EXPECT_NE(error(header + first + bad).find(":3: unknown stage 'grasp'"), std::string::npos);

@@ -129,5 +129,36 @@ TEST(SimulatedStageWorld, PlainReachRunsToTheEndAndReportsItsRichClass) {
   EXPECT_FALSE(touch.richClass.has_value());
 }
 
+// The trial's failure label and a fallback's reason reach the learner's results, from which
+// the learning curves and evaluation.csv write them: a runaway loop (anti-damped PID, torque
+// limits lifted) is "diverged" in all three stages' results; a healthy reach carries nothing.
+TEST(SimulatedStageWorld, ResultsCarryTheFailureLabelAndTheFallbackReason) {
+  TrialSpec runaway;
+  runaway.pid.kd = {-1e5, -1e5, -1e5};
+  runaway.pid.torqueLimit = {1e12, 1e12, 1e12};
+  SimulatedStageWorld world{runaway, StageTrials{}};
+  const learning::Location at{"seen2", 0.34, 0.0};
+  const std::array<double, 3> goal{0.0, 1.0, 1.2};
+  const learning::ReachResult reach = world.reach(at, "cylinder", goal);
+  EXPECT_TRUE(reach.failed);
+  EXPECT_EQ(reach.simulation.failure, TrialFailure::kDiverged);
+  // the default fallback (RK-Merson) ran after CVODE diverged; it diverged too and got less
+  // far, or further: either way the reason names CVODE's label when the fallback's run is kept
+  if (!reach.simulation.fallbackReason.empty())
+    EXPECT_EQ(reach.simulation.fallbackReason.rfind("cvode diverged: ", 0), 0u);
+  const learning::SimpleResult simple = world.simpleAction(at, "cylinder", goal, {0.1, 0, 0});
+  EXPECT_TRUE(simple.failed);
+  EXPECT_EQ(simple.simulation.failure, TrialFailure::kDiverged);
+  const learning::CausativeResult causative =
+      world.causativeAction(at, "lever", goal, {0.1, 0, 0}, {0, 0.1, 0});
+  EXPECT_TRUE(causative.failed);
+  EXPECT_EQ(causative.simulation.failure, TrialFailure::kDiverged);
+  EXPECT_EQ(world.failureCount(), 3);
+
+  const learning::ReachResult healthy = SimulatedStageWorld{TrialSpec{}, StageTrials{}}.reach(at, "cylinder", goal);
+  EXPECT_FALSE(healthy.failed);
+  EXPECT_EQ(healthy.simulation, learning::SimulationNote{});
+}
+
 }  // namespace
 }  // namespace causact
