@@ -20,9 +20,11 @@ target_link_libraries(causact_control PUBLIC causact::biomech causact::objects c
 # libsundials_cvode.a already holds the serial N_Vector and dense solver.
 # Whole-archive makes the SUNDIALS definitions part of every binary whatever its
 # link order (a regular definition beats a shared library's), and
-# --exclude-libs,ALL keeps them out of the dynamic symbol table so Simbody's own
-# CPodes still binds to its copies (docs/platform.md).
+# --exclude-libs keeps them out of the dynamic symbol table so Simbody's own
+# CPodes still binds to its copies (docs/platform.md). Only this archive's: with
+# ALL, clang's static sanitizer and libFuzzer runtimes lose their operator new and
+# delete to the executable's local symbols (a bad-free at start-up).
 find_package(SUNDIALS REQUIRED)
 target_link_libraries(causact_control PRIVATE
   "$<LINK_LIBRARY:WHOLE_ARCHIVE,SUNDIALS::cvode_static>")
-target_link_options(causact_control INTERFACE -Wl,--exclude-libs,ALL)
+target_link_options(causact_control INTERFACE -Wl,--exclude-libs,libsundials_cvode.a)
