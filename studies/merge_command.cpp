@@ -35,7 +35,9 @@ std::string percentCell(const json& rates, const std::string& key) {
   std::ostringstream s;
   s << std::fixed << std::setprecision(1) << std::setw(5) << 100 * r["mean"].get<double>() << " ["
     << std::setw(5) << 100 * r["ci95"][0].get<double>() << ", " << std::setw(5)
-    << 100 * r["ci95"][1].get<double>() << "]";
+    << 100 * r["ci95"][1].get<double>() << "] sd " << std::setw(4) << 100 * r["sd"].get<double>()
+    << " worst " << std::setw(5) << 100 * r["worst"]["rate"].get<double>() << " (seed "
+    << r["worst"]["seed"].get<std::uint64_t>() << ")";
   return s.str();
 }
 
@@ -58,7 +60,7 @@ void runMerge(const MergeArguments& a) {
     std::cerr << "warning: figure7.png not drawn: " << e.what() << "\n";
   }
   staged.commit();
-  std::cout << "mean [95 % CI] over seeds, %\n";
+  std::cout << "mean [95 % CI], standard deviation and worst seed over seeds, %\n";
   for (const json& g : merged["configurations"]) {
     std::cout << g["label"].get<std::string>() << " (" << g["runs"].get<int>() << " runs)\n";
     for (const char* stage : {"reach", "simple", "causative"}) {

@@ -72,9 +72,13 @@ std::map<std::string, double> ratesOf(const json& summary) {
   return rates;
 }
 
-json intervalJson(const std::vector<double>& v) {
+/// {n, mean, sd, ci95, worst: {rate, seed}}: `v[i]` is the rate of the run of `seeds[i]`; the
+/// worst is the lowest rate, of the lowest such seed.
+json intervalJson(const std::vector<double>& v, const json& seeds) {
   const MeanInterval m = calcMeanInterval(v);
-  return {{"n", m.n}, {"mean", m.mean}, {"sd", m.sd}, {"ci95", {m.low, m.high}}};
+  const std::size_t worst = static_cast<std::size_t>(std::min_element(v.begin(), v.end()) - v.begin());
+  return {{"n", m.n}, {"mean", m.mean}, {"sd", m.sd}, {"ci95", {m.low, m.high}},
+          {"worst", {{"rate", v[worst]}, {"seed", seeds[worst]}}}};
 }
 
 json testJson(const TTestResult& t, bool oneSided, const json& paper) {
@@ -151,7 +155,7 @@ json mergeRuns(const std::vector<FinishedRun>& runs) {
     }
     json rates = json::object();
     for (const auto& [key, v] : values)
-      if (v.size() == members.size()) rates[key] = intervalJson(v);  // keys every run has
+      if (v.size() == members.size()) rates[key] = intervalJson(v, seeds);  // keys every run has
     json tests = json::object();
     const std::map<std::string, double> paperSeenUnseen{{"simple", 0.016}, {"causative", 0.001}};
     for (const char* stage : {"reach", "simple", "causative"}) {
@@ -197,12 +201,13 @@ json mergeRuns(const std::vector<FinishedRun>& runs) {
 std::string mergedCsv(const json& merged) {
   std::ostringstream csv;
   csv.precision(10);
-  csv << "configuration,key,n,mean,sd,ci95_low,ci95_high\n";
+  csv << "configuration,key,n,mean,sd,ci95_low,ci95_high,worst,worst_seed\n";
   for (const json& g : merged["configurations"])
     for (const auto& [key, r] : g["rates"].items())
       csv << g["label"].get<std::string>() << ',' << key << ',' << r["n"].get<int>() << ','
           << r["mean"].get<double>() << ',' << r["sd"].get<double>() << ','
-          << r["ci95"][0].get<double>() << ',' << r["ci95"][1].get<double>() << '\n';
+          << r["ci95"][0].get<double>() << ',' << r["ci95"][1].get<double>() << ','
+          << r["worst"]["rate"].get<double>() << ',' << r["worst"]["seed"].get<std::uint64_t>() << '\n';
   return csv.str();
 }
 

@@ -37,11 +37,12 @@ std::vector<FinishedRun> collectFinishedRuns(const std::vector<std::string>& dir
 void requireOneWorld(const std::vector<FinishedRun>& runs, bool allowMixed);
 
 /// merged.json: per configuration its label, seeds, run directories and, per rate key
-/// ("simple/seen", "simple/grasp/unseen", "causative/door/seen", …), {n, mean, sd, ci95}; the
+/// ("simple/seen", "simple/grasp/unseen", "causative/door/seen", …), {n, mean, sd, ci95,
+/// worst: {rate, seed}}; the
 /// paired tests with the paper's p-values beside them.
 nlohmann::json mergeRuns(const std::vector<FinishedRun>& runs);
 
-/// merged.csv: configuration, key, n, mean, sd, ci95_low, ci95_high.
+/// merged.csv: configuration, key, n, mean, sd, ci95_low, ci95_high, worst, worst_seed.
 std::string mergedCsv(const nlohmann::json& merged);
 
 }  // namespace causact

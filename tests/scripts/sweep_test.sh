@@ -66,6 +66,10 @@ g = groups["smoke"]
 assert g["seeds"] == [1, 2, 4, 5], g["seeds"]
 r = g["rates"]["simple/seen"]
 assert r["n"] == 4 and r["ci95"][0] <= r["mean"] <= r["ci95"][1]
+# the worst seed: the lowest per-run rate, read from the runs themselves
+per = [(json.load(open(d + "/summary.json"))["simple"]["seen"], s) for d, s in zip(g["dirs"], g["seeds"])]
+low = min(v for v, _ in per)
+assert r["worst"]["rate"] == low and r["worst"]["seed"] == min(s for v, s in per if v == low), (r, per)
 assert "simple_seen_gt_unseen" in g["tests"] and g["tests"]["simple_seen_gt_unseen"]["paper_p"] == 0.016
 PY
 [ -s m/figure7.png ] || fail "merged figure7.png"
