@@ -129,20 +129,21 @@ void addWitnessTrigger(MultibodySystem& system, std::shared_ptr<WitnessSlot> slo
 }
 
 std::string findRunaway(const State& s, double speedLimit) {
+  // called after every accepted step: text is made only for a runaway
   const auto number = [](double v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%g", v);
     return std::string(buf);
   };
-  const std::string when = " at t = " + number(s.getTime()) + " s";
+  const auto when = [&] { return " at t = " + number(s.getTime()) + " s"; };
   const Vector& q = s.getQ();
   for (int i = 0; i < q.size(); ++i)
-    if (!std::isfinite(q[i])) return "coordinate q[" + std::to_string(i) + "] = " + number(q[i]) + when;
+    if (!std::isfinite(q[i])) return "coordinate q[" + std::to_string(i) + "] = " + number(q[i]) + when();
   const Vector& u = s.getU();
   for (int i = 0; i < u.size(); ++i)
     if (!std::isfinite(u[i]) || std::abs(u[i]) > speedLimit)
       return "speed u[" + std::to_string(i) + "] = " + number(u[i]) + " rad/s or m/s (a runaway: above " +
-             number(speedLimit) + ")" + when;
+             number(speedLimit) + ")" + when();
   return "";
 }
 
