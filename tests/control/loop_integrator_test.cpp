@@ -232,7 +232,9 @@ void nanFeedforwardFails(IntegratorKind kind) {
   EXPECT_EQ(r.kind, AdvanceResult::Failed) << toString(kind);
   EXPECT_FALSE(r.message.empty());
   // CVODE saw the non-finite derivatives itself; Simbody's integrators do not say
-  if (kind == IntegratorKind::Cvode) EXPECT_TRUE(r.diverged) << r.message;
+  if (kind == IntegratorKind::Cvode) {
+    EXPECT_TRUE(r.diverged) << r.message;
+  }
   if (r.kind != AdvanceResult::Failed) {
     // whatever it did, it must not report a non-finite state as a success
     const Vector& y = integ->state().getY();

@@ -518,8 +518,9 @@ TEST(TrialRunner, ARunawayLoopIsLabelledDivergedAndStopsAtOnce) {
   // the fallback diverges too; the reason names the first run's label
   const TrialRecord r = runTrial(spec);
   EXPECT_EQ(r.outcome.failure, TrialFailure::kDiverged);
-  if (r.outcome.integrator == IntegratorKind::RKMerson)
+  if (r.outcome.integrator == IntegratorKind::RKMerson) {
     EXPECT_EQ(r.outcome.fallbackReason.rfind("cvode diverged: speed u[", 0), 0u) << r.outcome.fallbackReason;
+  }
   // the ordinary gains: the same reach runs to its end
   const TrialRecord healthy = runTrial(reachToCylinder());
   EXPECT_EQ(healthy.outcome.failure, "") << healthy.outcome.failureMessage;

@@ -320,7 +320,9 @@ TEST(Tessellator, ConeIsTheInscribedPyramid) {
     maxAlong = std::max(maxAlong, along);
     // on the lateral surface (distance from the axis = r (1 - along / height)) or the base
     const double fromAxis = (p - along * d).norm();
-    if (std::abs(along) > 1e-7) EXPECT_NEAR(fromAxis, r * (1 - along / height), 1e-6);
+    if (std::abs(along) > 1e-7) {
+      EXPECT_NEAR(fromAxis, r * (1 - along / height), 1e-6);
+    }
     else EXPECT_LE(fromAxis, r + 1e-7);
   }
   EXPECT_NEAR(maxAlong, height, 1e-7);

@@ -144,8 +144,9 @@ TEST(SimulatedStageWorld, ResultsCarryTheFailureLabelAndTheFallbackReason) {
   EXPECT_EQ(reach.simulation.failure, TrialFailure::kDiverged);
   // the default fallback (RK-Merson) ran after CVODE diverged; it diverged too and got less
   // far, or further: either way the reason names CVODE's label when the fallback's run is kept
-  if (!reach.simulation.fallbackReason.empty())
+  if (!reach.simulation.fallbackReason.empty()) {
     EXPECT_EQ(reach.simulation.fallbackReason.rfind("cvode diverged: ", 0), 0u);
+  }
   const learning::SimpleResult simple = world.simpleAction(at, "cylinder", goal, {0.1, 0, 0});
   EXPECT_TRUE(simple.failed);
   EXPECT_EQ(simple.simulation.failure, TrialFailure::kDiverged);
