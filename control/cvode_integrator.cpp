@@ -1,6 +1,7 @@
 // SUNDIALS CVODE over Simbody's equations of motion: the project's production
 // integrator. Simbody is the right-hand side: Y = [q; u; z], ẏ from
 // realize(Acceleration). This is the only translation unit that sees CVODE.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -35,6 +36,7 @@ class CvodeLoopIntegrator : public LoopIntegrator {
   void initialize(const State& state) override {
     release();
     steps_ = rhsCalls_ = 0;
+    banked_ = IntegratorCounters{};
     pendingRoot_ = false;
     state_ = state;
     system_.realize(state_, Stage::Acceleration);
@@ -96,11 +98,14 @@ class CvodeLoopIntegrator : public LoopIntegrator {
       ++steps_;
       t_ = tReached;
       // Keep the integrator's state at the accepted step and let Simbody's
-      // auto-update discrete variables (the contact tracker's memory) advance.
+      // auto-update discrete variables (the contact tracker's memory) advance. The
+      // tracker's active contacts are its only update computed below Acceleration, and they
+      // depend on the positions alone: realizing Position computes exactly what Dynamics
+      // would have for them, at a fraction of the cost.
       toState(y_, t_, state_);
       if (!findRunaway(state_, settings_.runawaySpeed).empty())
         return failed("CVODE stopped at the runaway" + statistics());
-      system_.realize(state_, Stage::Dynamics);
+      system_.realize(state_, Stage::Position);
       state_.autoUpdateDiscreteVariables();
       if (flag == CV_ROOT_RETURN) {
         rootState_ = state_;
@@ -127,11 +132,18 @@ class CvodeLoopIntegrator : public LoopIntegrator {
     fromState(state_, y_);
     t_ = state_.getTime();
     pendingRoot_ = false;
+    banked_ = cvodeCounters();  // CVodeReInit sets CVODE's own counters back to zero
+    ++banked_.restarts;
     check(CVodeReInit(mem_, t_, y_), "CVodeReInit");
   }
 
-  std::int64_t stepCount() const override { return steps_; }
-  std::int64_t rhsCount() const override { return rhsCalls_; }
+  IntegratorCounters counters() const override {
+    IntegratorCounters c = cvodeCounters();
+    c.steps = steps_;
+    c.rhsEvaluations = rhsCalls_;
+    c.restarts = banked_.restarts;
+    return c;
+  }
 
  private:
   /// A failed advance: current_ ← the last accepted step (CVode leaves y(t_n) in y_ when it
@@ -146,6 +158,27 @@ class CvodeLoopIntegrator : public LoopIntegrator {
     else if (nonFinite_) r.message = "the equations met a non-finite state or derivative; " + r.message;
     r.diverged = !runaway.empty() || nonFinite_;
     return r;
+  }
+
+  /// CVODE's counters since the last (re)initialization, added to those banked before it.
+  IntegratorCounters cvodeCounters() const {
+    IntegratorCounters c = banked_;
+    if (!mem_) return c;
+    long jacobianRhs = 0, jacobians = 0, setups = 0, iterations = 0, newtonFails = 0, errorFails = 0;
+    CVodeGetNumLinRhsEvals(mem_, &jacobianRhs);
+    CVodeGetNumJacEvals(mem_, &jacobians);
+    CVodeGetNumLinSolvSetups(mem_, &setups);
+    CVodeGetNumNonlinSolvIters(mem_, &iterations);
+    CVodeGetNumNonlinSolvConvFails(mem_, &newtonFails);
+    CVodeGetNumErrTestFails(mem_, &errorFails);
+    const auto add = [](std::int64_t banked, long now) { return std::max<std::int64_t>(banked, 0) + now; };
+    c.jacobianRhsEvaluations = add(banked_.jacobianRhsEvaluations, jacobianRhs);
+    c.jacobianEvaluations = add(banked_.jacobianEvaluations, jacobians);
+    c.newtonSetups = add(banked_.newtonSetups, setups);
+    c.newtonIterations = add(banked_.newtonIterations, iterations);
+    c.newtonFailures = add(banked_.newtonFailures, newtonFails);
+    c.errorTestFailures = banked_.errorTestFailures + errorFails;
+    return c;
   }
 
   /// Why a trial stalled: CVODE's counters since initialize, for the failure message.
@@ -279,6 +312,7 @@ class CvodeLoopIntegrator : public LoopIntegrator {
   double t_ = 0.0;
   std::int64_t steps_ = 0;
   std::int64_t rhsCalls_ = 0;
+  IntegratorCounters banked_;  ///< CVODE's counters before its last CVodeReInit
   std::string lastError_;  ///< CVODE's last error message
   bool nonFinite_ = false;  ///< a non-finite state or derivative met since advanceTo began
   State state_;    ///< at the last accepted step; also the RHS and root-function workspace

@@ -44,7 +44,8 @@ class WitnessTrigger : public TriggeredEventHandler {
 class SimbodyLoopIntegrator : public LoopIntegrator {
  public:
   SimbodyLoopIntegrator(const MultibodySystem& system, const IntegratorSettings& settings) {
-    if (settings.kind == IntegratorKind::CPodes)
+    implicit_ = settings.kind == IntegratorKind::CPodes;
+    if (implicit_)
       integ_ = std::make_unique<CPodesIntegrator>(system, CPodes::BDF, CPodes::Newton);
     else
       integ_ = std::make_unique<RungeKuttaMersonIntegrator>(system);
@@ -57,7 +58,10 @@ class SimbodyLoopIntegrator : public LoopIntegrator {
     runawaySpeed_ = settings.runawaySpeed;
     integ_->setReturnEveryInternalStep(false);
   }
-  void initialize(const State& state) override { integ_->initialize(state); }
+  void initialize(const State& state) override {
+    integ_->initialize(state);
+    restarts_ = 0;
+  }
   AdvanceResult advanceTo(double t) override {
     try {
       while (true) {
@@ -110,9 +114,21 @@ class SimbodyLoopIntegrator : public LoopIntegrator {
   void reinitialize() override {
     integ_->reinitialize(Stage::Position, false);
     witnessed_ = false;
+    ++restarts_;
   }
-  std::int64_t stepCount() const override { return integ_->getNumStepsTaken(); }
-  std::int64_t rhsCount() const override { return integ_->getNumRealizations(); }
+  // Simbody's statistics run from initialize() to the next one; reinitialize() keeps them.
+  IntegratorCounters counters() const override {
+    IntegratorCounters c;
+    c.steps = integ_->getNumStepsTaken();
+    c.rhsEvaluations = integ_->getNumRealizations();
+    c.errorTestFailures = integ_->getNumErrorTestFailures();
+    if (implicit_) {
+      c.newtonIterations = integ_->getNumIterations();
+      c.newtonFailures = integ_->getNumConvergenceTestFailures();
+    }
+    c.restarts = restarts_;
+    return c;
+  }
 
  private:
   std::unique_ptr<Integrator> integ_;
@@ -120,6 +136,8 @@ class SimbodyLoopIntegrator : public LoopIntegrator {
   std::int64_t maxRhs_ = 0;
   double runawaySpeed_ = 0;  ///< [rad/s or m/s] (IntegratorSettings::runawaySpeed)
   bool witnessed_ = false;
+  bool implicit_ = false;    ///< CPodes (Newton iterations), not RK-Merson
+  std::int64_t restarts_ = 0;
 };
 
 }  // namespace

@@ -52,6 +52,21 @@ struct IntegratorSettings {
 /// e.g. the hand reaching distance d of the target. Evaluated at Stage::Position.
 using Witness = std::function<double(const SimTK::State&)>;
 
+/// What an integration has cost since initialize(), across reinitialize() (the phase switches):
+/// the counts the profile reports (docs/performance.md). −1: the integrator does not report it.
+struct IntegratorCounters {
+  std::int64_t steps = 0;           ///< accepted internal steps
+  std::int64_t rhsEvaluations = 0;  ///< equations-of-motion evaluations, Jacobian columns included
+  /// Of those, evaluations spent on difference-quotient Jacobian columns (CVODE only).
+  std::int64_t jacobianRhsEvaluations = -1;
+  std::int64_t jacobianEvaluations = -1;  ///< Newton Jacobians formed (CVODE only)
+  std::int64_t newtonSetups = -1;         ///< Newton-matrix (I − γJ) setups (CVODE only)
+  std::int64_t newtonIterations = -1;     ///< nonlinear iterations (CVODE, CPodes)
+  std::int64_t newtonFailures = -1;       ///< nonlinear convergence failures (CVODE, CPodes)
+  std::int64_t errorTestFailures = 0;     ///< steps rejected by the local error test
+  std::int64_t restarts = 0;              ///< reinitialize() calls
+};
+
 /// Why advanceTo() returned.
 struct AdvanceResult {
   enum Kind { ReachedTime, WitnessCrossed, Failed } kind = ReachedTime;
@@ -84,9 +99,8 @@ class LoopIntegrator {
   virtual const SimTK::State& state() const = 0;
   virtual SimTK::State& updState() = 0;
   virtual void reinitialize() = 0;
-  virtual std::int64_t stepCount() const = 0;
-  /// Calls of the equations of motion so far (right-hand-side evaluations).
-  virtual std::int64_t rhsCount() const = 0;
+  /// Steps, evaluations and the Newton iteration's work since initialize().
+  virtual IntegratorCounters counters() const = 0;
 };
 
 /// The witness slot the system's event machinery reads; set before integrating.

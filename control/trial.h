@@ -109,8 +109,8 @@ struct TrialOutcome {
   /// ran (e.g. "cvode integrator: CVODE exceeded ..."), "" otherwise.
   std::string fallbackReason;
   double endTime = 0;                ///< [s]
-  std::int64_t steps = 0;            ///< integrator steps (of the run that made the record)
-  std::int64_t rhsEvaluations = 0;   ///< equations-of-motion evaluations (the same run)
+  /// Steps, evaluations and Newton work of the run that made the record.
+  IntegratorCounters counters;
 };
 
 /// A trial's outcome and time series.

@@ -232,8 +232,7 @@ TrialRecord runTrialOnce(const TrialSpec& spec) {
 
   out.integrator = spec.integrator.kind;
   out.endTime = record.samples.back().t;
-  out.steps = integ->stepCount();
-  out.rhsEvaluations = integ->rhsCount();
+  out.counters = integ->counters();
   out.tactile = classifyTactile(body.taxels().regions, touchFrames, spec.tactile);
   out.firstContactTime = out.tactile.firstContactTime;
   out.event = recognizeEvent(object ? object->affordedEvent() : std::nullopt, displacement,

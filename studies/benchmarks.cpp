@@ -46,7 +46,7 @@ void BM_Trial(benchmark::State& st) {
   }
   spec.integrator.kind = static_cast<IntegratorKind>(st.range(1));
   spec.integrator.fallback = std::nullopt;  // each integrator timed on its own
-  for (auto _ : st) benchmark::DoNotOptimize(runTrial(spec).outcome.steps);
+  for (auto _ : st) benchmark::DoNotOptimize(runTrial(spec).outcome.counters.steps);
   st.counters["realtime_factor"] =
       benchmark::Counter(spec.duration * st.iterations(), benchmark::Counter::kIsRate);
 }

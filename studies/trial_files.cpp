@@ -54,6 +54,20 @@ json trialSpecJson(const TrialSpec& s) {
   };
 }
 
+json integratorCountersJson(const IntegratorCounters& c) {
+  // −1 (not reported by this integrator) is written as null
+  const auto count = [](std::int64_t n) { return n < 0 ? json(nullptr) : json(n); };
+  return {{"steps", c.steps},
+          {"rhs_evaluations", c.rhsEvaluations},
+          {"jacobian_rhs_evaluations", count(c.jacobianRhsEvaluations)},
+          {"jacobian_evaluations", count(c.jacobianEvaluations)},
+          {"newton_setups", count(c.newtonSetups)},
+          {"newton_iterations", count(c.newtonIterations)},
+          {"newton_failures", count(c.newtonFailures)},
+          {"error_test_failures", c.errorTestFailures},
+          {"restarts", c.restarts}};
+}
+
 json trialOutcomeJson(const TrialOutcome& o) {
   json switches = json::array();
   for (std::size_t i = 0; i < o.switchTimes.size(); ++i)
@@ -82,8 +96,7 @@ json trialOutcomeJson(const TrialOutcome& o) {
       {"integrator", toString(o.integrator)},
       {"fallback_reason", o.fallbackReason.empty() ? json(nullptr) : json(o.fallbackReason)},
       {"end_time_s", o.endTime},
-      {"integrator_steps", o.steps},
-      {"rhs_evaluations", o.rhsEvaluations},
+      {"integrator_counters", integratorCountersJson(o.counters)},
   };
 }
 

@@ -15,6 +15,8 @@ namespace causact {
 nlohmann::json trialSpecJson(const TrialSpec& spec);
 /// The outcome as JSON.
 nlohmann::json trialOutcomeJson(const TrialOutcome& outcome);
+/// An integration's counters; a count the integrator does not report is null.
+nlohmann::json integratorCountersJson(const IntegratorCounters& counters);
 
 /// Time series, one row per sample: t, phase, q1..3, u1..3, goal1..3,
 /// tau_pid1..3, tau_gravity1..3, tau_coriolis1..3, hand_x/y/z (palm centre, W),

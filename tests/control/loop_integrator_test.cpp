@@ -262,7 +262,7 @@ TEST(LoopIntegrator, DivergingTrialEndsLabelledDivergedAtTheRunaway) {
   healthy.integrator.maxSteps = 5000;
   const TrialRecord ok = runTrial(healthy);
   ASSERT_EQ(ok.outcome.failure, "");
-  ASSERT_LE(10 * ok.outcome.steps, healthy.integrator.maxSteps);
+  ASSERT_LE(10 * ok.outcome.counters.steps, healthy.integrator.maxSteps);
   double uHealthy = 0;
   for (const TrialSample& x : ok.samples)
     for (double u : x.u) uHealthy = std::max(uHealthy, std::abs(u));
@@ -279,7 +279,7 @@ TEST(LoopIntegrator, DivergingTrialEndsLabelledDivergedAtTheRunaway) {
   EXPECT_EQ(r.outcome.failure, TrialFailure::kDiverged);
   EXPECT_NE(r.outcome.failureMessage.find("speed u["), std::string::npos) << r.outcome.failureMessage;
   EXPECT_LT(r.outcome.endTime, 1.0);
-  EXPECT_LT(r.outcome.steps, healthy.integrator.maxSteps);
+  EXPECT_LT(r.outcome.counters.steps, healthy.integrator.maxSteps);
   ASSERT_FALSE(r.samples.empty());
   EXPECT_EQ(r.outcome.endTime, r.samples.back().t);
   // the record stops short of the runaway (the light hand's speeds run away first)
@@ -288,7 +288,7 @@ TEST(LoopIntegrator, DivergingTrialEndsLabelledDivergedAtTheRunaway) {
     for (double u : x.u) uMax = std::max(uMax, std::abs(u));
   EXPECT_LE(uMax, spec.integrator.runawaySpeed);
   std::printf("healthy |u| ≤ %.3g; recorded up to %.3g rad/s by t=%g, %lld steps: %s\n", uHealthy,
-              uMax, r.outcome.endTime, static_cast<long long>(r.outcome.steps),
+              uMax, r.outcome.endTime, static_cast<long long>(r.outcome.counters.steps),
               r.outcome.failureMessage.c_str());
 }
 
@@ -302,7 +302,7 @@ TEST(LoopIntegrator, MaxStepsIsHonouredByEveryBackend) {
     spec.integrator.maxSteps = 50;
     const TrialRecord r = runTrial(spec);
     EXPECT_EQ(r.outcome.failure, TrialFailure::kIntegrator) << toString(kind);
-    EXPECT_LE(r.outcome.steps, 50 + 10) << toString(kind);
+    EXPECT_LE(r.outcome.counters.steps, 50 + 10) << toString(kind);
   }
 }
 

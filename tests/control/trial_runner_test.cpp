@@ -300,8 +300,8 @@ TEST(TrialRunner, SameSpecGivesIdenticalRecords) {
   EXPECT_EQ(x.integrator, y.integrator);
   EXPECT_EQ(x.fallbackReason, y.fallbackReason);
   EXPECT_EQ(x.endTime, y.endTime);
-  EXPECT_EQ(x.steps, y.steps);
-  EXPECT_EQ(x.rhsEvaluations, y.rhsEvaluations);
+  EXPECT_EQ(x.counters.steps, y.counters.steps);
+  EXPECT_EQ(x.counters.rhsEvaluations, y.counters.rhsEvaluations);
   // the trial had contact and a switch, so the comparison covers them
   EXPECT_GE(x.firstContactTime, 0.0);
   EXPECT_EQ(x.switchTimes.size(), 1u);
@@ -484,7 +484,7 @@ TEST(TrialRunner, EvaluationBudgetEndsAStalledTrialAsAnIntegratorFailure) {
     const TrialRecord r = runTrial(spec);
     EXPECT_EQ(r.outcome.failure, TrialFailure::kIntegrator) << toString(kind);
     EXPECT_LT(r.outcome.endTime, spec.duration) << toString(kind);
-    EXPECT_LE(r.outcome.rhsEvaluations, 300 + 200) << toString(kind);  // stops soon after
+    EXPECT_LE(r.outcome.counters.rhsEvaluations, 300 + 200) << toString(kind);  // stops soon after
     if (kind == IntegratorKind::Cvode) {  // the message says why it stalled
       EXPECT_NE(r.outcome.failureMessage.find("equations-of-motion evaluations at t = "),
                 std::string::npos) << r.outcome.failureMessage;
@@ -511,7 +511,7 @@ TEST(TrialRunner, ARunawayLoopIsLabelledDivergedAndStopsAtOnce) {
     EXPECT_NE(r.outcome.failureMessage.find("speed u["), std::string::npos)
         << toString(kind) << ": " << r.outcome.failureMessage;
     EXPECT_LT(r.outcome.endTime, 0.1) << toString(kind);
-    EXPECT_LT(r.outcome.rhsEvaluations, 10'000) << toString(kind);  // the budget is 100 000
+    EXPECT_LT(r.outcome.counters.rhsEvaluations, 10'000) << toString(kind);  // the budget is 100 000
     for (const TrialSample& x : r.samples)  // nothing of the runaway is in the record
       for (double u : x.u) EXPECT_LE(std::abs(u), alone.integrator.runawaySpeed) << toString(kind);
   }
@@ -531,6 +531,42 @@ TEST(TrialRunner, ARunawayLoopIsLabelledDivergedAndStopsAtOnce) {
 // whose Δ1 presses the palm on the table at ~50 N while the arm swings it sideways: CVODE's
 // Newton iteration stops converging (thousands of convergence failures), and the trial runs
 // again with the fallback RK-Merson, which integrates it to the end in ~6 400 evaluations.
+TEST(TrialRunner, IntegratorCountersAddUpOverThePhaseSwitches) {
+  // CVODE's own counters restart at each CVodeReInit (a phase switch); the record's counters
+  // are the trial's totals. A difference-quotient Jacobian costs one evaluation per state
+  // component, the same for every trial of one system; each (re)start forms a Jacobian.
+  const TrialRecord reach = runTrial(reachToCylinder());
+  TrialSpec strike = reachToCylinder();
+  strike.schedule.perturbations = {{0.2, -0.4, 0.0}, {-0.1, 0.2, 0.0}};
+  const TrialRecord struck = runTrial(strike);
+  ASSERT_EQ(struck.outcome.failure, "") << struck.outcome.failureMessage;
+  const IntegratorCounters& a = reach.outcome.counters;
+  const IntegratorCounters& b = struck.outcome.counters;
+  EXPECT_EQ(a.restarts, 0);
+  EXPECT_EQ(b.restarts, static_cast<std::int64_t>(struck.outcome.switchTimes.size()));
+  ASSERT_GE(b.restarts, 2);
+  for (const IntegratorCounters& c : {a, b}) {
+    ASSERT_GT(c.jacobianEvaluations, 0);
+    EXPECT_EQ(c.jacobianRhsEvaluations % c.jacobianEvaluations, 0);
+    EXPECT_LT(c.jacobianRhsEvaluations, c.rhsEvaluations);
+    EXPECT_GE(c.newtonIterations, c.steps);  // at least one Newton iteration per step
+    EXPECT_GE(c.newtonSetups, c.jacobianEvaluations);
+  }
+  const std::int64_t columns = a.jacobianRhsEvaluations / a.jacobianEvaluations;
+  EXPECT_GE(columns, 6);  // at least the arm's three angles and three rates
+  EXPECT_EQ(b.jacobianRhsEvaluations, columns * b.jacobianEvaluations);
+  EXPECT_GE(b.jacobianEvaluations, b.restarts + 1);
+  // Simbody's CPodes reports no Jacobian counts; RK-Merson has no Newton iteration
+  strike.integrator.kind = IntegratorKind::CPodes;
+  const IntegratorCounters cpodes = runTrial(strike).outcome.counters;
+  EXPECT_EQ(cpodes.jacobianEvaluations, -1);
+  EXPECT_GT(cpodes.newtonIterations, 0);
+  strike.integrator.kind = IntegratorKind::RKMerson;
+  const IntegratorCounters rk = runTrial(strike).outcome.counters;
+  EXPECT_EQ(rk.newtonIterations, -1);
+  EXPECT_GE(rk.rhsEvaluations, rk.steps);
+}
+
 TEST(TrialRunner, AFailedIntegrationRunsAgainWithTheFallbackIntegrator) {
   TrialSpec spec;
   spec.object = "plates";
@@ -575,8 +611,8 @@ TEST(TrialRunner, AFailedIntegrationRunsAgainWithTheFallbackIntegrator) {
     ASSERT_EQ(rerun.samples[i].q, rkAlone.samples[i].q) << "sample " << i;
     ASSERT_EQ(rerun.samples[i].regionForce, rkAlone.samples[i].regionForce) << "sample " << i;
   }
-  EXPECT_EQ(rerun.outcome.steps, rkAlone.outcome.steps);
-  EXPECT_EQ(rerun.outcome.rhsEvaluations, rkAlone.outcome.rhsEvaluations);
+  EXPECT_EQ(rerun.outcome.counters.steps, rkAlone.outcome.counters.steps);
+  EXPECT_EQ(rerun.outcome.counters.rhsEvaluations, rkAlone.outcome.counters.rhsEvaluations);
   EXPECT_EQ(rerun.outcome.switchTimes, rkAlone.outcome.switchTimes);
   EXPECT_TRUE(rkAlone.outcome.fallbackReason.empty());
 
