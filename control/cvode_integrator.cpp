@@ -160,41 +160,53 @@ class CvodeLoopIntegrator : public LoopIntegrator {
     return r;
   }
 
-  /// CVODE's counters since the last (re)initialization, added to those banked before it.
-  IntegratorCounters cvodeCounters() const {
-    IntegratorCounters c = banked_;
-    if (!mem_) return c;
-    long jacobianRhs = 0, jacobians = 0, setups = 0, iterations = 0, newtonFails = 0, errorFails = 0;
+  /// CVODE's own counters, which run from the last (re)initialization (steps: CVODE's count).
+  IntegratorCounters sinceRestart() const {
+    long steps = 0, jacobianRhs = 0, jacobians = 0, setups = 0, iterations = 0, newtonFails = 0,
+         errorFails = 0;
+    CVodeGetNumSteps(mem_, &steps);
     CVodeGetNumLinRhsEvals(mem_, &jacobianRhs);
     CVodeGetNumJacEvals(mem_, &jacobians);
     CVodeGetNumLinSolvSetups(mem_, &setups);
     CVodeGetNumNonlinSolvIters(mem_, &iterations);
     CVodeGetNumNonlinSolvConvFails(mem_, &newtonFails);
     CVodeGetNumErrTestFails(mem_, &errorFails);
-    const auto add = [](std::int64_t banked, long now) { return std::max<std::int64_t>(banked, 0) + now; };
-    c.jacobianRhsEvaluations = add(banked_.jacobianRhsEvaluations, jacobianRhs);
-    c.jacobianEvaluations = add(banked_.jacobianEvaluations, jacobians);
-    c.newtonSetups = add(banked_.newtonSetups, setups);
-    c.newtonIterations = add(banked_.newtonIterations, iterations);
-    c.newtonFailures = add(banked_.newtonFailures, newtonFails);
-    c.errorTestFailures = banked_.errorTestFailures + errorFails;
+    IntegratorCounters c;
+    c.steps = steps;
+    c.jacobianRhsEvaluations = jacobianRhs;
+    c.jacobianEvaluations = jacobians;
+    c.newtonSetups = setups;
+    c.newtonIterations = iterations;
+    c.newtonFailures = newtonFails;
+    c.errorTestFailures = errorFails;
     return c;
   }
 
-  /// Why a trial stalled: CVODE's counters since initialize, for the failure message.
+  /// CVODE's counters since the last (re)initialization, added to those banked before it.
+  IntegratorCounters cvodeCounters() const {
+    IntegratorCounters c = banked_;
+    if (!mem_) return c;
+    const IntegratorCounters now = sinceRestart();
+    const auto add = [](std::int64_t banked, std::int64_t n) { return std::max<std::int64_t>(banked, 0) + n; };
+    c.jacobianRhsEvaluations = add(banked_.jacobianRhsEvaluations, now.jacobianRhsEvaluations);
+    c.jacobianEvaluations = add(banked_.jacobianEvaluations, now.jacobianEvaluations);
+    c.newtonSetups = add(banked_.newtonSetups, now.newtonSetups);
+    c.newtonIterations = add(banked_.newtonIterations, now.newtonIterations);
+    c.newtonFailures = add(banked_.newtonFailures, now.newtonFailures);
+    c.errorTestFailures = banked_.errorTestFailures + now.errorTestFailures;
+    return c;
+  }
+
+  /// Why a trial stalled: CVODE's counters since the last restart, for the failure message.
   std::string statistics() const {
-    long steps = 0, errorTestFails = 0, newtonFails = 0, setups = 0, jacobians = 0;
+    const IntegratorCounters c = sinceRestart();
     realtype lastStep = 0;
-    CVodeGetNumSteps(mem_, &steps);
-    CVodeGetNumErrTestFails(mem_, &errorTestFails);
-    CVodeGetNumNonlinSolvConvFails(mem_, &newtonFails);
-    CVodeGetNumLinSolvSetups(mem_, &setups);
-    CVodeGetNumJacEvals(mem_, &jacobians);
     CVodeGetLastStep(mem_, &lastStep);
-    return " at t = " + std::to_string(t_) + " s (since the last restart: " + std::to_string(steps) +
-           " steps, " + std::to_string(errorTestFails) + " error-test failures, " +
-           std::to_string(newtonFails) + " Newton convergence failures, " + std::to_string(setups) +
-           " Newton-matrix setups, " + std::to_string(jacobians) + " Jacobians; last step " +
+    return " at t = " + std::to_string(t_) + " s (since the last restart: " + std::to_string(c.steps) +
+           " steps, " + std::to_string(c.errorTestFailures) + " error-test failures, " +
+           std::to_string(c.newtonFailures) + " Newton convergence failures, " +
+           std::to_string(c.newtonSetups) + " Newton-matrix setups, " +
+           std::to_string(c.jacobianEvaluations) + " Jacobians; last step " +
            [&] { char b[32]; std::snprintf(b, sizeof b, "%.3g", lastStep); return std::string(b); }() + " s)";
   }
 
