@@ -262,11 +262,12 @@ class CvodeLoopIntegrator : public LoopIntegrator {
   /// current_ ← the dense-output solution at t (between accepted steps).
   /// Only Y and t are written: current_ shares state_'s discrete variables
   /// (copied at initialize and after each witness), and a full State copy per
-  /// sample would cost more than the integration itself.
+  /// sample would cost more than the integration itself. Nothing is realized: the
+  /// caller realizes the stage it reads (a trial's sample needs Dynamics, not the
+  /// accelerations).
   void interpolate(double t) {
     const int flag = CVodeGetDky(mem_, t, 0, yInterp_);
     toState(flag == CV_SUCCESS ? yInterp_ : y_, flag == CV_SUCCESS ? t : t_, current_);
-    system_.realize(current_, Stage::Acceleration);
   }
 
   /// s ← (t, y), invalidating only the stages whose inputs changed. A difference-quotient

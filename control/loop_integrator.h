@@ -90,7 +90,7 @@ std::string findRunaway(const SimTK::State& s, double speedLimit);
 /// the state at the crossing; after reaching t it is CVODE's state at t, but
 /// Simbody's integrators' advanced state, at t or up to one step past it
 /// (they interpolate the report at t). After Failed, state() is the last state the
-/// integrator accepted.
+/// integrator accepted. state() is not necessarily realized: realize the stage you read.
 class LoopIntegrator {
  public:
   virtual ~LoopIntegrator() = default;

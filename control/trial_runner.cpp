@@ -170,8 +170,10 @@ TrialRecord runTrialOnce(const TrialSpec& spec) {
       object ? object->bodies() : std::vector<MobilizedBodyIndex>{};
   std::vector<TactileFrame> touchFrames;
   std::vector<DisplacementSample> displacement;
+  // A sample reads positions, rates, the controller's torque and the contact forces: all
+  // computed by Stage::Dynamics; the accelerations are not read.
   auto recordSample = [&](const State& s) {
-    system.realize(s, Stage::Acceleration);
+    system.realize(s, Stage::Dynamics);
     TrialSample x;
     x.t = s.getTime();
     x.phase = phase;
