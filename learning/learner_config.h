@@ -81,6 +81,20 @@ struct TrialParams {
 };
 
 /// Stage 1: the reach network (paper §2.3.1, Algorithm 1).
+/// Exploration where the reach network misses, an extension of Algorithm 1 (amplitude 0:
+/// off, the paper's schedule alone). A trial's noise is max(schedule, amplitude ·
+/// min(1, m / misses)), m = trials among the last `window` that touched nothing (or failed)
+/// at the schedule's noise, with a network input within `radius` of this trial's (a miss
+/// at the raised noise does not count: it would keep the noise up). Late in the stage, when the
+/// schedule's noise is near zero, a region whose goals touch nothing would otherwise log
+/// nothing and never be corrected (docs/experiments.md, "What the store holds at the end").
+struct MissNoiseParams {
+  double amplitude = 0.0;  ///< noise where the network misses [fraction of the goal range]
+  int window = 200;        ///< trials a miss counts for
+  double radius = 0.2;     ///< neighbourhood in the network's input space (each component −1…1) [1]
+  int misses = 3;          ///< misses in the neighbourhood that give the full amplitude
+};
+
 struct ReachConfig {
   /// Training trials; the noise and threshold schedules run over all of them
   /// (choice measured: docs/experiments.md, "reach trials").
@@ -124,6 +138,7 @@ struct ReachConfig {
   /// (outcome touch_goal_none): a logged goal is then one that touches when reached
   /// (choice measured: docs/experiments.md, "reach goal check needs a touch").
   bool checkNeedsTouch = false;
+  MissNoiseParams missNoise;  ///< more noise where recent trials missed (off by default)
 };
 
 /// Coarse-code settings shared by the cascades (paper §2.3.2).

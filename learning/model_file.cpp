@@ -129,6 +129,15 @@ void writeStore(std::ostream& out, const ReplayStore& s) {
   }
 }
 
+// only when there are any: a stage trained without miss noise writes what it always wrote
+void writeMisses(std::ostream& out, const std::vector<ReachMiss>& misses) {
+  if (misses.empty()) return;
+  out << " misses " << misses.size() << '\n';
+  for (const ReachMiss& m : misses)
+    out << "  miss " << m.trial << ' ' << num(m.input[0]) << ' ' << num(m.input[1]) << ' '
+        << num(m.input[2]) << '\n';
+}
+
 void writeClock(std::ostream& out, int trial, int noiseStep, const std::mt19937_64& rng) {
   out << " trial " << trial << " noise-step " << noiseStep << '\n';
   std::ostringstream os;
@@ -401,7 +410,23 @@ ReachTrainerState readReach(Reader& r) {
     r.fail(e.what());
   }
   s.store = readStore(r, where, 3, 3);
-  r.expect("end-reach-trainer", where);
+  std::string t = r.token("'misses' or 'end-reach-trainer' in " + where);
+  if (t == "misses") {
+    const long long n = r.integer("miss count of " + where, 1, 2000000000);
+    for (long long i = 0; i < n; ++i) {
+      const std::string w = "miss " + std::to_string(i) + " of " + where;
+      r.expect("miss", where);
+      ReachMiss m;
+      const int after = s.misses.empty() ? 0 : s.misses.back().trial + 1;
+      m.trial = static_cast<int>(r.integer("trial of " + w + " (after the previous miss, before "
+                                           "the trial count)", after, s.trial - 1));
+      for (int j = 0; j < 3; ++j) m.input[j] = r.real("input of " + w);
+      s.misses.push_back(m);
+    }
+    t = r.token("'end-reach-trainer' in " + where);
+  }
+  if (t != "end-reach-trainer")
+    r.fail("expected 'end-reach-trainer' in " + where + ", got '" + t + "'");
   return s;
 }
 
@@ -477,6 +502,7 @@ void writeModelFile(std::ostream& stream, const ModelFile& m) {
     writeRanges(out, "joint-ranges", s.network.getJointRanges().lo, s.network.getJointRanges().hi);
     writeMlp(out, s.network.getNetwork());
     writeStore(out, s.store);
+    writeMisses(out, s.misses);
     out << "end-reach-trainer\n";
   }
   if (m.simple) {

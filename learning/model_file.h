@@ -45,6 +45,8 @@ struct ModelFile {
 ///         joint-ranges <lo hi> ×3         [rad]
 ///         <mlp>
 ///       <replay-store>
+///       misses <n>                         (only if any: ReachConfig::missNoise)
+///         then per miss, oldest first: miss <trial> <network input ×3>  (ReachMiss)
 ///     end-reach-trainer
 ///     simple-trainer
 ///       trial … rng …

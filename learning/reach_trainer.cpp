@@ -58,9 +58,22 @@ ReachNetwork makeReachNetwork(const ReachConfig& c, std::mt19937_64& rng) {
 
 ReachTrainerState makeReachTrainerState(const ReachConfig& c, std::uint64_t seed) {
   ReachTrainerState s{ReachNetwork{}, ReplayStore(c.replay.storeCapacity, c.replay.balancedStore), 0, 0,
-                      std::mt19937_64(seed)};
+                      std::mt19937_64(seed), {}};
   s.network = makeReachNetwork(c, s.rng);
   return s;
+}
+
+double calcMissNoise(const MissNoiseParams& p, const std::vector<ReachMiss>& misses, int trial,
+                     const Eigen::VectorXd& input) {
+  if (p.amplitude <= 0) return 0.0;
+  int near = 0;
+  for (const ReachMiss& m : misses) {
+    if (m.trial >= trial || m.trial < trial - p.window) continue;
+    double d2 = 0;
+    for (int j = 0; j < 3; ++j) d2 += (m.input[j] - input[j]) * (m.input[j] - input[j]);
+    if (d2 <= p.radius * p.radius) ++near;
+  }
+  return p.amplitude * std::min(1.0, near / static_cast<double>(std::max(1, p.misses)));
 }
 
 ReachTrialPlan planReachTrial(const ReachConfig& c, ReachTrainerState& s, StageWorld& world) {
@@ -68,7 +81,6 @@ ReachTrialPlan planReachTrial(const ReachConfig& c, ReachTrainerState& s, StageW
   TrialRecord& r = plan.record;
   r.trial = s.trial;
   r.request = "reach";
-  r.noise = c.replay.noise.calcAmplitude(s.noiseStep);
   r.threshold = c.replay.threshold.calcThreshold(s.trial);
 
   plan.at = world.randomReachableLocation(s.rng);
@@ -76,6 +88,11 @@ ReachTrialPlan planReachTrial(const ReachConfig& c, ReachTrainerState& s, StageW
   r.x = plan.at.x;
   r.y = plan.at.y;
   plan.percept = world.perceive(plan.at, c.object);
+  const double scheduled = c.replay.noise.calcAmplitude(s.noiseStep);
+  const double missNoise =
+      calcMissNoise(c.missNoise, s.misses, s.trial, s.network.makeInput(plan.percept));
+  plan.missNoiseRaised = missNoise > scheduled;
+  r.noise = std::max(scheduled, missNoise);
   std::array<double, 3> goal = s.network.calcGoal(plan.percept);
   const JointRanges& jr = s.network.getJointRanges();
   for (int j = 0; j < 3; ++j) {
@@ -133,6 +150,14 @@ TrialRecord learnFromReachTrial(const ReachConfig& c, ReachTrainerState& s,
                    res.touchScore},
                   c.replay, s.rng, s.noiseStep);
     r.logged = true;
+  }
+  if (c.missNoise.amplitude > 0 && !plan.missNoiseRaised && (res.failed || !res.touched)) {
+    const int oldest = r.trial - c.missNoise.window;
+    s.misses.erase(std::remove_if(s.misses.begin(), s.misses.end(),
+                                  [&](const ReachMiss& m) { return m.trial < oldest; }),
+                   s.misses.end());
+    const Eigen::VectorXd x = s.network.makeInput(plan.percept);
+    s.misses.push_back({r.trial, {x[0], x[1], x[2]}});
   }
   r.storeSize = s.store.size();
   return r;

@@ -51,6 +51,14 @@ class ReachNetwork {
 /// A fresh, randomly initialised reach network for `config`.
 ReachNetwork makeReachNetwork(const ReachConfig& config, std::mt19937_64& rng);
 
+/// A reach trial that touched nothing (or failed) at the schedule's noise, for
+/// ReachConfig::missNoise.
+struct ReachMiss {
+  int trial = 0;                    ///< its index (TrialRecord::trial)
+  std::array<double, 3> input{};    ///< the network input of its percept (each −1…1)
+  bool operator==(const ReachMiss& o) const { return trial == o.trial && input == o.input; }
+};
+
 /// Everything stage 1 changes while it learns; a value (copy, save, restore).
 struct ReachTrainerState {
   ReachNetwork network;
@@ -58,12 +66,21 @@ struct ReachTrainerState {
   int trial = 0;               ///< trials run so far (drives the threshold schedule)
   int noiseStep = 0;           ///< noise-schedule clock (trials or logged items)
   std::mt19937_64 rng;         ///< all of stage 1's randomness
+  /// Misses within missNoise.window trials of the newest, oldest first (empty when
+  /// missNoise is off: only a miss changes it)
+  std::vector<ReachMiss> misses;
 
   bool operator==(const ReachTrainerState& o) const {
     return network == o.network && store == o.store && trial == o.trial &&
-           noiseStep == o.noiseStep && rng == o.rng;
+           noiseStep == o.noiseStep && rng == o.rng && misses == o.misses;
   }
 };
+
+/// The noise ReachConfig::missNoise asks for at network input `input` for trial `trial`:
+/// amplitude · min(1, m / misses), m = misses of the `window` trials before it within
+/// `radius` (Euclidean, input units); 0 when off.
+double calcMissNoise(const MissNoiseParams& params, const std::vector<ReachMiss>& misses,
+                     int trial, const Eigen::VectorXd& input);
 
 /// Initial state: the engine seeded with `seed`, then a random network drawn from it.
 ReachTrainerState makeReachTrainerState(const ReachConfig& config, std::uint64_t seed);
@@ -73,11 +90,13 @@ struct ReachTrialPlan {
   TrialRecord record;
   Location at;
   Percept percept;
+  bool missNoiseRaised = false;  ///< the miss noise was above the schedule's (record.noise)
 };
 
 /// The first half of a trial of Algorithm 1: a random reachable location; percept; goal =
-/// network output + annealed noise (reflected into the goal range). Advances the trial
-/// counter (and the noise clock, if it counts trials).
+/// network output + annealed noise (reflected into the goal range), or the miss noise there
+/// if larger (ReachConfig::missNoise). Advances the trial counter (and the noise clock, if
+/// it counts trials).
 ReachTrialPlan planReachTrial(const ReachConfig& config, ReachTrainerState& state,
                               StageWorld& world);
 
@@ -97,7 +116,10 @@ CheckedReach reachAndCheck(const ReachConfig& config, StageWorld& world, const R
 /// touched nothing (outcome touch_goal_<class>, touch_goal_failed or touch_goal_none, not
 /// logged), log
 /// (percept → best touch angles, score) and retrain on the whole store (epochsPerRetrain
-/// shuffled passes, rate × score per item).
+/// shuffled passes, rate × score per item). A trial that touched nothing or failed at the
+/// schedule's noise is kept among the state's misses when missNoise is on (older ones out of
+/// its window dropped); one whose noise the misses raised is not, so that misses the raised
+/// noise causes do not keep it raised.
 TrialRecord learnFromReachTrial(const ReachConfig& config, ReachTrainerState& state,
                                 const ReachTrialPlan& plan, const CheckedReach& result);
 

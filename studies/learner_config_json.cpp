@@ -77,6 +77,7 @@ template <class V> void fields(V& v, PerceptRanges& r);
 template <class V> void fields(V& v, PerturbationRanges& r);
 template <class V> void fields(V& v, CodeParams& c);
 template <class V> void fields(V& v, ProbeParams& p, const ProbeRules& rules);
+template <class V> void fields(V& v, MissNoiseParams& m);
 template <class V> void fields(V& v, ReachConfig& c);
 template <class V> void fields(V& v, SimpleConfig& c);
 template <class V> void fields(V& v, CausativeConfig& c);
@@ -368,6 +369,14 @@ std::string findTargetProblem(const std::string& object) {
 }
 
 template <class V>
+void fields(V& v, MissNoiseParams& m) {
+  v.number("amplitude", m.amplitude, closed(0, 10));
+  v.number("window", m.window, Count{1, 10000000});
+  v.number("radius", m.radius, closed(0, 10));
+  v.number("misses", m.misses, Count{1, 1000});
+}
+
+template <class V>
 void fields(V& v, ReachConfig& c) {
   v.number("trials", c.trials, kTrials);
   v.text("object", c.object);
@@ -380,6 +389,7 @@ void fields(V& v, ReachConfig& c) {
   v.section("replay", c.replay, ReplayRules{false});
   v.flag("check_touch_goal", c.checkTouchGoal);
   v.flag("check_needs_touch", c.checkNeedsTouch);
+  v.section("miss_noise", c.missNoise);
 }
 
 template <class V>

@@ -128,6 +128,30 @@ TEST(ModelFile, RoundTripIsExact) {
   EXPECT_TRUE(fromText(toText(partial)) == partial);
 }
 
+TEST(ModelFile, ReachMissesRoundTripAndAreCheckedOnRead) {
+  ModelFile m = trainedModel();
+  const std::string without = toText(m);
+  EXPECT_EQ(without.find("misses"), std::string::npos);  // none: the file is as before
+  m.reach->misses = {{3, {0.25, -0.5, 1.0 / 3}}, {59, {-1.0, 0.0, 0.75}}};
+  const std::string text = toText(m);
+  ASSERT_NE(text.find(" misses 2\n  miss 3 0.25 -0.5 0.33333333333333331\n  miss 59 -1 0 0.75\n"),
+            std::string::npos);
+  const ModelFile back = fromText(text);
+  EXPECT_TRUE(back == m);
+  EXPECT_EQ(toText(back), text);
+  // out of order, or at or after the trial count: refused, naming the miss
+  std::string v6 = asVersionSix(text);
+  std::string bad = v6;
+  bad.replace(bad.find("miss 59"), 7, "miss 2 ");
+  EXPECT_NE(errorOf(bad).find("trial of miss 1 of reach-trainer"), std::string::npos) << errorOf(bad);
+  bad = v6;
+  bad.replace(bad.find("miss 59"), 7, "miss 60");
+  EXPECT_NE(errorOf(bad).find("miss 1"), std::string::npos) << errorOf(bad);
+  bad = v6;
+  bad.replace(bad.find(" misses 2"), 9, " misses 3");
+  EXPECT_NE(errorOf(bad).find("'miss' in reach-trainer"), std::string::npos) << errorOf(bad);
+}
+
 TEST(ModelFile, ItemsASweepWeighedKeepTheirCoverageAndWeight) {
   ModelFile m = trainedModel();
   int n = 0;

@@ -167,6 +167,76 @@ TEST(ReachTrainer, TheNextTrialRunAlongsideGivesThePapersLoopExactly) {
   EXPECT_GT(checked.first.reachCalls + checked.second.reachCalls, ran);  // the checks ran
 }
 
+TEST(ReachTrainer, MissNoiseCountsTheRecentMissesNearThePercept) {
+  MissNoiseParams p;
+  p.amplitude = 0.3;
+  p.window = 100;
+  p.radius = 0.2;
+  p.misses = 2;
+  Eigen::VectorXd x(3);
+  x << 0.5, -0.5, 0.0;
+  const std::vector<ReachMiss> misses{
+      {10, {0.5, -0.5, 0.25}},    // 0.25 away: outside the radius
+      {150, {0.5, -0.5, 0.0}},    // at the percept, but 151 trials before 301: out of the window
+      {250, {0.4, -0.4, 0.1}},    // √0.03 ≈ 0.173 away: counts
+      {299, {0.5, -0.3, 0.0}},    // exactly at the radius: counts
+      {301, {0.5, -0.5, 0.0}}};   // the trial itself, or later: not counted
+  EXPECT_DOUBLE_EQ(calcMissNoise(p, misses, 301, x), 0.3);        // 250 and 299: the full amplitude
+  EXPECT_DOUBLE_EQ(calcMissNoise(p, misses, 251, x), 0.3 * 0.5);  // 250 only (150 is 101 back)
+  EXPECT_DOUBLE_EQ(calcMissNoise(p, misses, 200, x), 0.3 * 0.5);  // 150 only (10 is too far)
+  p.misses = 4;
+  EXPECT_DOUBLE_EQ(calcMissNoise(p, misses, 301, x), 0.3 * 0.5);  // 2 of 4: not 301 itself
+  p.amplitude = 0;
+  EXPECT_EQ(calcMissNoise(p, misses, 301, x), 0.0);
+}
+
+TEST(ReachTrainer, MissNoiseExploresWhereTheNetworkMissesAndIsThePapersLoopWhenOff) {
+  // the touching goals of a fake world that the network cannot have learnt: every trial misses
+  // at first, so the noise there stays at the miss amplitude once the schedule is below it
+  ReachConfig c = testConfig();
+  c.trials = 300;
+  c.replay.noise.annealSteps = 100;
+  FakeWorld never;
+  never.touchTolerance = 0.0;
+  ReachTrainerState off = makeReachTrainerState(c, 4);
+  const auto plain = trainReach(c, off, never, c.trials);
+  EXPECT_TRUE(off.misses.empty());  // off: the state never changes on a miss
+  EXPECT_EQ(plain.back().noise, 0.0);
+  c.missNoise.amplitude = 0.25;
+  c.missNoise.window = 50;
+  c.missNoise.radius = 3.0;  // the whole input space
+  c.missNoise.misses = 5;
+  ReachTrainerState on = makeReachTrainerState(c, 4);
+  const auto explored = trainReach(c, on, never, c.trials);
+  // every trial misses; it counts only if its noise was the schedule's, for 50 trials
+  std::vector<int> counted;
+  int raised = 0;
+  for (std::size_t i = 0; i < plain.size(); ++i) {
+    EXPECT_EQ(explored[i].location, plain[i].location);  // the same draws: only the noise differs
+    const int t = static_cast<int>(i);
+    const auto inWindow = std::count_if(counted.begin(), counted.end(),
+                                        [&](int m) { return m >= t - 50; });
+    const double schedule = plain[i].noise;
+    const double missNoise = 0.25 * std::min(1.0, inWindow / 5.0);
+    EXPECT_DOUBLE_EQ(explored[i].noise, std::max(schedule, missNoise)) << i;
+    if (missNoise > schedule) ++raised;
+    else counted.push_back(t);
+  }
+  EXPECT_GT(raised, 100);  // the noise stayed up after the schedule's reached zero at trial 100
+  EXPECT_GT(counted.back(), 150);  // and came back when the counted misses aged out
+  ASSERT_FALSE(on.misses.empty());
+  EXPECT_EQ(on.misses.back().trial, counted.back());
+  for (const ReachMiss& m : on.misses) EXPECT_GE(m.trial, counted.back() - 50);
+  // on a world where the network learns, the misses still make the loop the same on two worlds
+  c.trials = 400;
+  c.checkTouchGoal = false;
+  c.missNoise.radius = 0.3;
+  const OneWorldAndTwo r(c, 9);
+  EXPECT_EQ(r.serial, r.parallel);
+  EXPECT_EQ(r.serialState, r.parallelState);
+  EXPECT_FALSE(r.serialState.misses.empty());
+}
+
 TEST(ReachTrainer, TheGoalCheckRefusesTouchesWhosePostureGivesARichClass) {
   // where a plain reach to every posture only touches, the check changes nothing; where it
   // punches, no touch is logged, and each such trial is labelled
