@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -20,6 +21,15 @@ namespace causact {
 using namespace SimTK;
 
 namespace {
+
+/// CVODE's name for a return flag. CVodeGetReturnFlagName returns a malloc'd copy, which the
+/// caller frees.
+std::string returnFlagName(int flag) {
+  char* name = CVodeGetReturnFlagName(flag);
+  std::string out = name ? name : "unknown flag " + std::to_string(flag);
+  std::free(name);
+  return out;
+}
 
 class CvodeLoopIntegrator : public LoopIntegrator {
  public:
@@ -93,7 +103,7 @@ class CvodeLoopIntegrator : public LoopIntegrator {
         return failed("CVODE exceeded " + std::to_string(settings_.maxRhsEvaluations) +
                       " equations-of-motion evaluations" + statistics());
       if (flag < 0)
-        return failed(std::string("CVODE: ") + CVodeGetReturnFlagName(flag) +
+        return failed(std::string("CVODE: ") + returnFlagName(flag) +
                       (lastError_.empty() ? "" : ": " + lastError_) + statistics());
       ++steps_;
       t_ = tReached;
@@ -297,7 +307,7 @@ class CvodeLoopIntegrator : public LoopIntegrator {
     for (int i = 0; i < Y.size(); ++i) a[i] = Y[i];
   }
   static void check(int flag, const char* what) {
-    if (flag < 0) throw std::runtime_error(std::string(what) + " failed: " + CVodeGetReturnFlagName(flag));
+    if (flag < 0) throw std::runtime_error(std::string(what) + " failed: " + returnFlagName(flag));
   }
   void release() {
     if (mem_) CVodeFree(&mem_);

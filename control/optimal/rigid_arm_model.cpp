@@ -8,13 +8,16 @@ using namespace SimTK;
 
 namespace {
 
-Eigen::Matrix3d toEigen(const Rotation& r) {
-  Eigen::Matrix3d m;
+// ::Eigen, not SimTK::Eigen (simmath's eigen-solver class), which `using namespace SimTK`
+// would make ambiguous
+
+::Eigen::Matrix3d toEigen(const Rotation& r) {
+  ::Eigen::Matrix3d m;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) m(i, j) = r[i][j];
   return m;
 }
-Eigen::Vector3d toEigen(const Vec3& v) { return {v[0], v[1], v[2]}; }
+::Eigen::Vector3d toEigen(const Vec3& v) { return {v[0], v[1], v[2]}; }
 
 }  // namespace
 

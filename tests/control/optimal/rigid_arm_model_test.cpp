@@ -43,13 +43,13 @@ TEST(RigidArmModel, EqualsTheWorldsArmWithTheHandAtRest) {
     body.setArmAngles(s, q);
     s.updU() = 0;
     const auto ux = body.armUIndices(s);
-    Eigen::Vector3d qe(q[0], q[1], q[2]), ue;
+    ::Eigen::Vector3d qe(q[0], q[1], q[2]), ue;
     for (int j = 0; j < 3; ++j) s.updU()[ux[j]] = ue[j] = rate(rng);
     world.system().realize(s, Stage::Velocity);
 
     Matrix M;
     world.matter().calcM(s, M);
-    const Eigen::Matrix3d Mm = calcMassMatrix<double>(model, qe);
+    const ::Eigen::Matrix3d Mm = calcMassMatrix<double>(model, qe);
     double mScale = 0;
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) mScale = std::max(mScale, std::abs(M(ux[i], ux[j])));
@@ -58,11 +58,11 @@ TEST(RigidArmModel, EqualsTheWorldsArmWithTheHandAtRest) {
         expectClose(Mm(i, j), M(ux[i], ux[j]), 1e-8, mScale,
                     "M(" + std::to_string(i) + "," + std::to_string(j) + ")");
     const ArmAngles minusC = calcCoriolisTorque(world.matter(), body, s);
-    const Eigen::Vector3d C = calcVelocityTerms<double>(model, qe, ue);
+    const ::Eigen::Vector3d C = calcVelocityTerms<double>(model, qe, ue);
     const ArmAngles g = calcGravityTorque(world.matter(), world.gravity(), body, s);
-    const Eigen::Vector3d gm = calcGravityForce<double>(model, qe);
+    const ::Eigen::Vector3d gm = calcGravityForce<double>(model, qe);
     const Vec3 palm = body.palmCentre(s);
-    const Eigen::Vector3d pm = calcPalmCentre<double>(model, qe);
+    const ::Eigen::Vector3d pm = calcPalmCentre<double>(model, qe);
     double cScale = 0, gScale = 0;
     for (int j = 0; j < 3; ++j) {
       cScale = std::max(cScale, std::abs(minusC[j]));
@@ -81,21 +81,21 @@ TEST(RigidArmModel, EqualsTheWorldsArmWithTheHandAtRest) {
 TEST(RigidArmModel, ForwardDynamicsInvertsInverseDynamics) {
   World world(freeWorld(), nullptr, {0.35, 0.0});
   const RigidArmModel model = RigidArmModel::fromBody(world.body());
-  const Eigen::Vector3d q(0.2, 0.9, 1.4), u(1.0, -0.5, 2.0), tau(3.0, -1.0, 0.5);
-  const Eigen::Matrix3d M = calcMassMatrix<double>(model, q);
+  const ::Eigen::Vector3d q(0.2, 0.9, 1.4), u(1.0, -0.5, 2.0), tau(3.0, -1.0, 0.5);
+  const ::Eigen::Matrix3d M = calcMassMatrix<double>(model, q);
   EXPECT_LT((M - M.transpose()).norm(), 1e-14);
   EXPECT_GT(M.llt().matrixL().toDenseMatrix().diagonal().minCoeff(), 0.0);
-  const Eigen::Vector3d udot = calcForwardDynamics<double>(model, q, u, tau);
-  const Eigen::Vector3d back =
+  const ::Eigen::Vector3d udot = calcForwardDynamics<double>(model, q, u, tau);
+  const ::Eigen::Vector3d back =
       calcInverseDynamics<double>(model, q, u, udot, true) + model.jointDamping * u;
   for (int j = 0; j < 3; ++j) EXPECT_NEAR(back[j], tau[j], 1e-10);
   // dT/dt = uᵀ M u̇ + ½ uᵀ Ṁ u = uᵀ(τ − b u + g) − uᵀ C + ½ uᵀ Ṁ u, and uᵀ(½Ṁ u − C) = 0:
   // with τ = 0 and no gravity, dT/dt = −b |u|². Ṁ by central differences along u.
   RigidArmModel noGravity = model;
   noGravity.gravity = 0;
-  const Eigen::Vector3d a = calcForwardDynamics<double>(noGravity, q, u, Eigen::Vector3d::Zero());
+  const ::Eigen::Vector3d a = calcForwardDynamics<double>(noGravity, q, u, ::Eigen::Vector3d::Zero());
   const double h = 1e-6;
-  const Eigen::Matrix3d Mdot =
+  const ::Eigen::Matrix3d Mdot =
       (calcMassMatrix<double>(model, q + h * u) - calcMassMatrix<double>(model, q - h * u)) / (2 * h);
   const double dT = u.dot(M * a) + 0.5 * u.dot(Mdot * u);
   EXPECT_NEAR(dT, -model.jointDamping * u.squaredNorm(), 1e-7);
