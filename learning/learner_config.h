@@ -80,7 +80,6 @@ struct TrialParams {
   bool settleEndsLast = false;    ///< the rule also ends the last perturbation, not only a Δ1
 };
 
-/// Stage 1: the reach network (paper §2.3.1, Algorithm 1).
 /// Exploration where the reach network misses, an extension of Algorithm 1 (amplitude 0:
 /// off, the paper's schedule alone). A trial's noise is max(schedule, amplitude ·
 /// min(1, m / misses)), m = trials among the last `window` that touched nothing (or failed)
@@ -95,6 +94,7 @@ struct MissNoiseParams {
   int misses = 3;          ///< misses in the neighbourhood that give the full amplitude
 };
 
+/// Stage 1: the reach network (paper §2.3.1, Algorithm 1).
 struct ReachConfig {
   /// Training trials; the noise and threshold schedules run over all of them
   /// (choice measured: docs/experiments.md, "reach trials").
